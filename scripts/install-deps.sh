@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs, with apt, every Debian package pourplan needs to build, test and benchmark.
+# Idempotent: prints nothing and changes nothing when all of them are already present.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential   # g++ and make
+  cmake             # build system (3.25 on bookworm)
+  libeigen3-dev     # linear algebra
+  libyaml-cpp-dev   # container and scene files
+  nlohmann-json3-dev  # JSON outputs and table files
+  libcli11-dev      # command line
+  libtbb-dev        # oneTBB: parallel loops
+  libgtest-dev      # unit tests
+  libgmock-dev      # matchers for unit tests
+  libbenchmark-dev  # bench/ programs
+)
+
+missing=()
+for pkg in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$pkg")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,162 @@
+#include "pourplan/common/svg_plot.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "pourplan/common/error.h"
+
+namespace pourplan {
+namespace {
+
+// Viridis at 9 evenly spaced stops (matplotlib's published values, rounded).
+constexpr std::array<std::array<double, 3>, 9> kViridis = {{{0.267, 0.005, 0.329},
+                                                           {0.283, 0.141, 0.458},
+                                                           {0.254, 0.265, 0.530},
+                                                           {0.207, 0.372, 0.553},
+                                                           {0.164, 0.471, 0.558},
+                                                           {0.128, 0.567, 0.551},
+                                                           {0.135, 0.659, 0.518},
+                                                           {0.267, 0.749, 0.441},
+                                                           {0.993, 0.906, 0.144}}};
+
+std::string Colour(double t) {
+  t = std::clamp(t, 0.0, 1.0) * (kViridis.size() - 1);
+  const auto i = std::min(static_cast<std::size_t>(t), kViridis.size() - 2);
+  const double f = t - static_cast<double>(i);
+  char buf[8];
+  int rgb[3];
+  for (int c = 0; c < 3; ++c) {
+    rgb[c] = static_cast<int>(std::lround(255.0 * ((1 - f) * kViridis[i][c] + f * kViridis[i + 1][c])));
+  }
+  std::snprintf(buf, sizeof(buf), "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
+  return buf;
+}
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.4g", v);
+  return buf;
+}
+
+std::string Fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f", v);
+  return buf;
+}
+
+// Up to ~6 "nice" tick values covering [lo, hi].
+std::vector<double> Ticks(double lo, double hi) {
+  const double span = hi - lo;
+  const double raw = span / 5.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  }
+  std::vector<double> ticks;
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * span; t += step) ticks.push_back(t);
+  return ticks;
+}
+
+}  // namespace
+
+std::string RenderHeatMapSvg(const HeatMap& map) {
+  if (map.nx <= 0 || map.ny <= 0 ||
+      map.values.size() != static_cast<std::size_t>(map.nx) * static_cast<std::size_t>(map.ny)) {
+    throw InputError("heat map '" + map.title + "': expected " + std::to_string(map.nx) + "x" +
+                     std::to_string(map.ny) + " values, found " + std::to_string(map.values.size()));
+  }
+  if (!(map.x_max > map.x_min) || !(map.y_max > map.y_min)) {
+    throw InputError("heat map '" + map.title + "': empty axis range");
+  }
+  double vmin = std::numeric_limits<double>::infinity();
+  double vmax = -vmin;
+  for (double v : map.values) {
+    if (std::isfinite(v)) {
+      vmin = std::min(vmin, v);
+      vmax = std::max(vmax, v);
+    }
+  }
+  if (!std::isfinite(vmin)) vmin = vmax = 0.0;
+  const double vspan = vmax > vmin ? vmax - vmin : 1.0;
+
+  const double left = 80, top = 40, width = 480, height = 360, bar_x = left + width + 30;
+  const double total_w = bar_x + 110, total_h = top + height + 60;
+  const double cw = width / map.nx, ch = height / map.ny;
+  std::string s;
+  s.reserve(64 * map.values.size() + 4096);
+  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Fixed(total_w) + "\" height=\"" +
+       Fixed(total_h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s += "<text x=\"" + Fixed(left + width / 2) + "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" +
+       Escape(map.title) + "</text>\n<g shape-rendering=\"crispEdges\">\n";
+  for (int iy = 0; iy < map.ny; ++iy) {
+    for (int ix = 0; ix < map.nx; ++ix) {
+      const double v = map.values[static_cast<std::size_t>(iy) * map.nx + ix];
+      if (!std::isfinite(v)) continue;
+      // Cells are drawn slightly oversized so that no hairline gaps appear between them.
+      s += "<rect x=\"" + Fixed(left + ix * cw) + "\" y=\"" + Fixed(top + height - (iy + 1) * ch) +
+           "\" width=\"" + Num(cw + 0.6) + "\" height=\"" + Num(ch + 0.6) + "\" fill=\"" +
+           Colour((v - vmin) / vspan) + "\"/>\n";
+    }
+  }
+  s += "</g>\n<rect x=\"" + Fixed(left) + "\" y=\"" + Fixed(top) + "\" width=\"" + Fixed(width) +
+       "\" height=\"" + Fixed(height) + "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (double t : Ticks(map.x_min, map.x_max)) {
+    const double x = left + (t - map.x_min) / (map.x_max - map.x_min) * width;
+    s += "<line x1=\"" + Fixed(x) + "\" y1=\"" + Fixed(top + height) + "\" x2=\"" + Fixed(x) +
+         "\" y2=\"" + Fixed(top + height + 5) + "\" stroke=\"black\"/><text x=\"" + Fixed(x) +
+         "\" y=\"" + Fixed(top + height + 18) + "\" text-anchor=\"middle\">" + Num(t) + "</text>\n";
+  }
+  for (double t : Ticks(map.y_min, map.y_max)) {
+    const double y = top + height - (t - map.y_min) / (map.y_max - map.y_min) * height;
+    s += "<line x1=\"" + Fixed(left - 5) + "\" y1=\"" + Fixed(y) + "\" x2=\"" + Fixed(left) +
+         "\" y2=\"" + Fixed(y) + "\" stroke=\"black\"/><text x=\"" + Fixed(left - 8) + "\" y=\"" +
+         Fixed(y + 4) + "\" text-anchor=\"end\">" + Num(t) + "</text>\n";
+  }
+  s += "<text x=\"" + Fixed(left + width / 2) + "\" y=\"" + Fixed(top + height + 40) +
+       "\" text-anchor=\"middle\">" + Escape(map.x_label) + "</text>\n";
+  s += "<text transform=\"translate(20," + Fixed(top + height / 2) +
+       ") rotate(-90)\" text-anchor=\"middle\">" + Escape(map.y_label) + "</text>\n";
+  // Colour bar.
+  const int bar_steps = 64;
+  for (int i = 0; i < bar_steps; ++i) {
+    s += "<rect x=\"" + Fixed(bar_x) + "\" y=\"" + Fixed(top + height - (i + 1) * height / bar_steps) +
+         "\" width=\"18\" height=\"" + Num(height / bar_steps + 0.6) + "\" fill=\"" +
+         Colour((i + 0.5) / bar_steps) + "\"/>\n";
+  }
+  s += "<rect x=\"" + Fixed(bar_x) + "\" y=\"" + Fixed(top) + "\" width=\"18\" height=\"" +
+       Fixed(height) + "\" fill=\"none\" stroke=\"black\"/>\n";
+  if (vmax > vmin) {
+    for (double t : Ticks(vmin, vmax)) {
+      const double y = top + height - (t - vmin) / vspan * height;
+      s += "<text x=\"" + Fixed(bar_x + 24) + "\" y=\"" + Fixed(y + 4) + "\">" + Num(t) + "</text>\n";
+    }
+  }
+  s += "<text transform=\"translate(" + Fixed(bar_x + 95) + "," + Fixed(top + height / 2) +
+       ") rotate(-90)\" text-anchor=\"middle\">" + Escape(map.value_label) + "</text>\n";
+  s += "</svg>\n";
+  return s;
+}
+
+}  // namespace pourplan
