@@ -1,0 +1,77 @@
+// pourplan demo: the main job on the built-in scene, as far as the pipeline is built.
+
+#include <cstdio>
+
+#include "commands.h"
+#include "pourplan/common/file_io.h"
+#include "pourplan/common/math.h"
+#include "pourplan/geometry/container_tables.h"
+#include "pourplan/scene/container_file.h"
+#include "pourplan/scene/scene.h"
+#include "table_output.h"
+
+namespace pourplan::apps {
+namespace {
+namespace fs = std::filesystem;
+
+struct DemoArgs {
+  std::string scene;
+  std::string out_dir = "pourplan-demo";
+};
+
+int RunDemo(const DemoArgs& a) {
+  const fs::path scene_file = a.scene.empty() ? scene::DataDir() / "scenes" / "demo.yaml" : fs::path(a.scene);
+  const scene::Scene s = scene::LoadSceneFile(scene_file);
+  const auto& source = *s.source.container;
+  const auto& target = *s.target.container;
+  std::printf("pourplan demo: scene '%s' (%s)\n", s.name.c_str(), scene_file.string().c_str());
+  std::printf("  robot   %s, %zu joints, end effector %s\n", s.robot.urdf.filename().string().c_str(),
+              s.robot.start_joints.size(), s.robot.end_effector_link.c_str());
+  std::printf("  source  %s: |B| %.1f ml, filled with %.1f ml of liquid (rho %.0f kg/m^3, mu %.4g Pa s)\n",
+              source.name().c_str(), source.bounding_volume() * 1e6, s.source.fill_volume_m3 * 1e6,
+              s.liquid.density, s.liquid.viscosity);
+  std::printf("  target  %s at (%.3f, %.3f, %.3f) m, opening radius %.1f cm\n", target.name().c_str(),
+              s.target.pose.xyz.x(), s.target.pose.xyz.y(), s.target.pose.xyz.z(), target.lip_radius() * 100);
+  std::printf("  scene   %zu obstacles%s\n", s.obstacles.size(), s.table ? ", a table" : "");
+
+  EnsureDirectory(a.out_dir);
+  geometry::TableBuildSummary summary;
+  const auto tables = geometry::ContainerTables::Build(source, {}, &summary);
+  const fs::path table_file = fs::path(a.out_dir) / (source.name() + ".tables.json");
+  tables.Save(table_file);
+  std::printf("\n[1/5] container tables: %s\n", summary.BriefReport().c_str());
+  // The tilt at which the fill first reaches the opening: the start of the pour.
+  double onset_deg = 180.0;
+  for (int i = 0; i < tables.theta_samples(); ++i) {
+    if (tables.CapacityAt(i) < s.source.fill_volume_m3) {
+      onset_deg = RadToDeg(i * tables.theta_step());
+      break;
+    }
+  }
+  std::printf("  %.0f ml starts to pour at a tilt of %.0f deg; capacity at 30/60/90 deg: %.0f / %.0f / %.0f ml\n",
+              s.source.fill_volume_m3 * 1e6, onset_deg, tables.Capacity(DegToRad(30)) * 1e6,
+              tables.Capacity(DegToRad(60)) * 1e6, tables.Capacity(DegToRad(90)) * 1e6);
+  const auto at90 = tables.Lookup(kPi / 2, s.source.fill_volume_m3);
+  std::printf("  tilted to 90 deg with all of it still inside: head over the lip %.1f mm, outflow area %.2f cm^2\n",
+              at90.dh_m * 1e3, at90.area_m2 * 1e4);
+  std::printf("  wrote %s\n", table_file.string().c_str());
+  for (const auto& p : WriteTablePlots(tables, a.out_dir)) std::printf("  wrote %s\n", p.string().c_str());
+  std::printf("\n[2/5] full simulator ............ not built yet\n");
+  std::printf("[3/5] reduced model identification not built yet\n");
+  std::printf("[4/5] robot and SQP planner ...... not built yet\n");
+  std::printf("[5/5] validation in the simulator  not built yet\n");
+  std::printf("\nThe demo grows with the pipeline: today it loads the scene and builds the source's tables.\n");
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterDemo(CLI::App& app, Action* action) {
+  auto args = std::make_shared<DemoArgs>();
+  CLI::App* demo = app.add_subcommand("demo", "Run the pipeline on the built-in demo scene");
+  demo->add_option("--scene", args->scene, "Scene file [default: the built-in data/scenes/demo.yaml]");
+  demo->add_option("--out", args->out_dir, "Folder for the outputs")->capture_default_str();
+  demo->callback([action, args] { *action = [args] { return RunDemo(*args); }; });
+}
+
+}  // namespace pourplan::apps

@@ -1,0 +1,40 @@
+// Subcommands whose modules are not built yet: each answers --help and says so plainly.
+
+#include <cstdio>
+#include <string>
+
+#include "commands.h"
+
+namespace pourplan::apps {
+namespace {
+
+void AddPending(CLI::App& app, Action* action, const char* name, const char* description,
+                const char* what_is_missing) {
+  CLI::App* sub = app.add_subcommand(name, std::string(description) + " [not built yet]");
+  sub->allow_extras();
+  sub->callback([action, name, what_is_missing] {
+    *action = [name, what_is_missing] {
+      std::fprintf(stderr, "pourplan %s: not built yet: %s\n", name, what_is_missing);
+      return static_cast<int>(kExitNotBuilt);
+    };
+  });
+}
+
+}  // namespace
+
+void RegisterPending(CLI::App& app, Action* action) {
+  AddPending(app, action, "simulate", "Run the full 3D FLIP/APIC liquid simulator",
+             "the full liquid simulator is the next module (docs/roadmap.md)");
+  AddPending(app, action, "identify", "Fit the reduced outflow model g(theta, vol) from simulated pours",
+             "identification needs the full simulator first (docs/roadmap.md)");
+  AddPending(app, action, "robot", "Inspect a URDF arm: joints, limits, forward kinematics",
+             "the robot module (URDF, kinematics, collision) is not written yet (docs/roadmap.md)");
+  AddPending(app, action, "plan", "Plan a pour for a scene (trust-region SQP, the paper's Algorithm 1)",
+             "the planner needs the robot module and the reduced model (docs/roadmap.md)");
+  AddPending(app, action, "validate", "Replay a plan in the full simulator and report the liquid landed",
+             "validation needs the full simulator and the planner (docs/roadmap.md)");
+  AddPending(app, action, "bench", "Run the benchmarks and save their JSON",
+             "use the google-benchmark programs in bench/ for now: 'make bench' (docs/roadmap.md)");
+}
+
+}  // namespace pourplan::apps

@@ -1,0 +1,25 @@
+#pragma once
+// The subcommands of the pourplan CLI. Each Register* adds one subcommand to `app` and sets
+// `*action` when it is chosen; main() runs the action and turns exceptions into exit codes.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace pourplan::apps {
+
+/// Exit codes of the CLI (docs/cli.md).
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFailure = 1,      ///< a numerical outcome the user asked about failed (e.g. no convergence)
+  kExitBadInput = 2,     ///< bad input: a file, key, value or option
+  kExitNotBuilt = 3,     ///< the subcommand is not built yet
+  kExitInterrupted = 130,
+};
+
+using Action = std::function<int()>;
+
+void RegisterTables(CLI::App& app, Action* action);
+void RegisterDemo(CLI::App& app, Action* action);
+void RegisterPending(CLI::App& app, Action* action);
+
+}  // namespace pourplan::apps

@@ -1,0 +1,46 @@
+// pourplan: plan robot pours and check them with a liquid simulation.
+// The only place that parses argv and catches exceptions (STYLE.md, error tier 2).
+
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+#include "pourplan/common/error.h"
+
+int main(int argc, char** argv) {
+  using namespace pourplan::apps;
+  CLI::App app{"pourplan: plans how a robot arm pours liquid from a held cup into a target, "
+               "and checks each plan with a 3D liquid simulation.",
+               "pourplan"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "pourplan 0.1.0");
+  Action action;
+  RegisterTables(app, &action);
+  RegisterDemo(app, &action);
+  RegisterPending(app, &action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "pourplan: error: %s (see --help)\n", e.what());
+    return kExitBadInput;
+  }
+  if (!action) {
+    std::fprintf(stderr, "pourplan: error: no subcommand action (see --help)\n");
+    return kExitBadInput;
+  }
+  try {
+    return action();
+  } catch (const pourplan::InputError& e) {
+    std::fprintf(stderr, "pourplan: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pourplan: internal error: %s\n", e.what());
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,272 @@
+#include <cmath>
+#include <sstream>
+
+#include "pourplan/common/error.h"
+#include "pourplan/scene/container_file.h"
+#include "pourplan/scene/scene.h"
+#include "yaml_reader.h"
+
+namespace pourplan::scene {
+namespace fs = std::filesystem;
+namespace {
+
+std::string Fmt(double v) {
+  std::ostringstream ss;
+  ss.precision(6);
+  ss << v;
+  return ss.str();
+}
+
+Pose ReadPose(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  in.ExpectMap(node, key, {"xyz", "rpy"});
+  Pose pose;
+  const auto xyz = in.Numbers(in.Require(node, key, "xyz"), key + ".xyz", 3);
+  pose.xyz = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  if (node["rpy"]) {
+    const auto rpy = in.Numbers(node["rpy"], key + ".rpy", 3);
+    pose.rpy = Eigen::Vector3d(rpy[0], rpy[1], rpy[2]);
+  }
+  return pose;
+}
+
+double Positive(const YamlReader& in, const YAML::Node& node, const std::string& key, const char* unit) {
+  const double v = in.Number(node, key);
+  if (!(v > 0.0)) in.Fail(node, key, std::string("expected a value > 0 ") + unit + ", found " + Fmt(v));
+  return v;
+}
+
+fs::path ExistingFile(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  const fs::path p = in.ResolvePath(in.String(node, key));
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) in.Fail(node, key, "expected an existing file, found no file at '" + p.string() + "'");
+  return p;
+}
+
+// A container reference: a path relative to the scene file, or a built-in name.
+fs::path ContainerPath(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  const std::string written = in.String(node, key);
+  const fs::path p = in.ResolvePath(written);
+  std::error_code ec;
+  if (fs::is_regular_file(p, ec)) return p;
+  const fs::path builtin = DataDir() / "containers" / (written + ".yaml");
+  if (written.find('/') == std::string::npos && fs::is_regular_file(builtin, ec)) return builtin;
+  in.Fail(node, key, "expected a container file or a built-in container name, found '" + written + "'");
+}
+
+geometry::Container LoadReferencedContainer(const fs::path& file) {
+  return LoadContainerFile(file);  // its own errors name its own file and line
+}
+
+RobotSpec ReadRobot(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "robot", {"urdf", "base_link", "end_effector", "base_pose", "start_joints"});
+  RobotSpec r;
+  r.urdf = ExistingFile(in, in.Require(node, "robot", "urdf"), "robot.urdf");
+  r.base_link = in.String(in.Require(node, "robot", "base_link"), "robot.base_link");
+  r.end_effector_link = in.String(in.Require(node, "robot", "end_effector"), "robot.end_effector");
+  if (node["base_pose"]) r.base_pose = ReadPose(in, node["base_pose"], "robot.base_pose");
+  r.start_joints = in.Numbers(in.Require(node, "robot", "start_joints"), "robot.start_joints");
+  if (r.start_joints.empty()) in.Fail(node["start_joints"], "robot.start_joints", "expected one value per joint, found an empty list");
+  return r;
+}
+
+SourceSpec ReadSource(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "source", {"container", "grasp", "fill"});
+  SourceSpec s;
+  s.container_file = ContainerPath(in, in.Require(node, "source", "container"), "source.container");
+  s.container = LoadReferencedContainer(s.container_file);
+  s.grasp = ReadPose(in, in.Require(node, "source", "grasp"), "source.grasp");
+  const YAML::Node fill = in.Require(node, "source", "fill");
+  in.ExpectMap(fill, "source.fill", {"fraction", "millilitres"});
+  const double capacity = s.container->bounding_volume();
+  if (fill["fraction"] && fill["millilitres"]) {
+    in.Fail(fill, "source.fill", "expected one of 'fraction' or 'millilitres', found both");
+  }
+  if (fill["fraction"]) {
+    const double f = in.Number(fill["fraction"], "source.fill.fraction");
+    if (!(f > 0.0 && f <= 1.0)) in.Fail(fill["fraction"], "source.fill.fraction", "expected a fraction in (0, 1], found " + Fmt(f));
+    s.fill_volume_m3 = f * capacity;
+  } else if (fill["millilitres"]) {
+    const double ml = in.Number(fill["millilitres"], "source.fill.millilitres");
+    if (!(ml > 0.0)) in.Fail(fill["millilitres"], "source.fill.millilitres", "expected a volume > 0 ml, found " + Fmt(ml));
+    if (ml * 1e-6 > capacity * (1 + 1e-12)) {
+      in.Fail(fill["millilitres"], "source.fill.millilitres",
+              "expected at most the container's volume " + Fmt(capacity * 1e6) + " ml, found " + Fmt(ml) + " ml");
+    }
+    s.fill_volume_m3 = ml * 1e-6;
+  } else {
+    in.Fail(fill, "source.fill", "expected 'fraction' or 'millilitres', found neither");
+  }
+  return s;
+}
+
+TargetSpec ReadTarget(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "target", {"container", "pose"});
+  TargetSpec t;
+  t.container_file = ContainerPath(in, in.Require(node, "target", "container"), "target.container");
+  t.container = LoadReferencedContainer(t.container_file);
+  t.pose = ReadPose(in, in.Require(node, "target", "pose"), "target.pose");
+  return t;
+}
+
+LiquidSpec ReadLiquid(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "liquid", {"density", "viscosity", "model"});
+  LiquidSpec l;
+  l.density = Positive(in, in.Require(node, "liquid", "density"), "liquid.density", "kg/m^3");
+  l.viscosity = Positive(in, in.Require(node, "liquid", "viscosity"), "liquid.viscosity", "Pa s");
+  if (node["model"]) l.model = ExistingFile(in, node["model"], "liquid.model");
+  return l;
+}
+
+TableSpec ReadTable(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "table", {"height", "center", "size"});
+  TableSpec t;
+  t.height = in.Number(in.Require(node, "table", "height"), "table.height");
+  if (node["center"]) {
+    const auto c = in.Numbers(node["center"], "table.center", 2);
+    t.center = Eigen::Vector2d(c[0], c[1]);
+  }
+  if (node["size"]) {
+    const auto s = in.Numbers(node["size"], "table.size", 2);
+    if (!(s[0] > 0 && s[1] > 0)) in.Fail(node["size"], "table.size", "expected two extents > 0 m");
+    t.size = Eigen::Vector2d(s[0], s[1]);
+  }
+  return t;
+}
+
+Obstacle ReadObstacle(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  in.ExpectMap(node, key, {"name", "type", "size", "radius", "length", "pose"});
+  Obstacle o;
+  o.name = node["name"] ? in.String(node["name"], key + ".name") : key;
+  const YAML::Node type = in.Require(node, key, "type");
+  const std::string t = in.String(type, key + ".type");
+  auto forbid = [&](const char* field) {
+    if (node[field]) in.Fail(node[field], key + "." + field, "not used by a " + t + " obstacle");
+  };
+  if (t == "box") {
+    o.type = ObstacleType::kBox;
+    const auto s = in.Numbers(in.Require(node, key, "size"), key + ".size", 3);
+    if (!(s[0] > 0 && s[1] > 0 && s[2] > 0)) in.Fail(node["size"], key + ".size", "expected three extents > 0 m");
+    o.size = Eigen::Vector3d(s[0], s[1], s[2]);
+    forbid("radius");
+    forbid("length");
+  } else if (t == "cylinder" || t == "capsule") {
+    o.type = t == "cylinder" ? ObstacleType::kCylinder : ObstacleType::kCapsule;
+    o.radius = Positive(in, in.Require(node, key, "radius"), key + ".radius", "m");
+    o.length = Positive(in, in.Require(node, key, "length"), key + ".length", "m");
+    forbid("size");
+  } else if (t == "sphere") {
+    o.type = ObstacleType::kSphere;
+    o.radius = Positive(in, in.Require(node, key, "radius"), key + ".radius", "m");
+    forbid("size");
+    forbid("length");
+  } else {
+    in.Fail(type, key + ".type", "expected one of box, cylinder, sphere, capsule, found '" + t + "'");
+  }
+  o.pose = ReadPose(in, in.Require(node, key, "pose"), key + ".pose");
+  return o;
+}
+
+PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "planner", {"waypoints", "duration_s", "theta_final_deg", "collision_margin_m",
+                                 "collision_penalty", "max_iterations"});
+  PlannerSpec p;
+  if (node["waypoints"]) {
+    p.waypoints = in.Integer(node["waypoints"], "planner.waypoints");
+    if (p.waypoints < 3) in.Fail(node["waypoints"], "planner.waypoints", "expected at least 3, found " + std::to_string(p.waypoints));
+  }
+  if (node["duration_s"]) p.duration_s = Positive(in, node["duration_s"], "planner.duration_s", "s");
+  if (node["theta_final_deg"]) {
+    p.theta_final_deg = in.Number(node["theta_final_deg"], "planner.theta_final_deg");
+    if (!(p.theta_final_deg >= 0 && p.theta_final_deg <= 180)) {
+      in.Fail(node["theta_final_deg"], "planner.theta_final_deg", "expected an angle in [0, 180] degrees, found " + Fmt(p.theta_final_deg));
+    }
+  }
+  if (node["collision_margin_m"]) {
+    p.collision_margin_m = in.Number(node["collision_margin_m"], "planner.collision_margin_m");
+    if (p.collision_margin_m < 0) in.Fail(node["collision_margin_m"], "planner.collision_margin_m", "expected a margin >= 0 m, found " + Fmt(p.collision_margin_m));
+  }
+  if (node["collision_penalty"]) {
+    const std::string s = in.String(node["collision_penalty"], "planner.collision_penalty");
+    if (s == "l1") {
+      p.collision_penalty = CollisionPenalty::kL1;
+    } else if (s == "augmented_lagrangian") {
+      p.collision_penalty = CollisionPenalty::kAugmentedLagrangian;
+    } else {
+      in.Fail(node["collision_penalty"], "planner.collision_penalty", "expected l1 or augmented_lagrangian, found '" + s + "'");
+    }
+  }
+  if (node["max_iterations"]) {
+    p.max_iterations = in.Integer(node["max_iterations"], "planner.max_iterations");
+    if (p.max_iterations < 1) in.Fail(node["max_iterations"], "planner.max_iterations", "expected at least 1");
+  }
+  return p;
+}
+
+ValidationSpec ReadValidation(const YamlReader& in, const YAML::Node& node) {
+  in.ExpectMap(node, "validation", {"dx_m", "settle_s"});
+  ValidationSpec v;
+  if (node["dx_m"]) v.dx_m = Positive(in, node["dx_m"], "validation.dx_m", "m");
+  if (node["settle_s"]) {
+    v.settle_s = in.Number(node["settle_s"], "validation.settle_s");
+    if (v.settle_s < 0) in.Fail(node["settle_s"], "validation.settle_s", "expected a time >= 0 s, found " + Fmt(v.settle_s));
+  }
+  return v;
+}
+
+}  // namespace
+
+const char* ToString(ObstacleType type) {
+  switch (type) {
+    case ObstacleType::kBox: return "box";
+    case ObstacleType::kCylinder: return "cylinder";
+    case ObstacleType::kSphere: return "sphere";
+    case ObstacleType::kCapsule: return "capsule";
+  }
+  return "unknown";
+}
+
+const char* ToString(CollisionPenalty penalty) {
+  return penalty == CollisionPenalty::kL1 ? "l1" : "augmented_lagrangian";
+}
+
+Eigen::Isometry3d Pose::ToIsometry() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  t.translation() = xyz;
+  return t;
+}
+
+Scene LoadSceneFile(const fs::path& path) {
+  const YamlReader in(path);
+  const YAML::Node& root = in.root();
+  in.ExpectMap(root, "", {"version", "name", "robot", "source", "target", "liquid", "table",
+                          "obstacles", "planner", "validation"});
+  Scene s;
+  s.file = path;
+  const YAML::Node version = in.Require(root, "", "version");
+  s.version = in.Integer(version, "version");
+  if (s.version != kSceneSchemaVersion) {
+    in.Fail(version, "version", "expected " + std::to_string(kSceneSchemaVersion) + ", found " + std::to_string(s.version));
+  }
+  s.name = root["name"] ? in.String(root["name"], "name") : path.stem().string();
+  s.robot = ReadRobot(in, in.Require(root, "", "robot"));
+  s.source = ReadSource(in, in.Require(root, "", "source"));
+  s.target = ReadTarget(in, in.Require(root, "", "target"));
+  s.liquid = ReadLiquid(in, in.Require(root, "", "liquid"));
+  if (root["table"]) s.table = ReadTable(in, root["table"]);
+  if (root["obstacles"]) {
+    const YAML::Node list = root["obstacles"];
+    if (!list.IsSequence()) in.Fail(list, "obstacles", "expected a list of obstacles");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      s.obstacles.push_back(ReadObstacle(in, list[i], "obstacles[" + std::to_string(i) + "]"));
+    }
+  }
+  if (root["planner"]) s.planner = ReadPlanner(in, root["planner"]);
+  if (root["validation"]) s.validation = ReadValidation(in, root["validation"]);
+  return s;
+}
+
+}  // namespace pourplan::scene
