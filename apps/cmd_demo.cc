@@ -48,19 +48,22 @@ int RunDemo(const DemoArgs& a) {
       break;
     }
   }
-  std::printf("  %.0f ml starts to pour at a tilt of %.0f deg; capacity at 30/60/90 deg: %.0f / %.0f / %.0f ml\n",
-              s.source.fill_volume_m3 * 1e6, onset_deg, tables.Capacity(DegToRad(30)) * 1e6,
-              tables.Capacity(DegToRad(60)) * 1e6, tables.Capacity(DegToRad(90)) * 1e6);
+  std::printf(
+      "  %.0f ml starts to pour at a tilt of %.0f deg; capacity at 30/60/90 deg: %.0f / %.0f / %.0f ml\n",
+      s.source.fill_volume_m3 * 1e6, onset_deg, tables.Capacity(DegToRad(30)) * 1e6,
+      tables.Capacity(DegToRad(60)) * 1e6, tables.Capacity(DegToRad(90)) * 1e6);
   const auto at90 = tables.Lookup(kPi / 2, s.source.fill_volume_m3);
-  std::printf("  tilted to 90 deg with all of it still inside: head over the lip %.1f mm, outflow area %.2f cm^2\n",
-              at90.dh_m * 1e3, at90.area_m2 * 1e4);
+  std::printf(
+      "  tilted to 90 deg with all of it still inside: head over the lip %.1f mm, outflow area %.2f cm^2\n",
+      at90.dh_m * 1e3, at90.area_m2 * 1e4);
   std::printf("  wrote %s\n", table_file.string().c_str());
   for (const auto& p : WriteTablePlots(tables, a.out_dir)) std::printf("  wrote %s\n", p.string().c_str());
   std::printf("\n[2/5] full simulator ............ not built yet\n");
   std::printf("[3/5] reduced model identification not built yet\n");
   std::printf("[4/5] robot and SQP planner ...... not built yet\n");
   std::printf("[5/5] validation in the simulator  not built yet\n");
-  std::printf("\nThe demo grows with the pipeline: today it loads the scene and builds the source's tables.\n");
+  std::printf(
+      "\nThe demo grows with the pipeline: today it loads the scene and builds the source's tables.\n");
   return kExitOk;
 }
 

@@ -58,7 +58,8 @@ struct BuildArgs {
 
 int RunBuild(const BuildArgs& a) {
   // Validate everything before any work or output.
-  const geometry::Container container = scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
+  const geometry::Container container =
+      scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
   const geometry::TableOptions options = ToTableOptions(a.table);
   const fs::path out = a.output.empty() ? fs::path(container.name() + ".tables.json") : fs::path(a.output);
   CheckOutputFolder(out, "-o");
@@ -86,7 +87,8 @@ struct QueryArgs {
 };
 
 int RunQuery(const QueryArgs& a) {
-  const geometry::Container container = scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
+  const geometry::Container container =
+      scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
   const geometry::TableOptions options = ToTableOptions(a.table);
   if (!(a.theta_deg >= 0.0 && a.theta_deg <= 180.0)) {
     throw InputError("--theta-deg: expected a tilt in [0, 180] degrees, found " + Fmt(a.theta_deg));
@@ -99,7 +101,8 @@ int RunQuery(const QueryArgs& a) {
   const double vb = container.bounding_volume();
   if (!(vol >= 0.0 && vol <= vb * (1 + 1e-12))) {
     throw InputError(std::string(a.volume_m3 ? "--volume" : "--volume-ml") + ": expected a volume in [0, " +
-                     (a.volume_m3 ? Fmt(vb) + "] m^3" : Fmt(vb * 1e6) + "] ml") + " (the container's |B|), found " +
+                     (a.volume_m3 ? Fmt(vb) + "] m^3" : Fmt(vb * 1e6) + "] ml") +
+                     " (the container's |B|), found " +
                      (a.volume_m3 ? Fmt(*a.volume_m3) : Fmt(*a.volume_ml)));
   }
   std::optional<geometry::ContainerTables> tables;
@@ -129,11 +132,13 @@ int RunQuery(const QueryArgs& a) {
 }  // namespace
 
 void RegisterTables(CLI::App& app, Action* action) {
-  CLI::App* tables = app.add_subcommand("tables", "Container tables A, dh, h_w, e and capacity over (theta, vol)");
+  CLI::App* tables =
+      app.add_subcommand("tables", "Container tables A, dh, h_w, e and capacity over (theta, vol)");
   tables->require_subcommand(1);
 
   auto build_args = std::make_shared<BuildArgs>();
-  CLI::App* build = tables->add_subcommand("build", "Build the tables by watershed, save them, and plot them");
+  CLI::App* build =
+      tables->add_subcommand("build", "Build the tables by watershed, save them, and plot them");
   build->add_option("container", build_args->container, "Container file (YAML) or built-in name")->required();
   build->add_option("-o,--output", build_args->output, "Table file to write [default: NAME.tables.json]");
   build->add_option("--plot", build_args->plot_dir, "Folder for heat maps of A and dh (SVG)");

@@ -10,9 +10,9 @@ namespace pourplan::apps {
 /// Exit codes of the CLI (docs/cli.md).
 enum ExitCode : int {
   kExitOk = 0,
-  kExitFailure = 1,      ///< a numerical outcome the user asked about failed (e.g. no convergence)
-  kExitBadInput = 2,     ///< bad input: a file, key, value or option
-  kExitNotBuilt = 3,     ///< the subcommand is not built yet
+  kExitFailure = 1,   ///< a numerical outcome the user asked about failed (e.g. no convergence)
+  kExitBadInput = 2,  ///< bad input: a file, key, value or option
+  kExitNotBuilt = 3,  ///< the subcommand is not built yet
   kExitInterrupted = 130,
 };
 

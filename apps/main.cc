@@ -9,9 +9,10 @@
 
 int main(int argc, char** argv) {
   using namespace pourplan::apps;
-  CLI::App app{"pourplan: plans how a robot arm pours liquid from a held cup into a target, "
-               "and checks each plan with a 3D liquid simulation.",
-               "pourplan"};
+  CLI::App app{
+      "pourplan: plans how a robot arm pours liquid from a held cup into a target, "
+      "and checks each plan with a 3D liquid simulation.",
+      "pourplan"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pourplan 0.1.0");
   Action action;

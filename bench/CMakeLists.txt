@@ -1,1 +1,3 @@
-
+add_executable(bench_tables bench_tables.cc)
+target_link_libraries(bench_tables PRIVATE pourplan_scene pourplan_geometry benchmark::benchmark)
+pourplan_set_warnings(bench_tables)

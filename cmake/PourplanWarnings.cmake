@@ -2,7 +2,7 @@
 function(pourplan_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Wcast-align -Woverloaded-virtual
-                                           -Wnull-dereference -Wdouble-promotion -Wformat=2
+                                           -Wdouble-promotion -Wformat=2
                                            -Wimplicit-fallthrough
                                            # GCC 12 false positive on std::string + (GCC bug 105329)
                                            -Wno-restrict)

@@ -16,14 +16,12 @@ void WriteFileAtomically(const fs::path& path, std::string_view content) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw InputError(path.string() + ": cannot write: folder '" + dir.string() +
-                     "' does not exist");
+    throw InputError(path.string() + ": cannot write: folder '" + dir.string() + "' does not exist");
   }
   if (fs::is_directory(path, ec)) {
     throw InputError(path.string() + ": cannot write: it is a folder, expected a file path");
   }
-  const fs::path tmp =
-      dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {

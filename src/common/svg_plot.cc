@@ -13,14 +13,14 @@ namespace {
 
 // Viridis at 9 evenly spaced stops (matplotlib's published values, rounded).
 constexpr std::array<std::array<double, 3>, 9> kViridis = {{{0.267, 0.005, 0.329},
-                                                           {0.283, 0.141, 0.458},
-                                                           {0.254, 0.265, 0.530},
-                                                           {0.207, 0.372, 0.553},
-                                                           {0.164, 0.471, 0.558},
-                                                           {0.128, 0.567, 0.551},
-                                                           {0.135, 0.659, 0.518},
-                                                           {0.267, 0.749, 0.441},
-                                                           {0.993, 0.906, 0.144}}};
+                                                            {0.283, 0.141, 0.458},
+                                                            {0.254, 0.265, 0.530},
+                                                            {0.207, 0.372, 0.553},
+                                                            {0.164, 0.471, 0.558},
+                                                            {0.128, 0.567, 0.551},
+                                                            {0.135, 0.659, 0.518},
+                                                            {0.267, 0.749, 0.441},
+                                                            {0.993, 0.906, 0.144}}};
 
 std::string Colour(double t) {
   t = std::clamp(t, 0.0, 1.0) * (kViridis.size() - 1);
@@ -126,15 +126,15 @@ std::string RenderHeatMapSvg(const HeatMap& map) {
        "\" height=\"" + Fixed(height) + "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double t : Ticks(map.x_min, map.x_max)) {
     const double x = left + (t - map.x_min) / (map.x_max - map.x_min) * width;
-    s += "<line x1=\"" + Fixed(x) + "\" y1=\"" + Fixed(top + height) + "\" x2=\"" + Fixed(x) +
-         "\" y2=\"" + Fixed(top + height + 5) + "\" stroke=\"black\"/><text x=\"" + Fixed(x) +
-         "\" y=\"" + Fixed(top + height + 18) + "\" text-anchor=\"middle\">" + Num(t) + "</text>\n";
+    s += "<line x1=\"" + Fixed(x) + "\" y1=\"" + Fixed(top + height) + "\" x2=\"" + Fixed(x) + "\" y2=\"" +
+         Fixed(top + height + 5) + "\" stroke=\"black\"/><text x=\"" + Fixed(x) + "\" y=\"" +
+         Fixed(top + height + 18) + "\" text-anchor=\"middle\">" + Num(t) + "</text>\n";
   }
   for (double t : Ticks(map.y_min, map.y_max)) {
     const double y = top + height - (t - map.y_min) / (map.y_max - map.y_min) * height;
-    s += "<line x1=\"" + Fixed(left - 5) + "\" y1=\"" + Fixed(y) + "\" x2=\"" + Fixed(left) +
-         "\" y2=\"" + Fixed(y) + "\" stroke=\"black\"/><text x=\"" + Fixed(left - 8) + "\" y=\"" +
-         Fixed(y + 4) + "\" text-anchor=\"end\">" + Num(t) + "</text>\n";
+    s += "<line x1=\"" + Fixed(left - 5) + "\" y1=\"" + Fixed(y) + "\" x2=\"" + Fixed(left) + "\" y2=\"" +
+         Fixed(y) + "\" stroke=\"black\"/><text x=\"" + Fixed(left - 8) + "\" y=\"" + Fixed(y + 4) +
+         "\" text-anchor=\"end\">" + Num(t) + "</text>\n";
   }
   s += "<text x=\"" + Fixed(left + width / 2) + "\" y=\"" + Fixed(top + height + 40) +
        "\" text-anchor=\"middle\">" + Escape(map.x_label) + "</text>\n";
@@ -147,8 +147,8 @@ std::string RenderHeatMapSvg(const HeatMap& map) {
          "\" width=\"18\" height=\"" + Num(height / bar_steps + 0.6) + "\" fill=\"" +
          Colour((i + 0.5) / bar_steps) + "\"/>\n";
   }
-  s += "<rect x=\"" + Fixed(bar_x) + "\" y=\"" + Fixed(top) + "\" width=\"18\" height=\"" +
-       Fixed(height) + "\" fill=\"none\" stroke=\"black\"/>\n";
+  s += "<rect x=\"" + Fixed(bar_x) + "\" y=\"" + Fixed(top) + "\" width=\"18\" height=\"" + Fixed(height) +
+       "\" fill=\"none\" stroke=\"black\"/>\n";
   if (vmax > vmin) {
     for (double t : Ticks(vmin, vmax)) {
       const double y = top + height - (t - vmin) / vspan * height;

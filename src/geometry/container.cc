@@ -38,8 +38,7 @@ std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
   if (spec.name.empty()) return SpecProblem{"name", -1, "expected a non-empty name, found ''"};
   const auto& p = spec.profile;
   if (p.size() < 2) {
-    return SpecProblem{"profile", -1,
-                       "expected at least 2 [r, z] points, found " + std::to_string(p.size())};
+    return SpecProblem{"profile", -1, "expected at least 2 [r, z] points, found " + std::to_string(p.size())};
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::string field = "profile[" + std::to_string(i) + "]";
@@ -48,8 +47,7 @@ std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
       return SpecProblem{field, idx, "expected finite numbers, found a NaN or infinity"};
     }
     if (i == 0 && p[i].y() != 0.0) {
-      return SpecProblem{field, idx,
-                         "expected the bottom edge at z = 0, found z = " + Fmt(p[i].y())};
+      return SpecProblem{field, idx, "expected the bottom edge at z = 0, found z = " + Fmt(p[i].y())};
     }
     if (i > 0 && !(p[i].y() > p[i - 1].y())) {
       return SpecProblem{field, idx,
@@ -62,20 +60,17 @@ std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
     }
   }
   if (!std::isfinite(spec.wall_thickness) || !(spec.wall_thickness > 0.0)) {
-    return SpecProblem{"wall_thickness", -1,
-                       "expected a thickness > 0 m, found " + Fmt(spec.wall_thickness)};
+    return SpecProblem{"wall_thickness", -1, "expected a thickness > 0 m, found " + Fmt(spec.wall_thickness)};
   }
   if (!std::isfinite(spec.base_thickness) || !(spec.base_thickness > 0.0)) {
-    return SpecProblem{"base_thickness", -1,
-                       "expected a thickness > 0 m, found " + Fmt(spec.base_thickness)};
+    return SpecProblem{"base_thickness", -1, "expected a thickness > 0 m, found " + Fmt(spec.base_thickness)};
   }
   return std::nullopt;
 }
 
 Container::Container(ContainerSpec spec) : spec_(std::move(spec)) {
   if (auto problem = CheckContainerSpec(spec_)) {
-    throw InputError("container '" + spec_.name + "': " + problem->field + ": " +
-                     problem->message);
+    throw InputError("container '" + spec_.name + "': " + problem->field + ": " + problem->message);
   }
   const auto& p = spec_.profile;
   const std::size_t n = p.size() - 1;  // index of the lip point
@@ -125,8 +120,8 @@ double Container::RadiusAt(double z) const {
   const auto& p = spec_.profile;
   if (z <= p.front().y()) return p.front().x();
   if (z >= p.back().y()) return p.back().x();
-  const auto it = std::upper_bound(p.begin(), p.end(), z,
-                                   [](double v, const Eigen::Vector2d& q) { return v < q.y(); });
+  const auto it =
+      std::upper_bound(p.begin(), p.end(), z, [](double v, const Eigen::Vector2d& q) { return v < q.y(); });
   const auto& hi = *it;
   const auto& lo = *(it - 1);
   const double f = (z - lo.y()) / (hi.y() - lo.y());

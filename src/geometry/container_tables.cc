@@ -22,7 +22,9 @@ namespace {
 constexpr const char* kFormat = "pourplan-tables";
 constexpr int kFormatVersion = 1;
 
-int ThetaSamples(double step_deg) { return static_cast<int>(std::lround(180.0 / step_deg)) + 1; }
+int ThetaSamples(double step_deg) {
+  return static_cast<int>(std::lround(180.0 / step_deg)) + 1;
+}
 
 }  // namespace
 
@@ -37,22 +39,20 @@ void TableOptions::Validate() const {
                      std::to_string(theta_step_deg));
   }
   if (volume_samples < 3) {
-    throw InputError("table options: volume_samples: expected >= 3, found " +
-                     std::to_string(volume_samples));
+    throw InputError("table options: volume_samples: expected >= 3, found " + std::to_string(volume_samples));
   }
   if (slice_cells < 16) {
     throw InputError("table options: slice_cells: expected >= 16, found " + std::to_string(slice_cells));
   }
   if (flood_levels < 64) {
-    throw InputError("table options: flood_levels: expected >= 64, found " +
-                     std::to_string(flood_levels));
+    throw InputError("table options: flood_levels: expected >= 64, found " + std::to_string(flood_levels));
   }
 }
 
 std::string TableBuildSummary::BriefReport() const {
   std::ostringstream ss;
-  ss << "tables " << theta_samples << " tilts x " << volume_samples << " volumes, slice " << slice_nx
-     << "x" << slice_nz << " cells, built in " << wall_seconds << " s";
+  ss << "tables " << theta_samples << " tilts x " << volume_samples << " volumes, slice " << slice_nx << "x"
+     << slice_nz << " cells, built in " << wall_seconds << " s";
   return ss.str();
 }
 
@@ -119,8 +119,7 @@ ContainerTables ContainerTables::Build(const Container& container, const TableOp
     }
   });
   if (summary != nullptr) {
-    summary->wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary->theta_samples = t.n_theta_;
     summary->volume_samples = t.n_vol_;
     summary->slice_nx = grid.nx;
@@ -251,8 +250,8 @@ std::optional<ContainerTables> ContainerTables::Load(const std::filesystem::path
   if (t.n_theta_ != ThetaSamples(options.theta_step_deg) || t.n_vol_ != options.volume_samples) {
     throw InputError(path.string() + ": field 'theta_samples'/'volume_samples': expected " +
                      std::to_string(ThetaSamples(options.theta_step_deg)) + "/" +
-                     std::to_string(options.volume_samples) + ", found " +
-                     std::to_string(t.n_theta_) + "/" + std::to_string(t.n_vol_));
+                     std::to_string(options.volume_samples) + ", found " + std::to_string(t.n_theta_) + "/" +
+                     std::to_string(t.n_vol_));
   }
   const std::size_t total = static_cast<std::size_t>(t.n_theta_) * t.n_vol_;
   auto check = [&](const char* key, const std::vector<double>& v, std::size_t n) {

@@ -16,8 +16,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // 5-point Gauss-Legendre nodes and weights on [-1, 1].
 constexpr double kGaussX[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
                                0.9061798459386640};
-constexpr double kGaussW[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                               0.4786286704993665, 0.2369268850561891};
+constexpr double kGaussW[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                               0.2369268850561891};
 
 // Fraction of a cell's area below a level, when the height over the cell is h_min + p u + q v
 // for u, v uniform in [0, 1]: the distribution function of a sum of two uniform variables.
@@ -33,8 +33,7 @@ double BelowFraction(double t, double p, double q) {
 }
 
 // The z range within [z0, z1] where r(z) >= c (hull of the pieces; r is piecewise linear).
-void InsideZRange(const Container& container, double z0, double z1, double c, double* lo,
-                  double* hi) {
+void InsideZRange(const Container& container, double z0, double z1, double c, double* lo, double* hi) {
   std::vector<double> knots = {z0};
   for (const auto& q : container.spec().profile) {
     if (q.y() > z0 && q.y() < z1) knots.push_back(q.y());

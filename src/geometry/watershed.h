@@ -24,9 +24,9 @@ namespace pourplan::geometry {
 struct SliceGrid {
   int nx = 0;
   int nz = 0;
-  double x0 = 0.0;  ///< left edge [m]
-  double sx = 0.0;  ///< cell width [m]
-  double sz = 0.0;  ///< cell height [m]
+  double x0 = 0.0;             ///< left edge [m]
+  double sx = 0.0;             ///< cell width [m]
+  double sz = 0.0;             ///< cell height [m]
   std::vector<double> weight;  ///< 3D volume of B in the cell [m^3], index iz * nx + ix
   /// Inside part of each cell's left edge (x = x0 + ix sx): z range, or empty (lo > hi).
   std::vector<double> vedge_lo, vedge_hi;

@@ -65,16 +65,16 @@ std::vector<std::string> BuiltinContainers() {
 fs::path ResolveContainerArgument(const std::string& argument) {
   std::error_code ec;
   if (fs::exists(argument, ec)) return argument;
-  const bool plain_name = argument.find('/') == std::string::npos &&
-                          fs::path(argument).extension().empty() && !argument.empty();
+  const bool plain_name =
+      argument.find('/') == std::string::npos && fs::path(argument).extension().empty() && !argument.empty();
   if (plain_name) {
     const fs::path builtin = DataDir() / "containers" / (argument + ".yaml");
     if (fs::exists(builtin, ec)) return builtin;
   }
   std::string list;
   for (const auto& n : BuiltinContainers()) list += (list.empty() ? "" : ", ") + n;
-  throw InputError(argument + ": file not found, expected a container file or a built-in name (" +
-                   list + ")");
+  throw InputError(argument + ": file not found, expected a container file or a built-in name (" + list +
+                   ")");
 }
 
 }  // namespace pourplan::scene

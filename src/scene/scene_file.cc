@@ -38,7 +38,8 @@ double Positive(const YamlReader& in, const YAML::Node& node, const std::string&
 fs::path ExistingFile(const YamlReader& in, const YAML::Node& node, const std::string& key) {
   const fs::path p = in.ResolvePath(in.String(node, key));
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) in.Fail(node, key, "expected an existing file, found no file at '" + p.string() + "'");
+  if (!fs::is_regular_file(p, ec))
+    in.Fail(node, key, "expected an existing file, found no file at '" + p.string() + "'");
   return p;
 }
 
@@ -65,7 +66,8 @@ RobotSpec ReadRobot(const YamlReader& in, const YAML::Node& node) {
   r.end_effector_link = in.String(in.Require(node, "robot", "end_effector"), "robot.end_effector");
   if (node["base_pose"]) r.base_pose = ReadPose(in, node["base_pose"], "robot.base_pose");
   r.start_joints = in.Numbers(in.Require(node, "robot", "start_joints"), "robot.start_joints");
-  if (r.start_joints.empty()) in.Fail(node["start_joints"], "robot.start_joints", "expected one value per joint, found an empty list");
+  if (r.start_joints.empty())
+    in.Fail(node["start_joints"], "robot.start_joints", "expected one value per joint, found an empty list");
   return r;
 }
 
@@ -83,14 +85,17 @@ SourceSpec ReadSource(const YamlReader& in, const YAML::Node& node) {
   }
   if (fill["fraction"]) {
     const double f = in.Number(fill["fraction"], "source.fill.fraction");
-    if (!(f > 0.0 && f <= 1.0)) in.Fail(fill["fraction"], "source.fill.fraction", "expected a fraction in (0, 1], found " + Fmt(f));
+    if (!(f > 0.0 && f <= 1.0))
+      in.Fail(fill["fraction"], "source.fill.fraction", "expected a fraction in (0, 1], found " + Fmt(f));
     s.fill_volume_m3 = f * capacity;
   } else if (fill["millilitres"]) {
     const double ml = in.Number(fill["millilitres"], "source.fill.millilitres");
-    if (!(ml > 0.0)) in.Fail(fill["millilitres"], "source.fill.millilitres", "expected a volume > 0 ml, found " + Fmt(ml));
+    if (!(ml > 0.0))
+      in.Fail(fill["millilitres"], "source.fill.millilitres", "expected a volume > 0 ml, found " + Fmt(ml));
     if (ml * 1e-6 > capacity * (1 + 1e-12)) {
-      in.Fail(fill["millilitres"], "source.fill.millilitres",
-              "expected at most the container's volume " + Fmt(capacity * 1e6) + " ml, found " + Fmt(ml) + " ml");
+      in.Fail(
+          fill["millilitres"], "source.fill.millilitres",
+          "expected at most the container's volume " + Fmt(capacity * 1e6) + " ml, found " + Fmt(ml) + " ml");
     }
     s.fill_volume_m3 = ml * 1e-6;
   } else {
@@ -145,7 +150,8 @@ Obstacle ReadObstacle(const YamlReader& in, const YAML::Node& node, const std::s
   if (t == "box") {
     o.type = ObstacleType::kBox;
     const auto s = in.Numbers(in.Require(node, key, "size"), key + ".size", 3);
-    if (!(s[0] > 0 && s[1] > 0 && s[2] > 0)) in.Fail(node["size"], key + ".size", "expected three extents > 0 m");
+    if (!(s[0] > 0 && s[1] > 0 && s[2] > 0))
+      in.Fail(node["size"], key + ".size", "expected three extents > 0 m");
     o.size = Eigen::Vector3d(s[0], s[1], s[2]);
     forbid("radius");
     forbid("length");
@@ -167,23 +173,29 @@ Obstacle ReadObstacle(const YamlReader& in, const YAML::Node& node, const std::s
 }
 
 PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
-  in.ExpectMap(node, "planner", {"waypoints", "duration_s", "theta_final_deg", "collision_margin_m",
-                                 "collision_penalty", "max_iterations"});
+  in.ExpectMap(node, "planner",
+               {"waypoints", "duration_s", "theta_final_deg", "collision_margin_m", "collision_penalty",
+                "max_iterations"});
   PlannerSpec p;
   if (node["waypoints"]) {
     p.waypoints = in.Integer(node["waypoints"], "planner.waypoints");
-    if (p.waypoints < 3) in.Fail(node["waypoints"], "planner.waypoints", "expected at least 3, found " + std::to_string(p.waypoints));
+    if (p.waypoints < 3)
+      in.Fail(node["waypoints"], "planner.waypoints",
+              "expected at least 3, found " + std::to_string(p.waypoints));
   }
   if (node["duration_s"]) p.duration_s = Positive(in, node["duration_s"], "planner.duration_s", "s");
   if (node["theta_final_deg"]) {
     p.theta_final_deg = in.Number(node["theta_final_deg"], "planner.theta_final_deg");
     if (!(p.theta_final_deg >= 0 && p.theta_final_deg <= 180)) {
-      in.Fail(node["theta_final_deg"], "planner.theta_final_deg", "expected an angle in [0, 180] degrees, found " + Fmt(p.theta_final_deg));
+      in.Fail(node["theta_final_deg"], "planner.theta_final_deg",
+              "expected an angle in [0, 180] degrees, found " + Fmt(p.theta_final_deg));
     }
   }
   if (node["collision_margin_m"]) {
     p.collision_margin_m = in.Number(node["collision_margin_m"], "planner.collision_margin_m");
-    if (p.collision_margin_m < 0) in.Fail(node["collision_margin_m"], "planner.collision_margin_m", "expected a margin >= 0 m, found " + Fmt(p.collision_margin_m));
+    if (p.collision_margin_m < 0)
+      in.Fail(node["collision_margin_m"], "planner.collision_margin_m",
+              "expected a margin >= 0 m, found " + Fmt(p.collision_margin_m));
   }
   if (node["collision_penalty"]) {
     const std::string s = in.String(node["collision_penalty"], "planner.collision_penalty");
@@ -192,12 +204,14 @@ PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
     } else if (s == "augmented_lagrangian") {
       p.collision_penalty = CollisionPenalty::kAugmentedLagrangian;
     } else {
-      in.Fail(node["collision_penalty"], "planner.collision_penalty", "expected l1 or augmented_lagrangian, found '" + s + "'");
+      in.Fail(node["collision_penalty"], "planner.collision_penalty",
+              "expected l1 or augmented_lagrangian, found '" + s + "'");
     }
   }
   if (node["max_iterations"]) {
     p.max_iterations = in.Integer(node["max_iterations"], "planner.max_iterations");
-    if (p.max_iterations < 1) in.Fail(node["max_iterations"], "planner.max_iterations", "expected at least 1");
+    if (p.max_iterations < 1)
+      in.Fail(node["max_iterations"], "planner.max_iterations", "expected at least 1");
   }
   return p;
 }
@@ -208,7 +222,8 @@ ValidationSpec ReadValidation(const YamlReader& in, const YAML::Node& node) {
   if (node["dx_m"]) v.dx_m = Positive(in, node["dx_m"], "validation.dx_m", "m");
   if (node["settle_s"]) {
     v.settle_s = in.Number(node["settle_s"], "validation.settle_s");
-    if (v.settle_s < 0) in.Fail(node["settle_s"], "validation.settle_s", "expected a time >= 0 s, found " + Fmt(v.settle_s));
+    if (v.settle_s < 0)
+      in.Fail(node["settle_s"], "validation.settle_s", "expected a time >= 0 s, found " + Fmt(v.settle_s));
   }
   return v;
 }
@@ -242,14 +257,16 @@ Eigen::Isometry3d Pose::ToIsometry() const {
 Scene LoadSceneFile(const fs::path& path) {
   const YamlReader in(path);
   const YAML::Node& root = in.root();
-  in.ExpectMap(root, "", {"version", "name", "robot", "source", "target", "liquid", "table",
-                          "obstacles", "planner", "validation"});
+  in.ExpectMap(root, "",
+               {"version", "name", "robot", "source", "target", "liquid", "table", "obstacles", "planner",
+                "validation"});
   Scene s;
   s.file = path;
   const YAML::Node version = in.Require(root, "", "version");
   s.version = in.Integer(version, "version");
   if (s.version != kSceneSchemaVersion) {
-    in.Fail(version, "version", "expected " + std::to_string(kSceneSchemaVersion) + ", found " + std::to_string(s.version));
+    in.Fail(version, "version",
+            "expected " + std::to_string(kSceneSchemaVersion) + ", found " + std::to_string(s.version));
   }
   s.name = root["name"] ? in.String(root["name"], "name") : path.stem().string();
   s.robot = ReadRobot(in, in.Require(root, "", "robot"));

@@ -13,8 +13,7 @@ YamlReader::YamlReader(std::filesystem::path path) : path_(std::move(path)) {
   try {
     root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(path_.string() + ":" + std::to_string(e.mark.line + 1) +
-                     ": malformed YAML: " + e.msg);
+    throw InputError(path_.string() + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
   if (!root_.IsMap()) {
     throw InputError(path_.string() + ":1: expected a YAML map of keys at the top level, found " +
@@ -56,8 +55,9 @@ void YamlReader::ExpectMap(const YAML::Node& node, const std::string& key,
 
 YAML::Node YamlReader::Require(const YAML::Node& node, const std::string& key, const char* name) const {
   const YAML::Node child = node[name];
-  if (!child.IsDefined()) Fail(node, Join(key, name), "missing key, expected it in " +
-                                                          (key.empty() ? std::string("the file") : "'" + key + "'"));
+  if (!child.IsDefined())
+    Fail(node, Join(key, name),
+         "missing key, expected it in " + (key.empty() ? std::string("the file") : "'" + key + "'"));
   return child;
 }
 
@@ -76,26 +76,30 @@ double YamlReader::Number(const YAML::Node& node, const std::string& key) const 
 
 int YamlReader::Integer(const YAML::Node& node, const std::string& key) const {
   const double v = Number(node, key);
-  if (v != std::floor(v) || std::abs(v) > 1e9) Fail(node, key, "expected a whole number, found " + Describe(node));
+  if (v != std::floor(v) || std::abs(v) > 1e9)
+    Fail(node, key, "expected a whole number, found " + Describe(node));
   return static_cast<int>(v);
 }
 
 std::string YamlReader::String(const YAML::Node& node, const std::string& key) const {
-  if (!node.IsScalar() || node.Scalar().empty()) Fail(node, key, "expected a text value, found " + Describe(node));
+  if (!node.IsScalar() || node.Scalar().empty())
+    Fail(node, key, "expected a text value, found " + Describe(node));
   return node.Scalar();
 }
 
 std::vector<double> YamlReader::Numbers(const YAML::Node& node, const std::string& key, int size) const {
   if (!node.IsSequence()) {
-    Fail(node, key, "expected a list of " + (size >= 0 ? std::to_string(size) + " " : std::string()) +
-                        "numbers, found " + Describe(node));
+    Fail(node, key,
+         "expected a list of " + (size >= 0 ? std::to_string(size) + " " : std::string()) +
+             "numbers, found " + Describe(node));
   }
   if (size >= 0 && static_cast<int>(node.size()) != size) {
-    Fail(node, key, "expected a list of " + std::to_string(size) + " numbers, found " +
-                        std::to_string(node.size()));
+    Fail(node, key,
+         "expected a list of " + std::to_string(size) + " numbers, found " + std::to_string(node.size()));
   }
   std::vector<double> out;
-  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(Number(node[i], key + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out.push_back(Number(node[i], key + "[" + std::to_string(i) + "]"));
   return out;
 }
 

@@ -38,13 +38,13 @@ struct TableOptions {
 
 /// One lookup: values and their partial derivatives (of the bilinear interpolant).
 struct TableSample {
-  double level_m = 0.0;   ///< h_w [m]
-  double dh_m = 0.0;      ///< dh [m]
-  double area_m2 = 0.0;   ///< A [m^2]
-  Eigen::Vector2d centroid_m = Eigen::Vector2d::Zero();  ///< e, [x, z] tilt frame [m]
-  double d_level_d_theta = 0.0, d_level_d_vol = 0.0;      ///< [m/rad], [1/m^2]
-  double d_dh_d_theta = 0.0, d_dh_d_vol = 0.0;            ///< [m/rad], [1/m^2]
-  double d_area_d_theta = 0.0, d_area_d_vol = 0.0;        ///< [m^2/rad], [1/m]
+  double level_m = 0.0;                                          ///< h_w [m]
+  double dh_m = 0.0;                                             ///< dh [m]
+  double area_m2 = 0.0;                                          ///< A [m^2]
+  Eigen::Vector2d centroid_m = Eigen::Vector2d::Zero();          ///< e, [x, z] tilt frame [m]
+  double d_level_d_theta = 0.0, d_level_d_vol = 0.0;             ///< [m/rad], [1/m^2]
+  double d_dh_d_theta = 0.0, d_dh_d_vol = 0.0;                   ///< [m/rad], [1/m^2]
+  double d_area_d_theta = 0.0, d_area_d_vol = 0.0;               ///< [m^2/rad], [1/m]
   Eigen::Vector2d d_centroid_d_theta = Eigen::Vector2d::Zero();  ///< [m/rad]
   Eigen::Vector2d d_centroid_d_vol = Eigen::Vector2d::Zero();    ///< [1/m^2]
 };
@@ -68,8 +68,7 @@ class ContainerTables {
   /// Reads a table file written by Save. Throws InputError for a malformed file.
   /// Returns nothing when the file was made for another container geometry or other options
   /// (stale): the caller rebuilds, never silently reuses it.
-  static std::optional<ContainerTables> Load(const std::filesystem::path& path,
-                                             const Container& container,
+  static std::optional<ContainerTables> Load(const std::filesystem::path& path, const Container& container,
                                              const TableOptions& options);
 
   /// Writes the tables as JSON (schema in docs/geometry.md), atomically.
@@ -86,7 +85,7 @@ class ContainerTables {
   double LipLevel(double theta) const;
 
   double bounding_volume() const { return bounding_volume_; }
-  double theta_step() const { return theta_step_; }  ///< [rad]
+  double theta_step() const { return theta_step_; }    ///< [rad]
   double volume_step() const { return volume_step_; }  ///< [m^3]
   int theta_samples() const { return n_theta_; }
   int volume_samples() const { return n_vol_; }

@@ -25,29 +25,29 @@ struct Pose {
 };
 
 struct RobotSpec {
-  std::filesystem::path urdf;          ///< resolved against the scene file's folder
+  std::filesystem::path urdf;  ///< resolved against the scene file's folder
   std::string base_link;
   std::string end_effector_link;
-  Pose base_pose;                      ///< robot base in the world
-  std::vector<double> start_joints;    ///< [rad], one per actuated chain joint
+  Pose base_pose;                    ///< robot base in the world
+  std::vector<double> start_joints;  ///< [rad], one per actuated chain joint
 };
 
 struct SourceSpec {
   std::filesystem::path container_file;
   std::optional<geometry::Container> container;  ///< always set by LoadSceneFile
-  Pose grasp;                          ///< container frame in the end-effector frame
-  double fill_volume_m3 = 0.0;         ///< liquid at the start, <= |B|
+  Pose grasp;                                    ///< container frame in the end-effector frame
+  double fill_volume_m3 = 0.0;                   ///< liquid at the start, <= |B|
 };
 
 struct TargetSpec {
   std::filesystem::path container_file;
   std::optional<geometry::Container> container;  ///< always set by LoadSceneFile
-  Pose pose;                           ///< container frame in the world
+  Pose pose;                                     ///< container frame in the world
 };
 
 struct LiquidSpec {
-  double density = 1000.0;             ///< [kg/m^3]
-  double viscosity = 0.001;            ///< dynamic [Pa s]
+  double density = 1000.0;                     ///< [kg/m^3]
+  double viscosity = 0.001;                    ///< dynamic [Pa s]
   std::optional<std::filesystem::path> model;  ///< identified reduced model file
 };
 
@@ -58,13 +58,13 @@ struct Obstacle {
   std::string name;
   ObstacleType type = ObstacleType::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box full extents [m]
-  double radius = 0.0;                 ///< cylinder, sphere, capsule [m]
-  double length = 0.0;                 ///< cylinder, capsule: along local z [m]
-  Pose pose;                           ///< centre in the world
+  double radius = 0.0;                             ///< cylinder, sphere, capsule [m]
+  double length = 0.0;                             ///< cylinder, capsule: along local z [m]
+  Pose pose;                                       ///< centre in the world
 };
 
 struct TableSpec {
-  double height = 0.0;                 ///< z of the table top in the world [m]
+  double height = 0.0;                               ///< z of the table top in the world [m]
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d size = Eigen::Vector2d(2.0, 2.0);  ///< x, y extent [m]
 };
@@ -73,17 +73,17 @@ enum class CollisionPenalty { kL1, kAugmentedLagrangian };
 const char* ToString(CollisionPenalty penalty);
 
 struct PlannerSpec {
-  int waypoints = 100;                 ///< N
-  double duration_s = 10.0;            ///< trajectory duration [s]
-  double theta_final_deg = 90.0;       ///< guiding term target
+  int waypoints = 100;            ///< N
+  double duration_s = 10.0;       ///< trajectory duration [s]
+  double theta_final_deg = 90.0;  ///< guiding term target
   double collision_margin_m = 0.01;
   CollisionPenalty collision_penalty = CollisionPenalty::kL1;
   int max_iterations = 100;
 };
 
 struct ValidationSpec {
-  double dx_m = 0.005;                 ///< simulator cell size
-  double settle_s = 1.5;               ///< simulated time after the motion ends
+  double dx_m = 0.005;    ///< simulator cell size
+  double settle_s = 1.5;  ///< simulated time after the motion ends
 };
 
 struct Scene {

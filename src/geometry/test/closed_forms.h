@@ -25,7 +25,7 @@ inline double CylinderCapacity(double r, double h, double theta) {
   if (theta >= kPi / 2) return 0.0;
   const double tn = std::tan(theta);
   if (tn <= h / (2 * r)) return kPi * r * r * (h - r * tn);  // surface clear of the bottom
-  const double x0 = r - h / tn;                               // surface meets the bottom
+  const double x0 = r - h / tn;                              // surface meets the bottom
   return (h - r * tn) * DiskSegment(r, x0) + tn * DiskMoment(r, x0);
 }
 

@@ -45,13 +45,13 @@ TEST(ContainerTest, FrustumVolumeMatchesGridIntegralOfInteriorTest) {
 TEST(ContainerTest, SignedDistanceOfCylinderAtKnownPoints) {
   const Container c = Cylinder();
   const double t = 0.003, b = 0.004;
-  EXPECT_NEAR(c.SignedDistance({0, 0, 0.06}), kCylR, 1e-12);          // interior: nearest wall
-  EXPECT_NEAR(c.SignedDistance({0, 0, 0.01}), 0.01, 1e-12);           // interior: nearest base
+  EXPECT_NEAR(c.SignedDistance({0, 0, 0.06}), kCylR, 1e-12);               // interior: nearest wall
+  EXPECT_NEAR(c.SignedDistance({0, 0, 0.01}), 0.01, 1e-12);                // interior: nearest base
   EXPECT_NEAR(c.SignedDistance({kCylR + t / 2, 0, 0.06}), -t / 2, 1e-12);  // in the wall
-  EXPECT_NEAR(c.SignedDistance({0, 0, -b / 2}), -b / 2, 1e-12);       // in the base
+  EXPECT_NEAR(c.SignedDistance({0, 0, -b / 2}), -b / 2, 1e-12);            // in the base
   EXPECT_NEAR(c.SignedDistance({0.5, 0, 0.06}), 0.5 - kCylR - t, 1e-12);
-  EXPECT_NEAR(c.SignedDistance({0, 0.3, 0.06}), 0.3 - kCylR - t, 1e-12);  // any azimuth
-  EXPECT_NEAR(c.SignedDistance({0, 0, -b - 0.02}), 0.02, 1e-12);      // below the base
+  EXPECT_NEAR(c.SignedDistance({0, 0.3, 0.06}), 0.3 - kCylR - t, 1e-12);         // any azimuth
+  EXPECT_NEAR(c.SignedDistance({0, 0, -b - 0.02}), 0.02, 1e-12);                 // below the base
   EXPECT_NEAR(c.SignedDistance({kCylR + t / 2, 0, kCylH + 0.01}), 0.01, 1e-12);  // over rim
 }
 
@@ -107,7 +107,8 @@ struct BadSpec {
 
 TEST(ContainerTest, BadSpecsThrowWithFieldAndValues) {
   const std::vector<BadSpec> cases = {
-      {{"x", {{0.04, 0.0}}, 0.003, 0.004}, "container 'x': profile: expected at least 2 [r, z] points, found 1"},
+      {{"x", {{0.04, 0.0}}, 0.003, 0.004},
+       "container 'x': profile: expected at least 2 [r, z] points, found 1"},
       {{"x", {{0.04, 0.01}, {0.04, 0.1}}, 0.003, 0.004},
        "container 'x': profile[0]: expected the bottom edge at z = 0, found z = 0.01"},
       {{"x", {{0.04, 0.0}, {0.05, 0.1}, {0.05, 0.08}}, 0.003, 0.004},

@@ -176,9 +176,7 @@ TEST(TablesTest, SaveLoadRoundTripAndStaleDetection) {
   o2.slice_cells = 64;
   EXPECT_FALSE(ContainerTables::Load(path, c, o2).has_value());
   // A file that is not a table file: a clear error.
-  {
-    std::ofstream(path) << "{\"format\": \"something-else\"}";
-  }
+  { std::ofstream(path) << "{\"format\": \"something-else\"}"; }
   try {
     (void)ContainerTables::Load(path, c, o);
     ADD_FAILURE() << "no throw";
@@ -186,9 +184,7 @@ TEST(TablesTest, SaveLoadRoundTripAndStaleDetection) {
     EXPECT_EQ(std::string(e.what()),
               path.string() + ": field 'format': expected \"pourplan-tables\", found \"something-else\"");
   }
-  {
-    std::ofstream(path) << "{ not json";
-  }
+  { std::ofstream(path) << "{ not json"; }
   EXPECT_THROW((void)ContainerTables::Load(path, c, o), InputError);
   std::filesystem::remove(path);
 }

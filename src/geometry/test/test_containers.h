@@ -14,8 +14,8 @@ inline Container Cylinder() {
 
 // Body r 0.04 up to z 0.10, shoulder narrowing to a neck of r 0.012 at z 0.13, lip at 0.17.
 inline Container Bottle() {
-  return Container(ContainerSpec{
-      "bottle", {{0.04, 0.0}, {0.04, 0.10}, {0.012, 0.13}, {0.012, 0.17}}, 0.003, 0.004});
+  return Container(
+      ContainerSpec{"bottle", {{0.04, 0.0}, {0.04, 0.10}, {0.012, 0.13}, {0.012, 0.17}}, 0.003, 0.004});
 }
 
 }  // namespace pourplan::geometry::testing

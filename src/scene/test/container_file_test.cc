@@ -46,8 +46,7 @@ TEST_F(ContainerFileTest, EveryBuiltinContainerLoads) {
 }
 
 TEST_F(ContainerFileTest, EachBadInputHasOneClearMessage) {
-  EXPECT_EQ(ErrorOf("name: cup\nprofile: [\n"),
-            "cup.yaml:3: malformed YAML: end of sequence flow not found");
+  EXPECT_EQ(ErrorOf("name: cup\nprofile: [\n"), "cup.yaml:3: malformed YAML: end of sequence flow not found");
   EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04, 0.0]\n  - [0.04, 0.12]\nwall_thickness: 0.003\n"),
             "cup.yaml:1: base_thickness: missing key, expected it in the file");
   EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04, 0.0]\n  - [0.04, 0.12]\nwall_thickness: thin\n"
@@ -62,8 +61,9 @@ TEST_F(ContainerFileTest, EachBadInputHasOneClearMessage) {
   EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04, 0.0]\n  - [0.0, 0.12]\nwall_thickness: 0.003\n"
                     "base_thickness: 0.004\n"),
             "cup.yaml:4: profile[1]: expected a lip radius > 0, found r = 0");
-  EXPECT_EQ(ErrorOf(std::string(kGood) + "colour: red\n"),
-            "cup.yaml:7: colour: unknown key, expected one of: name, profile, wall_thickness, base_thickness");
+  EXPECT_EQ(
+      ErrorOf(std::string(kGood) + "colour: red\n"),
+      "cup.yaml:7: colour: unknown key, expected one of: name, profile, wall_thickness, base_thickness");
   EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04]\n  - [0.04, 0.12]\nwall_thickness: 0.003\n"
                     "base_thickness: 0.004\n"),
             "cup.yaml:3: profile[0]: expected a list of 2 numbers, found 1");

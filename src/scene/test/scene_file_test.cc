@@ -12,23 +12,23 @@ namespace {
 
 // A minimal valid scene; tests replace one line at a time.
 const std::string kScene =
-    "version: 1\n"                                                         // 1
-    "robot:\n"                                                             // 2
-    "  urdf: arm.urdf\n"                                                   // 3
-    "  base_link: base\n"                                                  // 4
-    "  end_effector: tool\n"                                               // 5
-    "  start_joints: [0, 0.5, 0]\n"                                        // 6
-    "source:\n"                                                            // 7
-    "  container: cylinder\n"                                              // 8
-    "  grasp: {xyz: [0, 0, 0.05], rpy: [0, 0, 0]}\n"                       // 9
-    "  fill: {millilitres: 300}\n"                                         // 10
-    "target:\n"                                                            // 11
-    "  container: bowl\n"                                                  // 12
-    "  pose: {xyz: [0.5, 0.2, 0]}\n"                                       // 13
-    "liquid: {density: 1000, viscosity: 0.001}\n"                          // 14
-    "obstacles:\n"                                                         // 15
+    "version: 1\n"                                                           // 1
+    "robot:\n"                                                               // 2
+    "  urdf: arm.urdf\n"                                                     // 3
+    "  base_link: base\n"                                                    // 4
+    "  end_effector: tool\n"                                                 // 5
+    "  start_joints: [0, 0.5, 0]\n"                                          // 6
+    "source:\n"                                                              // 7
+    "  container: cylinder\n"                                                // 8
+    "  grasp: {xyz: [0, 0, 0.05], rpy: [0, 0, 0]}\n"                         // 9
+    "  fill: {millilitres: 300}\n"                                           // 10
+    "target:\n"                                                              // 11
+    "  container: bowl\n"                                                    // 12
+    "  pose: {xyz: [0.5, 0.2, 0]}\n"                                         // 13
+    "liquid: {density: 1000, viscosity: 0.001}\n"                            // 14
+    "obstacles:\n"                                                           // 15
     "  - {type: box, size: [0.1, 0.2, 0.3], pose: {xyz: [0.3, 0, 0.15]}}\n"  // 16
-    "  - {type: sphere, radius: 0.05, pose: {xyz: [0.3, 0.3, 0.3]}}\n";     // 17
+    "  - {type: sphere, radius: 0.05, pose: {xyz: [0.3, 0.3, 0.3]}}\n";      // 17
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -96,7 +96,8 @@ TEST_F(SceneFileTest, EachBadInputHasOneClearMessage) {
   EXPECT_EQ(ErrorOf(Replace(kScene, "version: 1\n", "version: 1\ncolour: blue\n")),
             "scene.yaml:2: colour: unknown key, expected one of: version, name, robot, source, target, "
             "liquid, table, obstacles, planner, validation");
-  EXPECT_EQ(ErrorOf(Replace(kScene, "version: 1", "version: 7")), "scene.yaml:1: version: expected 1, found 7");
+  EXPECT_EQ(ErrorOf(Replace(kScene, "version: 1", "version: 7")),
+            "scene.yaml:1: version: expected 1, found 7");
   EXPECT_EQ(ErrorOf(Replace(kScene, "  end_effector: tool\n", "")),
             "scene.yaml:3: robot.end_effector: missing key, expected it in 'robot'");
   EXPECT_EQ(ErrorOf(Replace(kScene, "urdf: arm.urdf", "urdf: missing.urdf")),

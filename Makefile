@@ -1,0 +1,44 @@
+# The two commands of the README, and a few more. Every target installs what it needs first.
+#   make run            install deps, configure, build, run `pourplan demo` on the built-in scene
+#   make test           install deps, build, run every test with ctest (what CI runs)
+#   make test-sanitize  the unit tests once more under AddressSanitizer + UBSan
+#   make bench          build and run bench/, saving JSON to bench/results/
+JOBS ?= $(shell nproc)
+BUILD ?= build
+BUILD_ASAN ?= build-asan
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPOURPLAN_WERROR=ON
+
+.PHONY: all deps configure build run test test-sanitize bench format clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/apps/pourplan demo
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+test-sanitize: deps
+	@cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOURPLAN_SANITIZE=ON -DPOURPLAN_WERROR=ON \
+	  -DPOURPLAN_BUILD_BENCH=OFF > $(BUILD_ASAN).configure.log 2>&1 || (cat $(BUILD_ASAN).configure.log; exit 1)
+	@cmake --build $(BUILD_ASAN) -j $(JOBS)
+	cd $(BUILD_ASAN) && ctest --output-on-failure -j $(JOBS) -L unit
+
+bench: build
+	@mkdir -p bench/results
+	$(BUILD)/bench/bench_tables --benchmark_out=bench/results/tables.json --benchmark_out_format=json
+
+format:
+	@find apps bench include src tests -name '*.h' -o -name '*.cc' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD).configure.log $(BUILD_ASAN).configure.log

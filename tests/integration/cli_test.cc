@@ -1,0 +1,158 @@
+// The pourplan CLI as a user runs it: exit codes, one-line errors, outputs and no partial files.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / (std::string("pourplan_cli_") + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun Pourplan(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" POURPLAN_BINARY "' " + args + " > '" +
+                            out.string() + "' 2> '" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    CliRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+  static std::string Slurp(const fs::path& p) {
+    std::ifstream in(p);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  fs::path Write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  static int Lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+  }
+  fs::path dir_;
+};
+
+TEST_F(CliTest, QueryPrintsTheContractKeys) {
+  const CliRun r = Pourplan("tables query cylinder --theta-deg 90 --volume-ml 300");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"level_m", "dh_m", "area_m2", "centroid_m", "capacity_m3", "bounding_volume_m3"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["centroid_m"].size(), 2u);
+  // A cylinder on its side holding half its volume: the surface is at the axis, the head over
+  // the lip is the radius, half the opening is under water.
+  EXPECT_NEAR(j["level_m"].get<double>(), 0.0, 3e-4);
+  EXPECT_NEAR(j["dh_m"].get<double>(), 0.04, 3e-4);
+  EXPECT_NEAR(j["area_m2"].get<double>(), 0.5 * M_PI * 0.04 * 0.04, 2e-5);
+  EXPECT_NEAR(j["capacity_m3"].get<double>(), 0.0, 1e-9);
+}
+
+TEST_F(CliTest, BuildWritesTablesAndPlotsAndQueryReusesOrRebuilds) {
+  const CliRun b = Pourplan("tables build oval -o oval.json --plot plots --slice-cells 64");
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_TRUE(fs::exists(dir_ / "oval.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "oval_area.svg"));
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "oval_dh.svg"));
+  const CliRun q =
+      Pourplan("tables query oval --theta-deg 100 --volume 1e-4 --tables oval.json --slice-cells 64");
+  ASSERT_EQ(q.code, 0) << q.err;
+  EXPECT_EQ(q.err, "");
+  // Other options than the file was built with: stale, rebuilt in memory, file untouched.
+  const auto before = fs::last_write_time(dir_ / "oval.json");
+  const CliRun s = Pourplan("tables query oval --theta-deg 100 --volume 1e-4 --tables oval.json");
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_NE(s.err.find("stale"), std::string::npos) << s.err;
+  EXPECT_EQ(fs::last_write_time(dir_ / "oval.json"), before);
+}
+
+TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
+  Write("bad.yaml",
+        "name: bad\nprofile:\n  - [0.04, 0.0]\n  - [0.05, 0.1]\n  - [0.05, 0.08]\nwall_thickness: 0.003\n"
+        "base_thickness: 0.004\n");
+  const CliRun r = Pourplan("tables build bad.yaml -o out.json --plot plots");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            "pourplan: error: bad.yaml:5: profile[2]: expected z strictly increasing (greater than 0.1), "
+            "found z = 0.08\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "plots"));
+
+  const CliRun missing = Pourplan("tables build nothere.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(Lines(missing.err), 1) << missing.err;
+  EXPECT_NE(missing.err.find("nothere.yaml: file not found"), std::string::npos);
+
+  const CliRun folder = Pourplan("tables build cylinder -o no/such/dir/t.json");
+  EXPECT_EQ(folder.code, 2);
+  EXPECT_EQ(folder.err,
+            "pourplan: error: -o no/such/dir/t.json: expected a path in an existing folder, found no "
+            "folder 'no/such/dir'\n");
+
+  const CliRun angle = Pourplan("tables query cylinder --theta-deg 200 --volume 1e-4");
+  EXPECT_EQ(angle.code, 2);
+  EXPECT_EQ(angle.err, "pourplan: error: --theta-deg: expected a tilt in [0, 180] degrees, found 200\n");
+
+  const CliRun vol = Pourplan("tables query cylinder --theta-deg 20 --volume-ml 700");
+  EXPECT_EQ(vol.code, 2);
+  EXPECT_EQ(vol.err,
+            "pourplan: error: --volume-ml: expected a volume in [0, 603.186] ml (the container's |B|), "
+            "found 700\n");
+
+  const CliRun opt = Pourplan("tables build cylinder --volume-samples 2");
+  EXPECT_EQ(opt.code, 2);
+  EXPECT_EQ(opt.err, "pourplan: error: table options: volume_samples: expected >= 3, found 2\n");
+
+  const CliRun usage = Pourplan("tables query cylinder --theta-deg abc --volume 1e-4");
+  EXPECT_EQ(usage.code, 2);
+  EXPECT_EQ(Lines(usage.err), 1) << usage.err;
+}
+
+TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
+  for (const char* sub : {"simulate", "identify", "robot", "plan", "validate", "bench"}) {
+    const CliRun r = Pourplan(sub);
+    EXPECT_EQ(r.code, 3) << sub;
+    EXPECT_NE(r.err.find("not built yet"), std::string::npos) << sub << ": " << r.err;
+    const CliRun h = Pourplan(std::string(sub) + " --help");
+    EXPECT_EQ(h.code, 0) << sub;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(Pourplan("--help").code, 0);
+  EXPECT_EQ(Pourplan("").code, 2);
+}
+
+TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {
+  const CliRun r = Pourplan("demo --out demo");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("scene 'demo'"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder.tables.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder_area.svg"));
+}
+
+}  // namespace
