@@ -11,6 +11,12 @@ PACKAGES=(
   nlohmann-json3-dev  # JSON outputs and table files
   libcli11-dev      # command line
   libtbb-dev        # oneTBB: parallel loops
+  liburdfdom-dev    # URDF robot files (brings TinyXML and console_bridge)
+  libtinyxml-dev    # URDF line numbers for malformed XML
+  libconsole-bridge-dev  # urdfdom's log, captured into our error messages
+  libfcl-dev        # FCL 0.7 signed distances (brings libccd and octomap)
+  libccd-dev        # FCL's GJK / EPA
+  liborocos-kdl-dev # KDL: the second kinematics implementation the tests and bench compare with
   libgtest-dev      # unit tests
   libgmock-dev      # matchers for unit tests
   libbenchmark-dev  # bench/ programs

@@ -1,0 +1,343 @@
+#include "pourplan/robot/collision.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/math.h"
+
+namespace pourplan::robot {
+namespace {
+
+using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+struct Body {
+  std::string name;
+  Geometry geometry;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world (obstacle) or in link (robot)
+  double bounding_radius = 0.0;
+  int link = -1;
+};
+
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain: the convex hull, counter-clockwise, without collinear points.
+std::vector<Eigen::Vector2d> ConvexHull2d(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && Cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && Cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+Geometry MakeGeometry(const ShapeSpec& s, const std::string& name) {
+  auto positive = [&](double v, const char* what) {
+    if (!(v > 0.0)) throw InputError("collision shape '" + name + "': " + what + ": expected > 0 m, found " + std::to_string(v));
+  };
+  switch (s.type) {
+    case ShapeSpec::Type::kSphere:
+      positive(s.radius, "radius");
+      return std::make_shared<fcl::Sphered>(s.radius);
+    case ShapeSpec::Type::kBox:
+      positive(s.size.minCoeff(), "size");
+      return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+    case ShapeSpec::Type::kCylinder:
+      positive(s.radius, "radius");
+      positive(s.length, "length");
+      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+    case ShapeSpec::Type::kCapsule:
+      positive(s.radius, "radius");
+      positive(s.length, "length");
+      return std::make_shared<fcl::Capsuled>(s.radius, s.length);
+    case ShapeSpec::Type::kConvex: {
+      if (s.vertices.size() < 4 || s.faces.empty()) {
+        throw InputError("collision shape '" + name + "': expected a convex hull with at least 4 vertices and faces");
+      }
+      auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(s.vertices.begin(), s.vertices.end());
+      auto faces = std::make_shared<std::vector<int>>();
+      for (const auto& f : s.faces) {
+        faces->push_back(static_cast<int>(f.size()));
+        for (int i : f) faces->push_back(i);
+      }
+      return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(s.faces.size()), faces);
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+ShapeSpec ShapeSpec::Box(const Eigen::Vector3d& size) {
+  ShapeSpec s;
+  s.type = Type::kBox;
+  s.size = size;
+  return s;
+}
+ShapeSpec ShapeSpec::Sphere(double radius) {
+  ShapeSpec s;
+  s.type = Type::kSphere;
+  s.radius = radius;
+  return s;
+}
+ShapeSpec ShapeSpec::Cylinder(double radius, double length) {
+  ShapeSpec s;
+  s.type = Type::kCylinder;
+  s.radius = radius;
+  s.length = length;
+  return s;
+}
+ShapeSpec ShapeSpec::Capsule(double radius, double length) {
+  ShapeSpec s = Cylinder(radius, length);
+  s.type = Type::kCapsule;
+  return s;
+}
+
+ShapeSpec ShapeSpec::RevolvedHull(const std::vector<Eigen::Vector2d>& section, int segments) {
+  POURPLAN_DEMAND(segments >= 3 && !section.empty());
+  // Hull of the section and its mirror image; its right half, bottom to top, is the profile
+  // of the revolved hull.
+  std::vector<Eigen::Vector2d> pts;
+  for (const auto& p : section) {
+    pts.emplace_back(p.x(), p.y());
+    pts.emplace_back(-p.x(), p.y());
+  }
+  const auto hull = ConvexHull2d(pts);
+  double zmin = hull[0].y(), zmax = hull[0].y();
+  std::vector<Eigen::Vector2d> rings;
+  for (const auto& h : hull) {
+    zmin = std::min(zmin, h.y());
+    zmax = std::max(zmax, h.y());
+    if (h.x() > 1e-12) rings.push_back(h);
+  }
+  std::sort(rings.begin(), rings.end(), [](const auto& a, const auto& b) { return a.y() < b.y(); });
+  // Circumscribe: a polygon of `segments` sides through radius r / cos(pi / segments) contains
+  // the circle of radius r.
+  const double grow = 1.0 / std::cos(kPi / segments);
+  ShapeSpec s;
+  s.type = Type::kConvex;
+  for (const auto& r : rings) {
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2 * kPi * k / segments;
+      s.vertices.emplace_back(grow * r.x() * std::cos(a), grow * r.x() * std::sin(a), r.y());
+    }
+  }
+  const int m = static_cast<int>(rings.size());
+  auto idx = [&](int ring, int k) { return ring * segments + (k % segments); };
+  for (int ring = 0; ring + 1 < m; ++ring) {
+    for (int k = 0; k < segments; ++k) s.faces.push_back({idx(ring, k), idx(ring, k + 1), idx(ring + 1, k + 1), idx(ring + 1, k)});
+  }
+  // Caps: flat when the end ring lies at the end height, else a fan to a pole on the axis.
+  auto cap = [&](int ring, double z, bool bottom) {
+    if (std::abs(rings[ring].y() - z) < 1e-12) {
+      std::vector<int> f;
+      for (int k = 0; k < segments; ++k) f.push_back(idx(ring, bottom ? segments - k : k));
+      s.faces.push_back(f);
+      return;
+    }
+    const int pole = static_cast<int>(s.vertices.size());
+    s.vertices.emplace_back(0.0, 0.0, z);
+    for (int k = 0; k < segments; ++k) {
+      s.faces.push_back(bottom ? std::vector<int>{pole, idx(ring, k + 1), idx(ring, k)}
+                               : std::vector<int>{pole, idx(ring, k), idx(ring, k + 1)});
+    }
+  };
+  cap(0, zmin, true);
+  cap(m - 1, zmax, false);
+  return s;
+}
+
+double ShapeSpec::BoundingRadius() const {
+  switch (type) {
+    case Type::kSphere: return radius;
+    case Type::kBox: return 0.5 * size.norm();
+    case Type::kCylinder: return std::hypot(radius, 0.5 * length);
+    case Type::kCapsule: return radius + 0.5 * length;
+    case Type::kConvex: {
+      double r = 0.0;
+      for (const auto& v : vertices) r = std::max(r, v.norm());
+      return r;
+    }
+  }
+  return 0.0;
+}
+
+// ---------------------------------------------------------------------------------------------
+struct CollisionWorld::Impl {
+  std::vector<Body> bodies;
+};
+
+CollisionWorld::CollisionWorld() : impl_(std::make_unique<Impl>()) {}
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+int CollisionWorld::Add(const std::string& name, const ShapeSpec& shape, const Eigen::Isometry3d& pose) {
+  Body b;
+  b.name = name;
+  b.geometry = MakeGeometry(shape, name);
+  b.pose = pose;
+  b.bounding_radius = shape.BoundingRadius();
+  impl_->bodies.push_back(std::move(b));
+  return static_cast<int>(impl_->bodies.size()) - 1;
+}
+
+int CollisionWorld::AddTable(double height, const Eigen::Vector2d& center, const Eigen::Vector2d& size) {
+  constexpr double kThickness = 0.04;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(center.x(), center.y(), height - 0.5 * kThickness);
+  return Add("table", ShapeSpec::Box(Eigen::Vector3d(size.x(), size.y(), kThickness)), pose);
+}
+
+int CollisionWorld::size() const { return static_cast<int>(impl_->bodies.size()); }
+const std::string& CollisionWorld::name(int i) const { return impl_->bodies.at(static_cast<std::size_t>(i)).name; }
+
+// ---------------------------------------------------------------------------------------------
+struct RobotCollision::Impl {
+  std::vector<Body> bodies;
+  std::vector<std::vector<bool>> adjacent;  // over links
+};
+
+RobotCollision::RobotCollision(const RobotModel& model) : impl_(std::make_unique<Impl>()) {
+  const std::size_t nl = model.links().size();
+  impl_->adjacent.assign(nl, std::vector<bool>(nl, false));
+  for (std::size_t a = 0; a < nl; ++a) {
+    for (std::size_t b = 0; b < nl; ++b) impl_->adjacent[a][b] = model.Adjacent(static_cast<int>(a), static_cast<int>(b));
+  }
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    const Link& link = model.links()[l];
+    for (std::size_t k = 0; k < link.shapes.size(); ++k) {
+      const CollisionShape& c = link.shapes[k];
+      ShapeSpec s;
+      switch (c.type) {
+        case CollisionShape::Type::kSphere: s = ShapeSpec::Sphere(c.radius); break;
+        case CollisionShape::Type::kBox: s = ShapeSpec::Box(c.size); break;
+        case CollisionShape::Type::kCylinder: s = ShapeSpec::Cylinder(c.radius, c.length); break;
+        case CollisionShape::Type::kCapsule: s = ShapeSpec::Capsule(c.radius, c.length); break;
+      }
+      Attach(link.name + "/" + std::to_string(k), static_cast<int>(l), s, c.origin);
+    }
+  }
+}
+RobotCollision::~RobotCollision() = default;
+RobotCollision::RobotCollision(RobotCollision&&) noexcept = default;
+RobotCollision& RobotCollision::operator=(RobotCollision&&) noexcept = default;
+
+int RobotCollision::Attach(const std::string& name, int link, const ShapeSpec& shape, const Eigen::Isometry3d& link_T_shape) {
+  Body b;
+  b.name = name;
+  b.geometry = MakeGeometry(shape, name);
+  b.pose = link_T_shape;
+  b.bounding_radius = shape.BoundingRadius();
+  b.link = link;
+  impl_->bodies.push_back(std::move(b));
+  return static_cast<int>(impl_->bodies.size()) - 1;
+}
+
+int RobotCollision::size() const { return static_cast<int>(impl_->bodies.size()); }
+const std::string& RobotCollision::name(int body) const { return impl_->bodies.at(static_cast<std::size_t>(body)).name; }
+int RobotCollision::link(int body) const { return impl_->bodies.at(static_cast<std::size_t>(body)).link; }
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+// One signed-distance query between two placed bodies. FCL's penetration solver can throw;
+// that is caught and reported as a contact, never passed on.
+void Query(const Body& a, const Eigen::Isometry3d& ta, const Body& b, const Eigen::Isometry3d& tb, SignedDistance* out) {
+  fcl::DistanceRequestd request(true, true);
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  // libccd's default (1e-6) leaves witness points off by ~0.5 mm and distances too noisy for
+  // finite-difference checks; 1e-10 costs a few more GJK iterations.
+  request.distance_tolerance = 1e-10;
+  fcl::DistanceResultd result;
+  try {
+    fcl::distance(a.geometry.get(), ta, b.geometry.get(), tb, request, result);
+  } catch (const std::exception&) {
+    out->solver_failed = true;
+  }
+  const double d = result.min_distance;
+  if (out->solver_failed || !std::isfinite(d)) {
+    out->solver_failed = true;
+    out->distance = 0.0;
+    out->point_robot = ta.translation();
+    out->point_other = tb.translation();
+    const Eigen::Vector3d c = ta.translation() - tb.translation();
+    out->normal = c.norm() > 1e-12 ? Eigen::Vector3d(c.normalized()) : Eigen::Vector3d::UnitZ();
+    return;
+  }
+  out->distance = d;
+  out->point_robot = result.nearest_points[0];
+  out->point_other = result.nearest_points[1];
+  const Eigen::Vector3d diff = out->point_robot - out->point_other;
+  if (std::abs(d) > 1e-9 && diff.norm() > 1e-9) {
+    out->normal = diff.normalized() * (d > 0 ? 1.0 : -1.0);
+  } else {
+    // Touching: no direction from the witnesses; use the centres.
+    const Eigen::Vector3d c = ta.translation() - tb.translation();
+    out->normal = c.norm() > 1e-12 ? Eigen::Vector3d(c.normalized()) : Eigen::Vector3d::UnitZ();
+  }
+}
+
+}  // namespace
+
+std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const KinematicsData& data,
+                                             const CollisionWorld& world, const DistanceOptions& options) {
+  std::vector<SignedDistance> out;
+  const auto& rb = robot.impl().bodies;
+  const auto& wb = world.impl().bodies;
+  std::vector<Eigen::Isometry3d> poses(rb.size());
+  for (std::size_t i = 0; i < rb.size(); ++i) poses[i] = data.link_poses[static_cast<std::size_t>(rb[i].link)] * rb[i].pose;
+  for (std::size_t i = 0; i < rb.size(); ++i) {
+    for (std::size_t o = 0; o < wb.size(); ++o) {
+      const double gap = (poses[i].translation() - wb[o].pose.translation()).norm() - rb[i].bounding_radius - wb[o].bounding_radius;
+      if (gap > options.cutoff) continue;
+      SignedDistance d;
+      d.robot_body = static_cast<int>(i);
+      d.obstacle = static_cast<int>(o);
+      Query(rb[i], poses[i], wb[o], wb[o].pose, &d);
+      if (d.distance <= options.cutoff) out.push_back(d);
+    }
+  }
+  if (options.self_collision) {
+    for (std::size_t i = 0; i < rb.size(); ++i) {
+      for (std::size_t j = i + 1; j < rb.size(); ++j) {
+        if (robot.impl().adjacent[static_cast<std::size_t>(rb[i].link)][static_cast<std::size_t>(rb[j].link)]) continue;
+        const double gap = (poses[i].translation() - poses[j].translation()).norm() - rb[i].bounding_radius - rb[j].bounding_radius;
+        if (gap > options.cutoff) continue;
+        SignedDistance d;
+        d.robot_body = static_cast<int>(i);
+        d.other_body = static_cast<int>(j);
+        Query(rb[i], poses[i], rb[j], poses[j], &d);
+        if (d.distance <= options.cutoff) out.push_back(d);
+      }
+    }
+  }
+  return out;
+}
+
+Eigen::VectorXd DistanceGradient(const RobotModel& model, const RobotCollision& robot, const KinematicsData& data,
+                                 const SignedDistance& d) {
+  Eigen::VectorXd g = d.normal.transpose() * PointJacobian(model, data, robot.link(d.robot_body), d.point_robot);
+  if (d.other_body >= 0) g -= (d.normal.transpose() * PointJacobian(model, data, robot.link(d.other_body), d.point_other)).transpose();
+  return g;
+}
+
+}  // namespace pourplan::robot

@@ -1,0 +1,349 @@
+#include "pourplan/robot/robot_model.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/file_io.h"
+
+namespace pourplan::robot {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Collects urdfdom's console_bridge errors so they can go into one exception message
+// instead of being printed to the terminal.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) first_error_ = text;
+  }
+  std::string first_error_;
+};
+
+// Parses URDF text with urdfdom; malformed XML is reported with its line (TinyXML), and
+// urdfdom's own complaint goes into the exception instead of onto the terminal.
+urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, const std::string& source) {
+  {
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    if (doc.Error()) {
+      throw InputError(source + ":" + std::to_string(doc.ErrorRow()) + ": malformed XML: " + doc.ErrorDesc());
+    }
+  }
+  // console_bridge's handler is process-wide; parse one file at a time.
+  static std::mutex mutex;
+  std::lock_guard<std::mutex> lock(mutex);
+  CapturingHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    throw InputError(source + ": not a valid URDF: " +
+                     (handler.first_error_.empty() ? std::string("urdfdom rejected it") : handler.first_error_));
+  }
+  return model;
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+std::string Fmt(double v) {
+  std::ostringstream ss;
+  ss.precision(6);
+  ss << v;
+  return ss.str();
+}
+
+// A cylinder with a sphere of its radius centred on each end cap is a capsule: merge them,
+// so FCL sees one exact shape instead of three.
+void MergeCapsules(std::vector<CollisionShape>& shapes) {
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (std::size_t c = 0; c < shapes.size() && !merged; ++c) {
+      if (shapes[c].type != CollisionShape::Type::kCylinder) continue;
+      const Eigen::Vector3d centre = shapes[c].origin.translation();
+      const Eigen::Vector3d axis = shapes[c].origin.linear().col(2);
+      const double half = 0.5 * shapes[c].length, r = shapes[c].radius;
+      int ends[2] = {-1, -1};
+      for (std::size_t s = 0; s < shapes.size(); ++s) {
+        if (shapes[s].type != CollisionShape::Type::kSphere || std::abs(shapes[s].radius - r) > 1e-9) continue;
+        for (int e = 0; e < 2; ++e) {
+          const Eigen::Vector3d end = centre + (e == 0 ? -half : half) * axis;
+          if ((shapes[s].origin.translation() - end).norm() < 1e-6) ends[e] = static_cast<int>(s);
+        }
+      }
+      if (ends[0] < 0 || ends[1] < 0) continue;
+      shapes[c].type = CollisionShape::Type::kCapsule;
+      const int hi = std::max(ends[0], ends[1]), lo = std::min(ends[0], ends[1]);
+      shapes.erase(shapes.begin() + hi);
+      shapes.erase(shapes.begin() + lo);
+      merged = true;
+    }
+  }
+}
+
+}  // namespace
+
+const char* ToString(JointType type) {
+  switch (type) {
+    case JointType::kRevolute: return "revolute";
+    case JointType::kContinuous: return "continuous";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kFixed: return "fixed";
+  }
+  return "unknown";
+}
+
+double CollisionShape::BoundingRadius() const {
+  switch (type) {
+    case Type::kSphere: return radius;
+    case Type::kBox: return 0.5 * size.norm();
+    case Type::kCylinder: return std::hypot(radius, 0.5 * length);
+    case Type::kCapsule: return radius + 0.5 * length;
+  }
+  return 0.0;
+}
+
+RobotModel RobotModel::FromUrdfFile(const std::filesystem::path& urdf, const std::string& base_link,
+                                    const std::string& tip_link) {
+  return FromUrdfString(ReadFile(urdf), urdf.string(), base_link, tip_link);
+}
+
+RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& source,
+                                      const std::string& base_link, const std::string& tip_link) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = ParseUrdf(xml, source);
+  auto base = urdf_model->getLink(base_link);
+  auto tip = urdf_model->getLink(tip_link);
+  auto list_links = [&] {
+    std::vector<urdf::LinkSharedPtr> all;
+    urdf_model->getLinks(all);
+    std::vector<std::string> names;
+    for (const auto& l : all) names.push_back(l->name);
+    std::sort(names.begin(), names.end());
+    std::string s;
+    for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  };
+  if (!base) throw InputError(source + ": base link '" + base_link + "': no such link, expected one of: " + list_links());
+  if (!tip) throw InputError(source + ": tip link '" + tip_link + "': no such link, expected one of: " + list_links());
+
+  RobotModel m;
+  m.name_ = urdf_model->getName();
+  std::map<std::string, int> link_index;
+  // Breadth-first over the subtree below the base: parents before children.
+  std::deque<urdf::LinkConstSharedPtr> queue = {base};
+  while (!queue.empty()) {
+    auto l = queue.front();
+    queue.pop_front();
+    Link link;
+    link.name = l->name;
+    const int index = static_cast<int>(m.links_.size());
+    link_index[l->name] = index;
+    for (const auto& col : l->collision_array) {
+      if (!col || !col->geometry) continue;
+      CollisionShape s;
+      s.origin = ToIsometry(col->origin);
+      switch (col->geometry->type) {
+        case urdf::Geometry::SPHERE:
+          s.type = CollisionShape::Type::kSphere;
+          s.radius = std::static_pointer_cast<urdf::Sphere>(col->geometry)->radius;
+          break;
+        case urdf::Geometry::BOX: {
+          s.type = CollisionShape::Type::kBox;
+          const auto& d = std::static_pointer_cast<urdf::Box>(col->geometry)->dim;
+          s.size = Eigen::Vector3d(d.x, d.y, d.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          s.type = CollisionShape::Type::kCylinder;
+          const auto c = std::static_pointer_cast<urdf::Cylinder>(col->geometry);
+          s.radius = c->radius;
+          s.length = c->length;
+          break;
+        }
+        default:
+          throw InputError(source + ": link '" + l->name +
+                           "': mesh collision geometry is not supported, expected box, cylinder or sphere");
+      }
+      link.shapes.push_back(s);
+    }
+    MergeCapsules(link.shapes);
+    if (l->parent_joint && l != base) {
+      const auto& uj = *l->parent_joint;
+      Joint j;
+      j.name = uj.name;
+      j.parent_link = link_index.at(uj.parent_link_name);
+      j.child_link = index;
+      j.origin = ToIsometry(uj.parent_to_joint_origin_transform);
+      const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+      switch (uj.type) {
+        case urdf::Joint::REVOLUTE: j.type = JointType::kRevolute; break;
+        case urdf::Joint::CONTINUOUS: j.type = JointType::kContinuous; break;
+        case urdf::Joint::PRISMATIC: j.type = JointType::kPrismatic; break;
+        case urdf::Joint::FIXED: j.type = JointType::kFixed; break;
+        default:
+          throw InputError(source + ": joint '" + uj.name +
+                           "': expected a revolute, continuous, prismatic or fixed joint, found a floating or planar one");
+      }
+      if (j.type != JointType::kFixed) {
+        if (axis.norm() < 1e-12) throw InputError(source + ": joint '" + uj.name + "': expected a non-zero axis");
+        j.axis = axis.normalized();
+        if (j.type == JointType::kContinuous) {
+          j.lower = -kInf;
+          j.upper = kInf;
+        } else {
+          if (!uj.limits) {
+            throw InputError(source + ": joint '" + uj.name + "': expected a <limit lower upper velocity> element, found none");
+          }
+          j.lower = uj.limits->lower;
+          j.upper = uj.limits->upper;
+          if (!(j.lower <= j.upper)) {
+            throw InputError(source + ": joint '" + uj.name + "': expected lower <= upper, found " + Fmt(j.lower) +
+                             " > " + Fmt(j.upper));
+          }
+        }
+        j.velocity = uj.limits ? uj.limits->velocity : 0.0;
+        j.rest = std::clamp(0.0, j.lower, j.upper);
+        if (uj.mimic) {
+          j.mimic_dof = -2;  // resolved below, once the chain is known
+          j.multiplier = uj.mimic->multiplier;
+          j.offset = uj.mimic->offset;
+        }
+      }
+      link.parent_joint = static_cast<int>(m.joints_.size());
+      m.joints_.push_back(j);
+    }
+    m.links_.push_back(std::move(link));
+    for (const auto& child : l->child_links) queue.push_back(child);
+  }
+  m.base_link_ = 0;
+  if (!link_index.count(tip_link)) {
+    throw InputError(source + ": tip link '" + tip_link + "': expected a link below the base link '" + base_link +
+                     "', found it outside that subtree (broken chain)");
+  }
+  m.tip_link_ = link_index.at(tip_link);
+
+  // The chain base -> tip gives the degrees of freedom, in that order.
+  std::vector<int> chain;
+  for (int l = m.tip_link_; m.links_[l].parent_joint >= 0; l = m.joints_[m.links_[l].parent_joint].parent_link) {
+    chain.push_back(m.links_[l].parent_joint);
+  }
+  std::reverse(chain.begin(), chain.end());
+  for (int ji : chain) {
+    Joint& j = m.joints_[ji];
+    if (j.type == JointType::kFixed || j.mimic_dof != -1) continue;
+    if (!(j.velocity > 0.0)) {
+      throw InputError(source + ": joint '" + j.name + "': expected a velocity limit > 0 in <limit velocity=...>, found " +
+                       Fmt(j.velocity));
+    }
+    j.dof = static_cast<int>(m.dof_joints_.size());
+    m.dof_joints_.push_back(ji);
+  }
+  // Mimic joints follow their source: a chain dof, or the source's rest value.
+  for (Joint& j : m.joints_) {
+    if (j.mimic_dof != -2) continue;
+    const auto& uj = *urdf_model->getJoint(j.name);
+    const auto it = std::find_if(m.joints_.begin(), m.joints_.end(),
+                                 [&](const Joint& o) { return o.name == uj.mimic->joint_name; });
+    if (it == m.joints_.end()) {
+      throw InputError(source + ": joint '" + j.name + "': mimics '" + uj.mimic->joint_name +
+                       "', expected a joint below the base link, found none");
+    }
+    j.mimic_dof = it->dof;
+    if (it->dof < 0) j.rest = std::clamp(j.multiplier * it->rest + j.offset, j.lower, j.upper);
+  }
+  m.ancestors_.resize(m.links_.size());
+  for (std::size_t l = 0; l < m.links_.size(); ++l) {
+    for (int k = static_cast<int>(l); m.links_[k].parent_joint >= 0; k = m.joints_[m.links_[k].parent_joint].parent_link) {
+      m.ancestors_[l].push_back(m.links_[k].parent_joint);
+    }
+    std::reverse(m.ancestors_[l].begin(), m.ancestors_[l].end());
+  }
+  return m;
+}
+
+int RobotModel::LinkIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (links_[i].name == name) return static_cast<int>(i);
+  }
+  std::string s;
+  for (const auto& l : links_) s += (s.empty() ? "" : ", ") + l.name;
+  throw InputError("link '" + name + "': no such link in robot '" + name_ + "', expected one of: " + s);
+}
+
+bool RobotModel::Adjacent(int a, int b) const {
+  auto parent = [&](int l) { return links_[l].parent_joint < 0 ? -1 : joints_[links_[l].parent_joint].parent_link; };
+  return a == b || parent(a) == b || parent(b) == a;
+}
+
+Eigen::VectorXd RobotModel::LowerLimits() const {
+  Eigen::VectorXd v(num_dofs());
+  for (int i = 0; i < num_dofs(); ++i) v[i] = joints_[dof_joints_[i]].lower;
+  return v;
+}
+Eigen::VectorXd RobotModel::UpperLimits() const {
+  Eigen::VectorXd v(num_dofs());
+  for (int i = 0; i < num_dofs(); ++i) v[i] = joints_[dof_joints_[i]].upper;
+  return v;
+}
+Eigen::VectorXd RobotModel::VelocityLimits() const {
+  Eigen::VectorXd v(num_dofs());
+  for (int i = 0; i < num_dofs(); ++i) v[i] = joints_[dof_joints_[i]].velocity;
+  return v;
+}
+std::vector<std::string> RobotModel::DofNames() const {
+  std::vector<std::string> names;
+  for (int ji : dof_joints_) names.push_back(joints_[ji].name);
+  return names;
+}
+
+void RobotModel::CheckConfiguration(const Eigen::VectorXd& q, const std::string& what, double tolerance) const {
+  if (q.size() != num_dofs()) {
+    throw InputError(what + ": expected " + std::to_string(num_dofs()) + " joint values for robot '" + name_ +
+                     "', found " + std::to_string(q.size()));
+  }
+  for (int i = 0; i < num_dofs(); ++i) {
+    const Joint& j = joints_[dof_joints_[i]];
+    if (!std::isfinite(q[i])) throw InputError(what + "[" + std::to_string(i) + "]: expected a finite joint value");
+    if (q[i] < j.lower - tolerance || q[i] > j.upper + tolerance) {
+      throw InputError(what + "[" + std::to_string(i) + "]: joint '" + j.name + "' expected within [" + Fmt(j.lower) +
+                       ", " + Fmt(j.upper) + "], found " + Fmt(q[i]));
+    }
+  }
+}
+
+std::pair<std::string, std::string> DefaultChainEnds(const std::filesystem::path& urdf) {
+  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(ReadFile(urdf), urdf.string());
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  std::vector<std::string> leaves;
+  for (const auto& l : links) {
+    if (l->child_links.empty()) leaves.push_back(l->name);
+  }
+  std::sort(leaves.begin(), leaves.end());
+  if (leaves.size() != 1) {
+    std::string s;
+    for (const auto& n : leaves) s += (s.empty() ? "" : ", ") + n;
+    throw InputError(urdf.string() + ": --tip-link: expected a choice, the arm has several leaf links: " + s);
+  }
+  return {model->getRoot()->name, leaves.front()};
+}
+
+}  // namespace pourplan::robot
