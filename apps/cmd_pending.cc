@@ -27,8 +27,6 @@ void RegisterPending(CLI::App& app, Action* action) {
              "the full liquid simulator is the next module (docs/roadmap.md)");
   AddPending(app, action, "identify", "Fit the reduced outflow model g(theta, vol) from simulated pours",
              "identification needs the full simulator first (docs/roadmap.md)");
-  AddPending(app, action, "robot", "Inspect a URDF arm: joints, limits, forward kinematics",
-             "the robot module (URDF, kinematics, collision) is not written yet (docs/roadmap.md)");
   AddPending(app, action, "plan", "Plan a pour for a scene (trust-region SQP, the paper's Algorithm 1)",
              "the planner needs the robot module and the reduced model (docs/roadmap.md)");
   AddPending(app, action, "validate", "Replay a plan in the full simulator and report the liquid landed",

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   Action action;
   RegisterTables(app, &action);
   RegisterDemo(app, &action);
+  RegisterRobot(app, &action);
   RegisterPending(app, &action);
   try {
     app.parse(argc, argv);

@@ -135,7 +135,7 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 }
 
 TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
-  for (const char* sub : {"simulate", "identify", "robot", "plan", "validate", "bench"}) {
+  for (const char* sub : {"simulate", "identify", "plan", "validate", "bench"}) {
     const CliRun r = Pourplan(sub);
     EXPECT_EQ(r.code, 3) << sub;
     EXPECT_NE(r.err.find("not built yet"), std::string::npos) << sub << ": " << r.err;
@@ -145,6 +145,42 @@ TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
   }
   EXPECT_EQ(Pourplan("--help").code, 0);
   EXPECT_EQ(Pourplan("").code, 2);
+}
+
+TEST_F(CliTest, RobotInfoAndForwardKinematics) {
+  const std::string urdf = std::string(POURPLAN_DATA_DIR) + "/robots/panda_like.urdf";
+  const CliRun info = Pourplan("robot info " + urdf);
+  ASSERT_EQ(info.code, 0) << info.err;
+  EXPECT_NE(info.out.find("7 degrees of freedom, chain panda_link0 -> panda_flange"), std::string::npos);
+  const CliRun fk = Pourplan("robot fk " + urdf + " --joints 0,0,0,-0.0698,0,0,0");
+  ASSERT_EQ(fk.code, 0) << fk.err;
+  const auto j = nlohmann::json::parse(fk.out);
+  const auto& flange = j["links"]["panda_flange"];
+  ASSERT_EQ(flange["position"].size(), 3u);
+  ASSERT_EQ(flange["quaternion"].size(), 4u);
+  EXPECT_NEAR(j["links"]["panda_link1"]["position"][2].get<double>(), 0.333, 1e-12);
+  const CliRun tip = Pourplan("robot fk " + urdf + " --joints 0,0,0,-1 --tip-link panda_link4");
+  ASSERT_EQ(tip.code, 0) << tip.err;
+  EXPECT_FALSE(nlohmann::json::parse(tip.out)["links"].contains("panda_link5"));
+}
+
+TEST_F(CliTest, RobotBadInput) {
+  const std::string urdf = std::string(POURPLAN_DATA_DIR) + "/robots/panda_like.urdf";
+  const CliRun n = Pourplan("robot fk " + urdf + " --joints 0,0,0");
+  EXPECT_EQ(n.code, 2);
+  EXPECT_EQ(n.err, "pourplan: error: --joints: expected 7 joint values for robot 'panda_like', found 3\n");
+  const CliRun lim = Pourplan("robot fk " + urdf + " --joints 0,0,0,0.5,0,0,0");
+  EXPECT_EQ(lim.code, 2);
+  EXPECT_EQ(lim.err, "pourplan: error: --joints[3]: joint 'panda_joint4' expected within [-3.0718, -0.0698], found 0.5\n");
+  const CliRun link = Pourplan("robot info " + urdf + " --tip-link hand");
+  EXPECT_EQ(link.code, 2);
+  EXPECT_EQ(Lines(link.err), 1);
+  EXPECT_NE(link.err.find("tip link 'hand': no such link"), std::string::npos);
+  Write("broken.urdf", "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
+  const CliRun xml = Pourplan("robot info broken.urdf");
+  EXPECT_EQ(xml.code, 2);
+  EXPECT_EQ(Lines(xml.err), 1) << xml.err;
+  EXPECT_NE(xml.err.find("broken.urdf:3: malformed XML"), std::string::npos) << xml.err;
 }
 
 TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {
