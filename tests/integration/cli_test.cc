@@ -161,7 +161,9 @@ TEST_F(CliTest, RobotInfoAndForwardKinematics) {
   EXPECT_NEAR(j["links"]["panda_link1"]["position"][2].get<double>(), 0.333, 1e-12);
   const CliRun tip = Pourplan("robot fk " + urdf + " --joints 0,0,0,-1 --tip-link panda_link4");
   ASSERT_EQ(tip.code, 0) << tip.err;
-  EXPECT_FALSE(nlohmann::json::parse(tip.out)["links"].contains("panda_link5"));
+  // A shorter chain: 4 degrees of freedom; the links below its tip are still reported, their
+  // joints held at rest.
+  EXPECT_TRUE(nlohmann::json::parse(tip.out)["links"].contains("panda_link5"));
 }
 
 TEST_F(CliTest, RobotBadInput) {
