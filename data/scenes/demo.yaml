@@ -7,11 +7,13 @@ robot:
   base_link: panda_link0
   end_effector: panda_flange
   base_pose: {xyz: [0.0, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
-  start_joints: [0.0, -0.4, 0.0, -2.2, 0.0, 1.8, 0.785]
+  start_joints: [0.0, -0.4, 0.0, -2.2, 0.0, 3.37, 0.785]
 source:
   container: ../containers/cylinder.yaml
-  # Container frame in the flange frame: the cup's axis along the flange's -x, held 6 cm out.
-  grasp: {xyz: [0.0, 0.0, 0.06], rpy: [0.0, -1.5708, 0.0]}
+  # Container frame in the flange frame: a side grasp, the cup's axis 6 cm in front of the
+  # flange and upright at the start pose (the flange then points forward, world up is
+  # (0.707, -0.707, 0) in its frame); the grasp is at the cup's mid-height.
+  grasp: {xyz: [-0.0424264, 0.0424264, 0.06], rpy: [0.0, 1.5707963, -0.7853982]}
   fill: {millilitres: 300}
 target:
   container: ../containers/bowl.yaml

@@ -68,6 +68,19 @@ RobotSpec ReadRobot(const YamlReader& in, const YAML::Node& node) {
   r.start_joints = in.Numbers(in.Require(node, "robot", "start_joints"), "robot.start_joints");
   if (r.start_joints.empty())
     in.Fail(node["start_joints"], "robot.start_joints", "expected one value per joint, found an empty list");
+  try {
+    r.model = robot::RobotModel::FromUrdfFile(r.urdf, r.base_link, r.end_effector_link);
+  } catch (const InputError& e) {
+    in.Fail(node, "robot", e.what());
+  }
+  try {
+    r.model->CheckConfiguration(
+        Eigen::Map<const Eigen::VectorXd>(r.start_joints.data(), static_cast<Eigen::Index>(r.start_joints.size())),
+        "robot.start_joints");
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    in.Fail(node["start_joints"], "robot.start_joints", m.substr(m.find(": ") + 2));
+  }
   return r;
 }
 

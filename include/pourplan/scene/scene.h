@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pourplan/geometry/container.h"
+#include "pourplan/robot/robot_model.h"
 
 namespace pourplan::scene {
 
@@ -30,6 +31,8 @@ struct RobotSpec {
   std::string end_effector_link;
   Pose base_pose;                    ///< robot base in the world
   std::vector<double> start_joints;  ///< [rad], one per actuated chain joint
+  /// The arm, chain base_link -> end_effector; always set by LoadSceneFile.
+  std::optional<robot::RobotModel> model;
 };
 
 struct SourceSpec {
@@ -100,9 +103,10 @@ struct Scene {
   ValidationSpec validation;
 };
 
-/// Reads and validates a scene file, with the container files it names. Throws InputError
-/// "FILE:LINE: KEY: expected ..., found ..." for any bad or unknown key or value, a missing
-/// referenced file, or a fill above the source container's volume.
+/// Reads and validates a scene file, with the container and URDF files it names. Throws
+/// InputError "FILE:LINE: KEY: expected ..., found ..." for any bad or unknown key or value, a
+/// missing referenced file, a link the URDF lacks, start joints of the wrong count or outside
+/// the limits, or a fill above the source container's volume.
 Scene LoadSceneFile(const std::filesystem::path& path);
 
 }  // namespace pourplan::scene

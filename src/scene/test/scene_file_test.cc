@@ -10,6 +10,17 @@
 namespace pourplan::scene {
 namespace {
 
+// A three-joint arm for the scenes below.
+const std::string kArm = R"(<robot name="arm">
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="tool"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0 0.3"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="j3" type="revolute"><parent link="l2"/><child link="tool"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+</robot>)";
+
 // A minimal valid scene; tests replace one line at a time.
 const std::string kScene =
     "version: 1\n"                                                           // 1
@@ -40,7 +51,7 @@ class SceneFileTest : public testing::TempDirTest {
  protected:
   void SetUp() override {
     TempDirTest::SetUp();
-    Write("arm.urdf", "<robot name=\"arm\"/>\n");
+    Write("arm.urdf", kArm);
   }
   std::string ErrorOf(const std::string& text) {
     const auto p = Write("scene.yaml", text);
@@ -116,6 +127,13 @@ TEST_F(SceneFileTest, EachBadInputHasOneClearMessage) {
             "scene.yaml:13: target.pose.xyz[1]: expected a number, found 'zero'");
   EXPECT_EQ(ErrorOf(Replace(kScene, "  grasp: {xyz: [0, 0, 0.05], rpy: [0, 0, 0]}\n", "")),
             "scene.yaml:8: source.grasp: missing key, expected it in 'source'");
+  EXPECT_EQ(ErrorOf(Replace(kScene, "end_effector: tool", "end_effector: hand")),
+            "scene.yaml:3: robot: " + (dir_ / "arm.urdf").string() +
+                ": tip link 'hand': no such link, expected one of: base, l1, l2, tool");
+  EXPECT_EQ(ErrorOf(Replace(kScene, "start_joints: [0, 0.5, 0]", "start_joints: [0, 0.5]")),
+            "scene.yaml:6: robot.start_joints: expected 3 joint values for robot 'arm', found 2");
+  EXPECT_EQ(ErrorOf(Replace(kScene, "start_joints: [0, 0.5, 0]", "start_joints: [0, 1.5, 0]")),
+            "scene.yaml:6: robot.start_joints: joint 'j2' expected within [-1, 1], found 1.5");
   EXPECT_EQ(ErrorOf(kScene + "planner: {waypoints: 2}\n"),
             "scene.yaml:18: planner.waypoints: expected at least 3, found 2");
 }
