@@ -36,6 +36,7 @@ test-sanitize: deps
 bench: build
 	@mkdir -p bench/results
 	$(BUILD)/bench/bench_tables --benchmark_out=bench/results/tables.json --benchmark_out_format=json
+	$(BUILD)/bench/bench_robot --benchmark_out=bench/results/robot.json --benchmark_out_format=json
 
 format:
 	@find apps bench include src tests -name '*.h' -o -name '*.cc' | xargs clang-format -i

@@ -6,8 +6,11 @@
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/math.h"
 #include "pourplan/geometry/container_tables.h"
+#include "pourplan/robot/collision.h"
+#include "pourplan/robot/kinematics.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/scene.h"
+#include "pourplan/scene/scene_world.h"
 #include "table_output.h"
 
 namespace pourplan::apps {
@@ -58,12 +61,41 @@ int RunDemo(const DemoArgs& a) {
       at90.dh_m * 1e3, at90.area_m2 * 1e4);
   std::printf("  wrote %s\n", table_file.string().c_str());
   for (const auto& p : WriteTablePlots(tables, a.out_dir)) std::printf("  wrote %s\n", p.string().c_str());
-  std::printf("\n[2/5] full simulator ............ not built yet\n");
-  std::printf("[3/5] reduced model identification not built yet\n");
-  std::printf("[4/5] robot and SQP planner ...... not built yet\n");
-  std::printf("[5/5] validation in the simulator  not built yet\n");
+  // The arm at its start pose: where the cup is, how it is tilted, what is closest.
+  const robot::RobotModel& arm = *s.robot.model;
+  robot::KinematicsData kin;
+  const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(
+      s.robot.start_joints.data(), static_cast<Eigen::Index>(s.robot.start_joints.size()));
+  robot::ForwardKinematics(arm, q0, kin, scene::RobotBasePose(s));
+  const auto tilt = robot::ComputeContainerTilt(arm, kin, arm.LinkIndex(s.robot.end_effector_link),
+                                                s.source.grasp.ToIsometry());
+  const robot::RobotCollision bodies = scene::BuildRobotCollision(s);
+  const robot::CollisionWorld world = scene::BuildCollisionWorld(s);
+  robot::DistanceOptions near;
+  near.cutoff = 0.5;
+  const auto distances = robot::ComputeDistances(bodies, kin, world, near);
+  const robot::SignedDistance* closest = nullptr;
+  for (const auto& d : distances) {
+    // Leave out the pairs that cannot change: links that only turn about the base's vertical
+    // axis (the base and link1) against the table they stand on.
+    if (arm.AncestorJoints(bodies.link(d.robot_body)).size() <= 1 && world.name(d.obstacle) == "table")
+      continue;
+    if (closest == nullptr || d.distance < closest->distance) closest = &d;
+  }
+  const Eigen::Vector3d cup = tilt.pose.translation();
   std::printf(
-      "\nThe demo grows with the pipeline: today it loads the scene and builds the source's tables.\n");
+      "\n[2/5] robot: %s, %d joints; at the start the cup is at (%.3f, %.3f, %.3f) m, tilted %.1f deg\n",
+      arm.name().c_str(), arm.num_dofs(), cup.x(), cup.y(), cup.z(), RadToDeg(tilt.theta));
+  if (closest != nullptr) {
+    std::printf("  closest pair: %s and %s, %.1f mm apart\n", bodies.name(closest->robot_body).c_str(),
+                world.name(closest->obstacle).c_str(), closest->distance * 1e3);
+  }
+  std::printf("\n[3/5] full simulator ............ not built yet\n");
+  std::printf("[4/5] reduced model identification not built yet\n");
+  std::printf("[5/5] SQP planner and validation . not built yet\n");
+  std::printf(
+      "\nThe demo grows with the pipeline: today it loads the scene, builds the source's tables and\n"
+      "checks the arm against the world at its start pose.\n");
   return kExitOk;
 }
 

@@ -48,8 +48,8 @@ int RunInfo(const RobotArgs& a) {
   std::printf("%-4s %-22s %-10s %12s %12s %12s\n", "dof", "joint", "type", "lower", "upper", "velocity");
   for (int i = 0; i < m.num_dofs(); ++i) {
     const robot::Joint& j = m.joints()[static_cast<std::size_t>(m.dof_joints()[static_cast<std::size_t>(i)])];
-    std::printf("%-4d %-22s %-10s %12.4f %12.4f %12.4f\n", i, j.name.c_str(), robot::ToString(j.type), j.lower, j.upper,
-                j.velocity);
+    std::printf("%-4d %-22s %-10s %12.4f %12.4f %12.4f\n", i, j.name.c_str(), robot::ToString(j.type),
+                j.lower, j.upper, j.velocity);
   }
   std::printf("links (%zu):\n", m.links().size());
   for (const auto& l : m.links()) {
@@ -91,7 +91,8 @@ int RunFk(const RobotArgs& a) {
   for (std::size_t i = 0; i < m.links().size(); ++i) {
     const Eigen::Vector3d p = d.link_poses[i].translation();
     const Eigen::Quaterniond r(d.link_poses[i].linear());
-    links[m.links()[i].name] = {{"position", {p.x(), p.y(), p.z()}}, {"quaternion", {r.w(), r.x(), r.y(), r.z()}}};
+    links[m.links()[i].name] = {{"position", {p.x(), p.y(), p.z()}},
+                                {"quaternion", {r.w(), r.x(), r.y(), r.z()}}};
   }
   nlohmann::ordered_json out;
   out["links"] = links;

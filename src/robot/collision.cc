@@ -32,7 +32,8 @@ double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 
 // Andrew's monotone chain: the convex hull, counter-clockwise, without collinear points.
 std::vector<Eigen::Vector2d> ConvexHull2d(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(),
+            [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   if (p.size() < 3) return p;
   std::vector<Eigen::Vector2d> h(2 * p.size());
   std::size_t k = 0;
@@ -50,7 +51,9 @@ std::vector<Eigen::Vector2d> ConvexHull2d(std::vector<Eigen::Vector2d> p) {
 
 Geometry MakeGeometry(const ShapeSpec& s, const std::string& name) {
   auto positive = [&](double v, const char* what) {
-    if (!(v > 0.0)) throw InputError("collision shape '" + name + "': " + what + ": expected > 0 m, found " + std::to_string(v));
+    if (!(v > 0.0))
+      throw InputError("collision shape '" + name + "': " + what + ": expected > 0 m, found " +
+                       std::to_string(v));
   };
   switch (s.type) {
     case ShapeSpec::Type::kSphere:
@@ -69,7 +72,8 @@ Geometry MakeGeometry(const ShapeSpec& s, const std::string& name) {
       return std::make_shared<fcl::Capsuled>(s.radius, s.length);
     case ShapeSpec::Type::kConvex: {
       if (s.vertices.size() < 4 || s.faces.empty()) {
-        throw InputError("collision shape '" + name + "': expected a convex hull with at least 4 vertices and faces");
+        throw InputError("collision shape '" + name +
+                         "': expected a convex hull with at least 4 vertices and faces");
       }
       auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(s.vertices.begin(), s.vertices.end());
       auto faces = std::make_shared<std::vector<int>>();
@@ -143,7 +147,8 @@ ShapeSpec ShapeSpec::RevolvedHull(const std::vector<Eigen::Vector2d>& section, i
   const int m = static_cast<int>(rings.size());
   auto idx = [&](int ring, int k) { return ring * segments + (k % segments); };
   for (int ring = 0; ring + 1 < m; ++ring) {
-    for (int k = 0; k < segments; ++k) s.faces.push_back({idx(ring, k), idx(ring, k + 1), idx(ring + 1, k + 1), idx(ring + 1, k)});
+    for (int k = 0; k < segments; ++k)
+      s.faces.push_back({idx(ring, k), idx(ring, k + 1), idx(ring + 1, k + 1), idx(ring + 1, k)});
   }
   // Caps: flat when the end ring lies at the end height, else a fan to a pole on the axis.
   auto cap = [&](int ring, double z, bool bottom) {
@@ -207,8 +212,12 @@ int CollisionWorld::AddTable(double height, const Eigen::Vector2d& center, const
   return Add("table", ShapeSpec::Box(Eigen::Vector3d(size.x(), size.y(), kThickness)), pose);
 }
 
-int CollisionWorld::size() const { return static_cast<int>(impl_->bodies.size()); }
-const std::string& CollisionWorld::name(int i) const { return impl_->bodies.at(static_cast<std::size_t>(i)).name; }
+int CollisionWorld::size() const {
+  return static_cast<int>(impl_->bodies.size());
+}
+const std::string& CollisionWorld::name(int i) const {
+  return impl_->bodies.at(static_cast<std::size_t>(i)).name;
+}
 
 // ---------------------------------------------------------------------------------------------
 struct RobotCollision::Impl {
@@ -220,7 +229,8 @@ RobotCollision::RobotCollision(const RobotModel& model) : impl_(std::make_unique
   const std::size_t nl = model.links().size();
   impl_->adjacent.assign(nl, std::vector<bool>(nl, false));
   for (std::size_t a = 0; a < nl; ++a) {
-    for (std::size_t b = 0; b < nl; ++b) impl_->adjacent[a][b] = model.Adjacent(static_cast<int>(a), static_cast<int>(b));
+    for (std::size_t b = 0; b < nl; ++b)
+      impl_->adjacent[a][b] = model.Adjacent(static_cast<int>(a), static_cast<int>(b));
   }
   for (std::size_t l = 0; l < model.links().size(); ++l) {
     const Link& link = model.links()[l];
@@ -241,7 +251,8 @@ RobotCollision::~RobotCollision() = default;
 RobotCollision::RobotCollision(RobotCollision&&) noexcept = default;
 RobotCollision& RobotCollision::operator=(RobotCollision&&) noexcept = default;
 
-int RobotCollision::Attach(const std::string& name, int link, const ShapeSpec& shape, const Eigen::Isometry3d& link_T_shape) {
+int RobotCollision::Attach(const std::string& name, int link, const ShapeSpec& shape,
+                           const Eigen::Isometry3d& link_T_shape) {
   Body b;
   b.name = name;
   b.geometry = MakeGeometry(shape, name);
@@ -252,16 +263,23 @@ int RobotCollision::Attach(const std::string& name, int link, const ShapeSpec& s
   return static_cast<int>(impl_->bodies.size()) - 1;
 }
 
-int RobotCollision::size() const { return static_cast<int>(impl_->bodies.size()); }
-const std::string& RobotCollision::name(int body) const { return impl_->bodies.at(static_cast<std::size_t>(body)).name; }
-int RobotCollision::link(int body) const { return impl_->bodies.at(static_cast<std::size_t>(body)).link; }
+int RobotCollision::size() const {
+  return static_cast<int>(impl_->bodies.size());
+}
+const std::string& RobotCollision::name(int body) const {
+  return impl_->bodies.at(static_cast<std::size_t>(body)).name;
+}
+int RobotCollision::link(int body) const {
+  return impl_->bodies.at(static_cast<std::size_t>(body)).link;
+}
 
 // ---------------------------------------------------------------------------------------------
 namespace {
 
 // One signed-distance query between two placed bodies. FCL's penetration solver can throw;
 // that is caught and reported as a contact, never passed on.
-void Query(const Body& a, const Eigen::Isometry3d& ta, const Body& b, const Eigen::Isometry3d& tb, SignedDistance* out) {
+void Query(const Body& a, const Eigen::Isometry3d& ta, const Body& b, const Eigen::Isometry3d& tb,
+           SignedDistance* out) {
   fcl::DistanceRequestd request(true, true);
   request.gjk_solver_type = fcl::GST_LIBCCD;
   // libccd's default (1e-6) leaves witness points off by ~0.5 mm and distances too noisy for
@@ -304,10 +322,12 @@ std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const 
   const auto& rb = robot.impl().bodies;
   const auto& wb = world.impl().bodies;
   std::vector<Eigen::Isometry3d> poses(rb.size());
-  for (std::size_t i = 0; i < rb.size(); ++i) poses[i] = data.link_poses[static_cast<std::size_t>(rb[i].link)] * rb[i].pose;
+  for (std::size_t i = 0; i < rb.size(); ++i)
+    poses[i] = data.link_poses[static_cast<std::size_t>(rb[i].link)] * rb[i].pose;
   for (std::size_t i = 0; i < rb.size(); ++i) {
     for (std::size_t o = 0; o < wb.size(); ++o) {
-      const double gap = (poses[i].translation() - wb[o].pose.translation()).norm() - rb[i].bounding_radius - wb[o].bounding_radius;
+      const double gap = (poses[i].translation() - wb[o].pose.translation()).norm() - rb[i].bounding_radius -
+                         wb[o].bounding_radius;
       if (gap > options.cutoff) continue;
       SignedDistance d;
       d.robot_body = static_cast<int>(i);
@@ -319,8 +339,10 @@ std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const 
   if (options.self_collision) {
     for (std::size_t i = 0; i < rb.size(); ++i) {
       for (std::size_t j = i + 1; j < rb.size(); ++j) {
-        if (robot.impl().adjacent[static_cast<std::size_t>(rb[i].link)][static_cast<std::size_t>(rb[j].link)]) continue;
-        const double gap = (poses[i].translation() - poses[j].translation()).norm() - rb[i].bounding_radius - rb[j].bounding_radius;
+        if (robot.impl().adjacent[static_cast<std::size_t>(rb[i].link)][static_cast<std::size_t>(rb[j].link)])
+          continue;
+        const double gap = (poses[i].translation() - poses[j].translation()).norm() - rb[i].bounding_radius -
+                           rb[j].bounding_radius;
         if (gap > options.cutoff) continue;
         SignedDistance d;
         d.robot_body = static_cast<int>(i);
@@ -333,10 +355,13 @@ std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const 
   return out;
 }
 
-Eigen::VectorXd DistanceGradient(const RobotModel& model, const RobotCollision& robot, const KinematicsData& data,
-                                 const SignedDistance& d) {
-  Eigen::VectorXd g = d.normal.transpose() * PointJacobian(model, data, robot.link(d.robot_body), d.point_robot);
-  if (d.other_body >= 0) g -= (d.normal.transpose() * PointJacobian(model, data, robot.link(d.other_body), d.point_other)).transpose();
+Eigen::VectorXd DistanceGradient(const RobotModel& model, const RobotCollision& robot,
+                                 const KinematicsData& data, const SignedDistance& d) {
+  Eigen::VectorXd g =
+      d.normal.transpose() * PointJacobian(model, data, robot.link(d.robot_body), d.point_robot);
+  if (d.other_body >= 0)
+    g -= (d.normal.transpose() * PointJacobian(model, data, robot.link(d.other_body), d.point_other))
+             .transpose();
   return g;
 }
 

@@ -12,14 +12,19 @@
 namespace pourplan::robot {
 
 void IkOptions::Validate() const {
-  if (max_iterations < 1) throw InputError("ik options: max_iterations: expected >= 1, found " + std::to_string(max_iterations));
-  if (restarts < 0) throw InputError("ik options: restarts: expected >= 0, found " + std::to_string(restarts));
-  if (!(position_tolerance > 0) || !(orientation_tolerance > 0)) throw InputError("ik options: tolerances: expected > 0");
+  if (max_iterations < 1)
+    throw InputError("ik options: max_iterations: expected >= 1, found " + std::to_string(max_iterations));
+  if (restarts < 0)
+    throw InputError("ik options: restarts: expected >= 0, found " + std::to_string(restarts));
+  if (!(position_tolerance > 0) || !(orientation_tolerance > 0))
+    throw InputError("ik options: tolerances: expected > 0");
   if (!(damping > 0)) throw InputError("ik options: damping: expected > 0");
   if (!(max_step > 0)) throw InputError("ik options: max_step: expected > 0");
 }
 
-const char* ToString(IkStatus status) { return status == IkStatus::kConverged ? "converged" : "not_converged"; }
+const char* ToString(IkStatus status) {
+  return status == IkStatus::kConverged ? "converged" : "not_converged";
+}
 
 std::string IkSummary::BriefReport() const {
   std::ostringstream ss;
@@ -28,8 +33,9 @@ std::string IkSummary::BriefReport() const {
   return ss.str();
 }
 
-IkSummary SolveIk(const RobotModel& model, int link, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
-                  const IkOptions& options, const Eigen::Isometry3d& base_pose) {
+IkSummary SolveIk(const RobotModel& model, int link, const Eigen::Isometry3d& target,
+                  const Eigen::VectorXd& seed_q, const IkOptions& options,
+                  const Eigen::Isometry3d& base_pose) {
   options.Validate();
   model.CheckConfiguration(seed_q, "ik seed", 1e-6);
   const int n = model.num_dofs();
@@ -58,9 +64,11 @@ IkSummary SolveIk(const RobotModel& model, int link, const Eigen::Isometry3d& ta
       Eigen::Matrix<double, 6, 1> e;
       errors(data.link_poses[link], &e);
       const double ep = e.head<3>().norm(), eo = e.tail<3>().norm();
-      const bool done = ep < options.position_tolerance && (options.position_only || eo < options.orientation_tolerance);
+      const bool done =
+          ep < options.position_tolerance && (options.position_only || eo < options.orientation_tolerance);
       const double score = ep + (options.position_only ? 0.0 : 0.1 * eo);
-      const double best_score = best.position_error + (options.position_only ? 0.0 : 0.1 * best.orientation_error);
+      const double best_score =
+          best.position_error + (options.position_only ? 0.0 : 0.1 * best.orientation_error);
       if (score < best_score) {
         best.q = q;
         best.position_error = ep;

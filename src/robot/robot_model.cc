@@ -48,8 +48,9 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, const std::strin
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
   if (!model) {
-    throw InputError(source + ": not a valid URDF: " +
-                     (handler.first_error_.empty() ? std::string("urdfdom rejected it") : handler.first_error_));
+    throw InputError(
+        source + ": not a valid URDF: " +
+        (handler.first_error_.empty() ? std::string("urdfdom rejected it") : handler.first_error_));
   }
   return model;
 }
@@ -83,7 +84,8 @@ void MergeCapsules(std::vector<CollisionShape>& shapes) {
       const double half = 0.5 * shapes[c].length, r = shapes[c].radius;
       int ends[2] = {-1, -1};
       for (std::size_t s = 0; s < shapes.size(); ++s) {
-        if (shapes[s].type != CollisionShape::Type::kSphere || std::abs(shapes[s].radius - r) > 1e-9) continue;
+        if (shapes[s].type != CollisionShape::Type::kSphere || std::abs(shapes[s].radius - r) > 1e-9)
+          continue;
         for (int e = 0; e < 2; ++e) {
           const Eigen::Vector3d end = centre + (e == 0 ? -half : half) * axis;
           if ((shapes[s].origin.translation() - end).norm() < 1e-6) ends[e] = static_cast<int>(s);
@@ -141,8 +143,12 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
     return s;
   };
-  if (!base) throw InputError(source + ": base link '" + base_link + "': no such link, expected one of: " + list_links());
-  if (!tip) throw InputError(source + ": tip link '" + tip_link + "': no such link, expected one of: " + list_links());
+  if (!base)
+    throw InputError(source + ": base link '" + base_link +
+                     "': no such link, expected one of: " + list_links());
+  if (!tip)
+    throw InputError(source + ": tip link '" + tip_link +
+                     "': no such link, expected one of: " + list_links());
 
   RobotModel m;
   m.name_ = urdf_model->getName();
@@ -199,24 +205,27 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
         case urdf::Joint::PRISMATIC: j.type = JointType::kPrismatic; break;
         case urdf::Joint::FIXED: j.type = JointType::kFixed; break;
         default:
-          throw InputError(source + ": joint '" + uj.name +
-                           "': expected a revolute, continuous, prismatic or fixed joint, found a floating or planar one");
+          throw InputError(
+              source + ": joint '" + uj.name +
+              "': expected a revolute, continuous, prismatic or fixed joint, found a floating or planar one");
       }
       if (j.type != JointType::kFixed) {
-        if (axis.norm() < 1e-12) throw InputError(source + ": joint '" + uj.name + "': expected a non-zero axis");
+        if (axis.norm() < 1e-12)
+          throw InputError(source + ": joint '" + uj.name + "': expected a non-zero axis");
         j.axis = axis.normalized();
         if (j.type == JointType::kContinuous) {
           j.lower = -kInf;
           j.upper = kInf;
         } else {
           if (!uj.limits) {
-            throw InputError(source + ": joint '" + uj.name + "': expected a <limit lower upper velocity> element, found none");
+            throw InputError(source + ": joint '" + uj.name +
+                             "': expected a <limit lower upper velocity> element, found none");
           }
           j.lower = uj.limits->lower;
           j.upper = uj.limits->upper;
           if (!(j.lower <= j.upper)) {
-            throw InputError(source + ": joint '" + uj.name + "': expected lower <= upper, found " + Fmt(j.lower) +
-                             " > " + Fmt(j.upper));
+            throw InputError(source + ": joint '" + uj.name + "': expected lower <= upper, found " +
+                             Fmt(j.lower) + " > " + Fmt(j.upper));
           }
         }
         j.velocity = uj.limits ? uj.limits->velocity : 0.0;
@@ -235,14 +244,15 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   }
   m.base_link_ = 0;
   if (!link_index.count(tip_link)) {
-    throw InputError(source + ": tip link '" + tip_link + "': expected a link below the base link '" + base_link +
-                     "', found it outside that subtree (broken chain)");
+    throw InputError(source + ": tip link '" + tip_link + "': expected a link below the base link '" +
+                     base_link + "', found it outside that subtree (broken chain)");
   }
   m.tip_link_ = link_index.at(tip_link);
 
   // The chain base -> tip gives the degrees of freedom, in that order.
   std::vector<int> chain;
-  for (int l = m.tip_link_; m.links_[l].parent_joint >= 0; l = m.joints_[m.links_[l].parent_joint].parent_link) {
+  for (int l = m.tip_link_; m.links_[l].parent_joint >= 0;
+       l = m.joints_[m.links_[l].parent_joint].parent_link) {
     chain.push_back(m.links_[l].parent_joint);
   }
   std::reverse(chain.begin(), chain.end());
@@ -250,8 +260,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     Joint& j = m.joints_[ji];
     if (j.type == JointType::kFixed || j.mimic_dof != -1) continue;
     if (!(j.velocity > 0.0)) {
-      throw InputError(source + ": joint '" + j.name + "': expected a velocity limit > 0 in <limit velocity=...>, found " +
-                       Fmt(j.velocity));
+      throw InputError(source + ": joint '" + j.name +
+                       "': expected a velocity limit > 0 in <limit velocity=...>, found " + Fmt(j.velocity));
     }
     j.dof = static_cast<int>(m.dof_joints_.size());
     m.dof_joints_.push_back(ji);
@@ -271,7 +281,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   }
   m.ancestors_.resize(m.links_.size());
   for (std::size_t l = 0; l < m.links_.size(); ++l) {
-    for (int k = static_cast<int>(l); m.links_[k].parent_joint >= 0; k = m.joints_[m.links_[k].parent_joint].parent_link) {
+    for (int k = static_cast<int>(l); m.links_[k].parent_joint >= 0;
+         k = m.joints_[m.links_[k].parent_joint].parent_link) {
       m.ancestors_[l].push_back(m.links_[k].parent_joint);
     }
     std::reverse(m.ancestors_[l].begin(), m.ancestors_[l].end());
@@ -289,7 +300,9 @@ int RobotModel::LinkIndex(const std::string& name) const {
 }
 
 bool RobotModel::Adjacent(int a, int b) const {
-  auto parent = [&](int l) { return links_[l].parent_joint < 0 ? -1 : joints_[links_[l].parent_joint].parent_link; };
+  auto parent = [&](int l) {
+    return links_[l].parent_joint < 0 ? -1 : joints_[links_[l].parent_joint].parent_link;
+  };
   return a == b || parent(a) == b || parent(b) == a;
 }
 
@@ -314,17 +327,19 @@ std::vector<std::string> RobotModel::DofNames() const {
   return names;
 }
 
-void RobotModel::CheckConfiguration(const Eigen::VectorXd& q, const std::string& what, double tolerance) const {
+void RobotModel::CheckConfiguration(const Eigen::VectorXd& q, const std::string& what,
+                                    double tolerance) const {
   if (q.size() != num_dofs()) {
     throw InputError(what + ": expected " + std::to_string(num_dofs()) + " joint values for robot '" + name_ +
                      "', found " + std::to_string(q.size()));
   }
   for (int i = 0; i < num_dofs(); ++i) {
     const Joint& j = joints_[dof_joints_[i]];
-    if (!std::isfinite(q[i])) throw InputError(what + "[" + std::to_string(i) + "]: expected a finite joint value");
+    if (!std::isfinite(q[i]))
+      throw InputError(what + "[" + std::to_string(i) + "]: expected a finite joint value");
     if (q[i] < j.lower - tolerance || q[i] > j.upper + tolerance) {
-      throw InputError(what + "[" + std::to_string(i) + "]: joint '" + j.name + "' expected within [" + Fmt(j.lower) +
-                       ", " + Fmt(j.upper) + "], found " + Fmt(q[i]));
+      throw InputError(what + "[" + std::to_string(i) + "]: joint '" + j.name + "' expected within [" +
+                       Fmt(j.lower) + ", " + Fmt(j.upper) + "], found " + Fmt(q[i]));
     }
   }
 }

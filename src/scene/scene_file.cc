@@ -74,9 +74,9 @@ RobotSpec ReadRobot(const YamlReader& in, const YAML::Node& node) {
     in.Fail(node, "robot", e.what());
   }
   try {
-    r.model->CheckConfiguration(
-        Eigen::Map<const Eigen::VectorXd>(r.start_joints.data(), static_cast<Eigen::Index>(r.start_joints.size())),
-        "robot.start_joints");
+    r.model->CheckConfiguration(Eigen::Map<const Eigen::VectorXd>(
+                                    r.start_joints.data(), static_cast<Eigen::Index>(r.start_joints.size())),
+                                "robot.start_joints");
   } catch (const InputError& e) {
     const std::string m = e.what();
     in.Fail(node["start_joints"], "robot.start_joints", m.substr(m.find(": ") + 2));

@@ -6,7 +6,8 @@ robot::RobotCollision BuildRobotCollision(const Scene& scene) {
   const robot::RobotModel& model = *scene.robot.model;
   robot::RobotCollision bodies(model);
   bodies.Attach("held_container", model.LinkIndex(scene.robot.end_effector_link),
-                robot::ShapeSpec::RevolvedHull(scene.source.container->solid_section()), scene.source.grasp.ToIsometry());
+                robot::ShapeSpec::RevolvedHull(scene.source.container->solid_section()),
+                scene.source.grasp.ToIsometry());
   return bodies;
 }
 

@@ -173,7 +173,9 @@ TEST_F(CliTest, RobotBadInput) {
   EXPECT_EQ(n.err, "pourplan: error: --joints: expected 7 joint values for robot 'panda_like', found 3\n");
   const CliRun lim = Pourplan("robot fk " + urdf + " --joints 0,0,0,0.5,0,0,0");
   EXPECT_EQ(lim.code, 2);
-  EXPECT_EQ(lim.err, "pourplan: error: --joints[3]: joint 'panda_joint4' expected within [-3.0718, -0.0698], found 0.5\n");
+  EXPECT_EQ(
+      lim.err,
+      "pourplan: error: --joints[3]: joint 'panda_joint4' expected within [-3.0718, -0.0698], found 0.5\n");
   const CliRun link = Pourplan("robot info " + urdf + " --tip-link hand");
   EXPECT_EQ(link.code, 2);
   EXPECT_EQ(Lines(link.err), 1);

@@ -71,7 +71,8 @@ class RobotCollision {
   RobotCollision& operator=(RobotCollision&&) noexcept;
 
   /// Attaches `shape` to `link` at `link_T_shape` (e.g. the held container at the grasp).
-  int Attach(const std::string& name, int link, const ShapeSpec& shape, const Eigen::Isometry3d& link_T_shape);
+  int Attach(const std::string& name, int link, const ShapeSpec& shape,
+             const Eigen::Isometry3d& link_T_shape);
 
   int size() const;
   const std::string& name(int body) const;
@@ -107,10 +108,11 @@ struct SignedDistance {
 /// Signed distances of every robot body to every obstacle (and, optionally, to the bodies of
 /// non-adjacent links) within the cutoff, at the configuration in `data`.
 std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const KinematicsData& data,
-                                             const CollisionWorld& world, const DistanceOptions& options = {});
+                                             const CollisionWorld& world,
+                                             const DistanceOptions& options = {});
 
 /// d(distance)/dq, size num_dofs.
-Eigen::VectorXd DistanceGradient(const RobotModel& model, const RobotCollision& robot, const KinematicsData& data,
-                                 const SignedDistance& d);
+Eigen::VectorXd DistanceGradient(const RobotModel& model, const RobotCollision& robot,
+                                 const KinematicsData& data, const SignedDistance& d);
 
 }  // namespace pourplan::robot

@@ -23,8 +23,8 @@ struct Joint {
   int child_link = -1;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< child frame at q = 0, in parent
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< unit, in the joint frame
-  double lower = 0.0, upper = 0.0;  ///< [rad] or [m]; +-inf for continuous joints
-  double velocity = 0.0;            ///< [rad/s] or [m/s]
+  double lower = 0.0, upper = 0.0;                           ///< [rad] or [m]; +-inf for continuous joints
+  double velocity = 0.0;                                     ///< [rad/s] or [m/s]
   /// Index into the configuration vector q for a joint on the base-tip chain; -1 otherwise.
   int dof = -1;
   /// For a mimic joint: the dof it follows, value = multiplier * q[mimic_dof] + offset.
@@ -40,8 +40,8 @@ struct CollisionShape {
   enum class Type { kSphere, kBox, kCylinder, kCapsule };
   Type type = Type::kSphere;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< shape centre and axis (z)
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();             ///< box full extents [m]
-  double radius = 0.0;                                        ///< [m]
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();            ///< box full extents [m]
+  double radius = 0.0;                                       ///< [m]
   double length = 0.0;  ///< cylinder length, capsule straight part, along z [m]
   /// Radius of a sphere about origin.translation() that encloses the shape [m].
   double BoundingRadius() const;

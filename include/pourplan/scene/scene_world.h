@@ -18,6 +18,8 @@ robot::RobotCollision BuildRobotCollision(const Scene& scene);
 robot::CollisionWorld BuildCollisionWorld(const Scene& scene);
 
 /// The scene's robot base pose in the world.
-inline Eigen::Isometry3d RobotBasePose(const Scene& scene) { return scene.robot.base_pose.ToIsometry(); }
+inline Eigen::Isometry3d RobotBasePose(const Scene& scene) {
+  return scene.robot.base_pose.ToIsometry();
+}
 
 }  // namespace pourplan::scene

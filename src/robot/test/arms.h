@@ -7,15 +7,19 @@
 
 namespace pourplan::robot::testing {
 
-inline std::string RobotsDir() { return std::string(POURPLAN_TEST_DATA_DIR) + "/robots/"; }
+inline std::string RobotsDir() {
+  return std::string(POURPLAN_TEST_DATA_DIR) + "/robots/";
+}
 
 inline const RobotModel& Panda() {
-  static const RobotModel m = RobotModel::FromUrdfFile(RobotsDir() + "panda_like.urdf", "panda_link0", "panda_flange");
+  static const RobotModel m =
+      RobotModel::FromUrdfFile(RobotsDir() + "panda_like.urdf", "panda_link0", "panda_flange");
   return m;
 }
 
 inline const RobotModel& Clam() {
-  static const RobotModel m = RobotModel::FromUrdfFile(RobotsDir() + "clam_like.urdf", "base_link", "gripper_tool");
+  static const RobotModel m =
+      RobotModel::FromUrdfFile(RobotsDir() + "clam_like.urdf", "base_link", "gripper_tool");
   return m;
 }
 

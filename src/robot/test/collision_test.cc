@@ -14,7 +14,8 @@ namespace {
 RobotModel Probe(const std::string& geometry, const std::string& rpy = "0 0 0") {
   const std::string xml = R"(<robot name="probe">
     <link name="base"/><link name="px"/><link name="py"/>
-    <link name="tip"><collision><origin xyz="0 0 0" rpy=")" + rpy + R"("/><geometry>)" + geometry +
+    <link name="tip"><collision><origin xyz="0 0 0" rpy=")" +
+                          rpy + R"("/><geometry>)" + geometry +
                           R"(</geometry></collision></link>
     <joint name="x" type="prismatic"><parent link="base"/><child link="px"/><axis xyz="1 0 0"/>
       <limit lower="-2" upper="2" velocity="1" effort="1"/></joint>
@@ -30,8 +31,9 @@ RobotModel Probe(const std::string& geometry, const std::string& rpy = "0 0 0") 
 std::string CapsuleAlongX(double r, double l) {
   const std::string rs = std::to_string(r), hl = std::to_string(l / 2);
   return "<cylinder radius=\"" + rs + "\" length=\"" + std::to_string(l) + "\"/></geometry></collision>" +
-         "<collision><origin xyz=\"-" + hl + " 0 0\"/><geometry><sphere radius=\"" + rs + "\"/></geometry></collision>" +
-         "<collision><origin xyz=\"" + hl + " 0 0\"/><geometry><sphere radius=\"" + rs + "\"/>";
+         "<collision><origin xyz=\"-" + hl + " 0 0\"/><geometry><sphere radius=\"" + rs +
+         "\"/></geometry></collision>" + "<collision><origin xyz=\"" + hl +
+         " 0 0\"/><geometry><sphere radius=\"" + rs + "\"/>";
 }
 
 struct Case {
@@ -44,7 +46,8 @@ struct Case {
   bool unique_points = true;
 };
 
-void CheckCases(const RobotModel& probe, const CollisionWorld& world, const std::vector<Case>& cases, double tol) {
+void CheckCases(const RobotModel& probe, const CollisionWorld& world, const std::vector<Case>& cases,
+                double tol) {
   RobotCollision robot(probe);
   KinematicsData d;
   DistanceOptions o;
@@ -116,7 +119,8 @@ TEST(CollisionTest, CutoffSkipsFarPairs) {
 
 TEST(CollisionTest, RevolvedHullContainsTheContainerAndClosesItsOpening) {
   // A cup section: base, wall, rim (r, z).
-  const std::vector<Eigen::Vector2d> section = {{0, -0.004}, {0.043, -0.004}, {0.043, 0.12}, {0.04, 0.12}, {0.04, 0.0}, {0, 0}};
+  const std::vector<Eigen::Vector2d> section = {{0, -0.004},  {0.043, -0.004}, {0.043, 0.12},
+                                                {0.04, 0.12}, {0.04, 0.0},     {0, 0}};
   const ShapeSpec hull = ShapeSpec::RevolvedHull(section, 24);
   const RobotModel probe = Probe("<sphere radius=\"0.01\"/>");
   CollisionWorld world;
@@ -145,7 +149,8 @@ TEST(CollisionTest, PandaDistanceGradientMatchesFiniteDifferences) {
   const RobotModel& m = testing::Panda();
   RobotCollision robot(m);
   CollisionWorld world;
-  world.Add("block", ShapeSpec::Box({0.1, 0.3, 0.3}), Eigen::Isometry3d(Eigen::Translation3d(0.45, 0.0, 0.5)));
+  world.Add("block", ShapeSpec::Box({0.1, 0.3, 0.3}),
+            Eigen::Isometry3d(Eigen::Translation3d(0.45, 0.0, 0.5)));
   KinematicsData d;
   DistanceOptions o;
   o.cutoff = 0.2;
@@ -175,7 +180,8 @@ TEST(CollisionTest, PandaDistanceGradientMatchesFiniteDifferences) {
           if (t.robot_body == s.robot_body && t.obstacle == s.obstacle) f[k] = t.distance;
         }
       }
-      EXPECT_NEAR(g[c], (f[0] - f[1]) / (2 * eps), 2e-3) << robot.name(s.robot_body) << " dof " << c << " d " << s.distance;
+      EXPECT_NEAR(g[c], (f[0] - f[1]) / (2 * eps), 2e-3)
+          << robot.name(s.robot_body) << " dof " << c << " d " << s.distance;
     }
     ++checked;
   }

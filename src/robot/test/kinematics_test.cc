@@ -161,13 +161,16 @@ TEST(KinematicsTest, AgreesWithOrocosKdl) {
     for (int k : path) {
       const Joint& j = m->joints()[k];
       const auto& o = j.origin;
-      KDL::Frame origin(KDL::Rotation(o(0, 0), o(0, 1), o(0, 2), o(1, 0), o(1, 1), o(1, 2), o(2, 0), o(2, 1), o(2, 2)),
-                        KDL::Vector(o(0, 3), o(1, 3), o(2, 3)));
+      KDL::Frame origin(
+          KDL::Rotation(o(0, 0), o(0, 1), o(0, 2), o(1, 0), o(1, 1), o(1, 2), o(2, 0), o(2, 1), o(2, 2)),
+          KDL::Vector(o(0, 3), o(1, 3), o(2, 3)));
       proper.addSegment(KDL::Segment(j.name + "_origin", KDL::Joint(KDL::Joint::None), origin));
       if (j.type != JointType::kFixed) {
-        proper.addSegment(KDL::Segment(
-            j.name, KDL::Joint(j.name, KDL::Vector::Zero(), KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z()), KDL::Joint::RotAxis),
-            KDL::Frame::Identity()));
+        proper.addSegment(
+            KDL::Segment(j.name,
+                         KDL::Joint(j.name, KDL::Vector::Zero(),
+                                    KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z()), KDL::Joint::RotAxis),
+                         KDL::Frame::Identity()));
       }
     }
     ASSERT_EQ(static_cast<int>(proper.getNrOfJoints()), m->num_dofs());
@@ -188,7 +191,8 @@ TEST(KinematicsTest, AgreesWithOrocosKdl) {
       EXPECT_NEAR((pose.translation() - Eigen::Vector3d(f.p.x(), f.p.y(), f.p.z())).norm(), 0.0, 1e-10);
       const Eigen::Matrix3Xd jp = PointJacobian(*m, d, m->tip_link(), pose.translation());
       for (int c = 0; c < m->num_dofs(); ++c) {
-        for (int r = 0; r < 3; ++r) EXPECT_NEAR(jp(r, c), kj(static_cast<unsigned>(r), static_cast<unsigned>(c)), 1e-10);
+        for (int r = 0; r < 3; ++r)
+          EXPECT_NEAR(jp(r, c), kj(static_cast<unsigned>(r), static_cast<unsigned>(c)), 1e-10);
       }
     }
   }

@@ -53,15 +53,18 @@ TEST(RobotModelTest, MimicAndOffChainJoints) {
   const RobotModel m = RobotModel::FromUrdfString(xml, "g.urdf", "base", "tip");
   EXPECT_EQ(m.num_dofs(), 2);
   const auto& joints = m.joints();
-  const auto f1 = std::find_if(joints.begin(), joints.end(), [](const Joint& j) { return j.name == "finger1"; });
-  const auto f2 = std::find_if(joints.begin(), joints.end(), [](const Joint& j) { return j.name == "finger2"; });
+  const auto f1 =
+      std::find_if(joints.begin(), joints.end(), [](const Joint& j) { return j.name == "finger1"; });
+  const auto f2 =
+      std::find_if(joints.begin(), joints.end(), [](const Joint& j) { return j.name == "finger2"; });
   EXPECT_EQ(f1->dof, -1);
   EXPECT_DOUBLE_EQ(f1->rest, 0.01);  // 0 clamped into its limits
   EXPECT_EQ(f2->mimic_dof, 0);
   EXPECT_DOUBLE_EQ(f2->multiplier, 0.5);
 }
 
-std::string ErrorOf(const std::string& xml, const std::string& base = "base", const std::string& tip = "tip") {
+std::string ErrorOf(const std::string& xml, const std::string& base = "base",
+                    const std::string& tip = "tip") {
   try {
     (void)RobotModel::FromUrdfString(xml, "arm.urdf", base, tip);
     return "";
@@ -98,13 +101,15 @@ TEST(RobotModelTest, EachBadUrdfHasOneClearMessage) {
             "arm.urdf: not a valid URDF: Joint [j1] is of type REVOLUTE but it does not specify limits");
   EXPECT_EQ(ErrorOf(Edit(kArm, "velocity=\"2\"", "velocity=\"0\"")),
             "arm.urdf: joint 'j1': expected a velocity limit > 0 in <limit velocity=...>, found 0");
-  EXPECT_EQ(ErrorOf(Edit(kArm, "<box size=\"0.1 0.1 0.1\"/>", "<mesh filename=\"tip.stl\"/>")),
-            "arm.urdf: link 'tip': mesh collision geometry is not supported, expected box, cylinder or sphere");
-  EXPECT_EQ(ErrorOf("<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/>"
-                    "<child link=\"nowhere\"/></joint></robot>",
-                    "a", "a")
-                .rfind("arm.urdf: not a valid URDF: ", 0),
-            0u);
+  EXPECT_EQ(
+      ErrorOf(Edit(kArm, "<box size=\"0.1 0.1 0.1\"/>", "<mesh filename=\"tip.stl\"/>")),
+      "arm.urdf: link 'tip': mesh collision geometry is not supported, expected box, cylinder or sphere");
+  EXPECT_EQ(
+      ErrorOf("<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/>"
+              "<child link=\"nowhere\"/></joint></robot>",
+              "a", "a")
+          .rfind("arm.urdf: not a valid URDF: ", 0),
+      0u);
 }
 
 TEST(RobotModelTest, ConfigurationChecks) {

@@ -26,14 +26,15 @@ TEST(SceneWorldTest, DemoSceneStartsCollisionFreeWithTheCupHeld) {
     // 0.283, radius 0.06) dips one radius below the base plane; both only turn about the
     // vertical axis, so their distance to the table never changes. Everything else starts clear.
     const std::string body = bodies.name(c.robot_body);
-    if ((body.rfind("panda_link0", 0) == 0 || body.rfind("panda_link1", 0) == 0) && world.name(c.obstacle) == "table") {
+    if ((body.rfind("panda_link0", 0) == 0 || body.rfind("panda_link1", 0) == 0) &&
+        world.name(c.obstacle) == "table") {
       continue;
     }
     EXPECT_GT(c.distance, 0.0) << bodies.name(c.robot_body) << " vs " << world.name(c.obstacle);
   }
   // The held cup starts upright.
-  const auto tilt = robot::ComputeContainerTilt(*s.robot.model, d, s.robot.model->LinkIndex(s.robot.end_effector_link),
-                                                s.source.grasp.ToIsometry());
+  const auto tilt = robot::ComputeContainerTilt(
+      *s.robot.model, d, s.robot.model->LinkIndex(s.robot.end_effector_link), s.source.grasp.ToIsometry());
   EXPECT_LT(tilt.theta, 0.01) << tilt.theta;
 }
 
