@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
 #include "pourplan/geometry/container_tables.h"
 #include "pourplan/scene/container_file.h"
@@ -40,13 +41,6 @@ geometry::TableOptions ToTableOptions(const TableCliOptions& o) {
   t.slice_cells = o.slice_cells;
   t.Validate();
   return t;
-}
-
-std::string Fmt(double v) {
-  std::ostringstream ss;
-  ss.precision(6);
-  ss << v;
-  return ss.str();
 }
 
 struct BuildArgs {
@@ -91,7 +85,7 @@ int RunQuery(const QueryArgs& a) {
       scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
   const geometry::TableOptions options = ToTableOptions(a.table);
   if (!(a.theta_deg >= 0.0 && a.theta_deg <= 180.0)) {
-    throw InputError("--theta-deg: expected a tilt in [0, 180] degrees, found " + Fmt(a.theta_deg));
+    throw InputError("--theta-deg: expected a tilt in [0, 180] degrees, found " + FormatNumber(a.theta_deg));
   }
   if (a.volume_m3.has_value() == a.volume_ml.has_value()) {
     throw InputError("--volume: expected exactly one of --volume [m^3] or --volume-ml, found " +
@@ -101,9 +95,9 @@ int RunQuery(const QueryArgs& a) {
   const double vb = container.bounding_volume();
   if (!(vol >= 0.0 && vol <= vb * (1 + 1e-12))) {
     throw InputError(std::string(a.volume_m3 ? "--volume" : "--volume-ml") + ": expected a volume in [0, " +
-                     (a.volume_m3 ? Fmt(vb) + "] m^3" : Fmt(vb * 1e6) + "] ml") +
+                     (a.volume_m3 ? FormatNumber(vb) + "] m^3" : FormatNumber(vb * 1e6) + "] ml") +
                      " (the container's |B|), found " +
-                     (a.volume_m3 ? Fmt(*a.volume_m3) : Fmt(*a.volume_ml)));
+                     (a.volume_m3 ? FormatNumber(*a.volume_m3) : FormatNumber(*a.volume_ml)));
   }
   std::optional<geometry::ContainerTables> tables;
   if (!a.tables_file.empty()) {

@@ -6,18 +6,12 @@
 #include <sstream>
 
 #include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
 #include "pourplan/common/hash.h"
 #include "pourplan/common/math.h"
 
 namespace pourplan::geometry {
 namespace {
-
-std::string Fmt(double v) {
-  std::ostringstream ss;
-  ss.precision(6);
-  ss << v;
-  return ss.str();
-}
 
 Eigen::Vector2d OutwardNormal(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = (b - a).normalized();
@@ -47,23 +41,26 @@ std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
       return SpecProblem{field, idx, "expected finite numbers, found a NaN or infinity"};
     }
     if (i == 0 && p[i].y() != 0.0) {
-      return SpecProblem{field, idx, "expected the bottom edge at z = 0, found z = " + Fmt(p[i].y())};
+      return SpecProblem{field, idx,
+                         "expected the bottom edge at z = 0, found z = " + FormatNumber(p[i].y())};
     }
     if (i > 0 && !(p[i].y() > p[i - 1].y())) {
       return SpecProblem{field, idx,
-                         "expected z strictly increasing (greater than " + Fmt(p[i - 1].y()) +
-                             "), found z = " + Fmt(p[i].y())};
+                         "expected z strictly increasing (greater than " + FormatNumber(p[i - 1].y()) +
+                             "), found z = " + FormatNumber(p[i].y())};
     }
     if (!(p[i].x() > 0.0)) {
       const std::string what = i + 1 == p.size() ? "lip radius" : "radius";
-      return SpecProblem{field, idx, "expected a " + what + " > 0, found r = " + Fmt(p[i].x())};
+      return SpecProblem{field, idx, "expected a " + what + " > 0, found r = " + FormatNumber(p[i].x())};
     }
   }
   if (!std::isfinite(spec.wall_thickness) || !(spec.wall_thickness > 0.0)) {
-    return SpecProblem{"wall_thickness", -1, "expected a thickness > 0 m, found " + Fmt(spec.wall_thickness)};
+    return SpecProblem{"wall_thickness", -1,
+                       "expected a thickness > 0 m, found " + FormatNumber(spec.wall_thickness)};
   }
   if (!std::isfinite(spec.base_thickness) || !(spec.base_thickness > 0.0)) {
-    return SpecProblem{"base_thickness", -1, "expected a thickness > 0 m, found " + Fmt(spec.base_thickness)};
+    return SpecProblem{"base_thickness", -1,
+                       "expected a thickness > 0 m, found " + FormatNumber(spec.base_thickness)};
   }
   return std::nullopt;
 }

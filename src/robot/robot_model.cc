@@ -14,6 +14,7 @@
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
+#include "pourplan/common/format.h"
 
 namespace pourplan::robot {
 namespace {
@@ -64,13 +65,6 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& p) {
   return t;
 }
 
-std::string Fmt(double v) {
-  std::ostringstream ss;
-  ss.precision(6);
-  ss << v;
-  return ss.str();
-}
-
 // A cylinder with a sphere of its radius centred on each end cap is a capsule: merge them,
 // so FCL sees one exact shape instead of three.
 void MergeCapsules(std::vector<CollisionShape>& shapes) {
@@ -111,16 +105,6 @@ const char* ToString(JointType type) {
     case JointType::kFixed: return "fixed";
   }
   return "unknown";
-}
-
-double CollisionShape::BoundingRadius() const {
-  switch (type) {
-    case Type::kSphere: return radius;
-    case Type::kBox: return 0.5 * size.norm();
-    case Type::kCylinder: return std::hypot(radius, 0.5 * length);
-    case Type::kCapsule: return radius + 0.5 * length;
-  }
-  return 0.0;
 }
 
 RobotModel RobotModel::FromUrdfFile(const std::filesystem::path& urdf, const std::string& base_link,
@@ -225,7 +209,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
           j.upper = uj.limits->upper;
           if (!(j.lower <= j.upper)) {
             throw InputError(source + ": joint '" + uj.name + "': expected lower <= upper, found " +
-                             Fmt(j.lower) + " > " + Fmt(j.upper));
+                             FormatNumber(j.lower) + " > " + FormatNumber(j.upper));
           }
         }
         j.velocity = uj.limits ? uj.limits->velocity : 0.0;
@@ -261,7 +245,8 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     if (j.type == JointType::kFixed || j.mimic_dof != -1) continue;
     if (!(j.velocity > 0.0)) {
       throw InputError(source + ": joint '" + j.name +
-                       "': expected a velocity limit > 0 in <limit velocity=...>, found " + Fmt(j.velocity));
+                       "': expected a velocity limit > 0 in <limit velocity=...>, found " +
+                       FormatNumber(j.velocity));
     }
     j.dof = static_cast<int>(m.dof_joints_.size());
     m.dof_joints_.push_back(ji);
@@ -339,7 +324,8 @@ void RobotModel::CheckConfiguration(const Eigen::VectorXd& q, const std::string&
       throw InputError(what + "[" + std::to_string(i) + "]: expected a finite joint value");
     if (q[i] < j.lower - tolerance || q[i] > j.upper + tolerance) {
       throw InputError(what + "[" + std::to_string(i) + "]: joint '" + j.name + "' expected within [" +
-                       Fmt(j.lower) + ", " + Fmt(j.upper) + "], found " + Fmt(q[i]));
+                       FormatNumber(j.lower) + ", " + FormatNumber(j.upper) + "], found " +
+                       FormatNumber(q[i]));
     }
   }
 }

@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/scene.h"
 #include "yaml_reader.h"
@@ -9,13 +10,6 @@
 namespace pourplan::scene {
 namespace fs = std::filesystem;
 namespace {
-
-std::string Fmt(double v) {
-  std::ostringstream ss;
-  ss.precision(6);
-  ss << v;
-  return ss.str();
-}
 
 Pose ReadPose(const YamlReader& in, const YAML::Node& node, const std::string& key) {
   in.ExpectMap(node, key, {"xyz", "rpy"});
@@ -31,7 +25,8 @@ Pose ReadPose(const YamlReader& in, const YAML::Node& node, const std::string& k
 
 double Positive(const YamlReader& in, const YAML::Node& node, const std::string& key, const char* unit) {
   const double v = in.Number(node, key);
-  if (!(v > 0.0)) in.Fail(node, key, std::string("expected a value > 0 ") + unit + ", found " + Fmt(v));
+  if (!(v > 0.0))
+    in.Fail(node, key, std::string("expected a value > 0 ") + unit + ", found " + FormatNumber(v));
   return v;
 }
 
@@ -99,16 +94,18 @@ SourceSpec ReadSource(const YamlReader& in, const YAML::Node& node) {
   if (fill["fraction"]) {
     const double f = in.Number(fill["fraction"], "source.fill.fraction");
     if (!(f > 0.0 && f <= 1.0))
-      in.Fail(fill["fraction"], "source.fill.fraction", "expected a fraction in (0, 1], found " + Fmt(f));
+      in.Fail(fill["fraction"], "source.fill.fraction",
+              "expected a fraction in (0, 1], found " + FormatNumber(f));
     s.fill_volume_m3 = f * capacity;
   } else if (fill["millilitres"]) {
     const double ml = in.Number(fill["millilitres"], "source.fill.millilitres");
     if (!(ml > 0.0))
-      in.Fail(fill["millilitres"], "source.fill.millilitres", "expected a volume > 0 ml, found " + Fmt(ml));
+      in.Fail(fill["millilitres"], "source.fill.millilitres",
+              "expected a volume > 0 ml, found " + FormatNumber(ml));
     if (ml * 1e-6 > capacity * (1 + 1e-12)) {
-      in.Fail(
-          fill["millilitres"], "source.fill.millilitres",
-          "expected at most the container's volume " + Fmt(capacity * 1e6) + " ml, found " + Fmt(ml) + " ml");
+      in.Fail(fill["millilitres"], "source.fill.millilitres",
+              "expected at most the container's volume " + FormatNumber(capacity * 1e6) + " ml, found " +
+                  FormatNumber(ml) + " ml");
     }
     s.fill_volume_m3 = ml * 1e-6;
   } else {
@@ -201,14 +198,14 @@ PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
     p.theta_final_deg = in.Number(node["theta_final_deg"], "planner.theta_final_deg");
     if (!(p.theta_final_deg >= 0 && p.theta_final_deg <= 180)) {
       in.Fail(node["theta_final_deg"], "planner.theta_final_deg",
-              "expected an angle in [0, 180] degrees, found " + Fmt(p.theta_final_deg));
+              "expected an angle in [0, 180] degrees, found " + FormatNumber(p.theta_final_deg));
     }
   }
   if (node["collision_margin_m"]) {
     p.collision_margin_m = in.Number(node["collision_margin_m"], "planner.collision_margin_m");
     if (p.collision_margin_m < 0)
       in.Fail(node["collision_margin_m"], "planner.collision_margin_m",
-              "expected a margin >= 0 m, found " + Fmt(p.collision_margin_m));
+              "expected a margin >= 0 m, found " + FormatNumber(p.collision_margin_m));
   }
   if (node["collision_penalty"]) {
     const std::string s = in.String(node["collision_penalty"], "planner.collision_penalty");
@@ -236,7 +233,8 @@ ValidationSpec ReadValidation(const YamlReader& in, const YAML::Node& node) {
   if (node["settle_s"]) {
     v.settle_s = in.Number(node["settle_s"], "validation.settle_s");
     if (v.settle_s < 0)
-      in.Fail(node["settle_s"], "validation.settle_s", "expected a time >= 0 s, found " + Fmt(v.settle_s));
+      in.Fail(node["settle_s"], "validation.settle_s",
+              "expected a time >= 0 s, found " + FormatNumber(v.settle_s));
   }
   return v;
 }

@@ -43,8 +43,6 @@ struct CollisionShape {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();            ///< box full extents [m]
   double radius = 0.0;                                       ///< [m]
   double length = 0.0;  ///< cylinder length, capsule straight part, along z [m]
-  /// Radius of a sphere about origin.translation() that encloses the shape [m].
-  double BoundingRadius() const;
 };
 
 struct Link {
