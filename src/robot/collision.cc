@@ -115,6 +115,84 @@ ShapeSpec ShapeSpec::Capsule(double radius, double length) {
   return s;
 }
 
+ShapeSpec ShapeSpec::ConvexHull(const std::vector<Eigen::Vector3d>& points) {
+  const std::size_t n = points.size();
+  if (n < 4) throw InputError("convex hull: expected at least 4 points, found " + std::to_string(n));
+  Eigen::Vector3d lo = points[0], hi = points[0];
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double eps = 1e-9 * std::max(1e-12, (hi - lo).norm());
+  struct Plane {
+    Eigen::Vector3d normal;
+    double offset;
+  };
+  std::vector<Plane> planes;
+  std::vector<std::vector<int>> faces;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      for (std::size_t k = j + 1; k < n; ++k) {
+        Eigen::Vector3d normal = (points[j] - points[i]).cross(points[k] - points[i]);
+        if (normal.norm() < eps * eps) continue;
+        normal.normalize();
+        double offset = normal.dot(points[i]);
+        bool below = true, above = true;
+        for (const auto& p : points) {
+          const double side = normal.dot(p) - offset;
+          below = below && side <= eps;
+          above = above && side >= -eps;
+        }
+        if (!below && !above) continue;
+        if (!below) {
+          normal = -normal;
+          offset = -offset;
+        }
+        bool known = false;
+        for (const auto& pl : planes)
+          known = known || (pl.normal.dot(normal) > 1 - 1e-9 && std::abs(pl.offset - offset) < eps);
+        if (known) continue;
+        planes.push_back({normal, offset});
+        // The face: the 2D hull of the points in this plane, counter-clockwise seen from outside.
+        std::vector<int> on;
+        for (std::size_t m = 0; m < n; ++m) {
+          if (std::abs(normal.dot(points[m]) - offset) < eps) on.push_back(static_cast<int>(m));
+        }
+        const Eigen::Vector3d u = (points[j] - points[i]).normalized(), v = normal.cross(u);
+        std::vector<Eigen::Vector2d> flat;
+        for (int m : on) flat.emplace_back(u.dot(points[m]), v.dot(points[m]));
+        std::vector<int> face;
+        for (const auto& h : ConvexHull2d(flat)) {
+          for (std::size_t q = 0; q < on.size(); ++q) {
+            if ((flat[q] - h).norm() < eps) {
+              face.push_back(on[q]);
+              break;
+            }
+          }
+        }
+        faces.push_back(face);
+      }
+    }
+  }
+  if (planes.size() < 4)
+    throw InputError("convex hull: expected points spanning a volume, found them all in one plane");
+  // Keep only the points that are corners of some face (FCL walks the hull's edges).
+  std::vector<int> remap(n, -1);
+  ShapeSpec s;
+  s.type = Type::kConvex;
+  for (auto& f : faces) {
+    for (int& idx : f) {
+      if (remap[static_cast<std::size_t>(idx)] < 0) {
+        remap[static_cast<std::size_t>(idx)] = static_cast<int>(s.vertices.size());
+        s.vertices.push_back(points[static_cast<std::size_t>(idx)]);
+      }
+      idx = remap[static_cast<std::size_t>(idx)];
+    }
+  }
+  s.faces = faces;
+  return s;
+}
+
 ShapeSpec ShapeSpec::RevolvedHull(const std::vector<Eigen::Vector2d>& section, int segments) {
   POURPLAN_DEMAND(segments >= 3 && !section.empty());
   // Hull of the section and its mirror image; its right half, bottom to top, is the profile

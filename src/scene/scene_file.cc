@@ -3,6 +3,7 @@
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/format.h"
+#include "pourplan/robot/collision.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/scene.h"
 #include "yaml_reader.h"
@@ -149,7 +150,7 @@ TableSpec ReadTable(const YamlReader& in, const YAML::Node& node) {
 }
 
 Obstacle ReadObstacle(const YamlReader& in, const YAML::Node& node, const std::string& key) {
-  in.ExpectMap(node, key, {"name", "type", "size", "radius", "length", "pose"});
+  in.ExpectMap(node, key, {"name", "type", "size", "radius", "length", "vertices", "pose"});
   Obstacle o;
   o.name = node["name"] ? in.String(node["name"], key + ".name") : key;
   const YAML::Node type = in.Require(node, key, "type");
@@ -175,8 +176,25 @@ Obstacle ReadObstacle(const YamlReader& in, const YAML::Node& node, const std::s
     o.radius = Positive(in, in.Require(node, key, "radius"), key + ".radius", "m");
     forbid("size");
     forbid("length");
+  } else if (t == "convex") {
+    o.type = ObstacleType::kConvex;
+    const YAML::Node vs = in.Require(node, key, "vertices");
+    if (!vs.IsSequence()) in.Fail(vs, key + ".vertices", "expected a list of [x, y, z] points");
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const auto v = in.Numbers(vs[i], key + ".vertices[" + std::to_string(i) + "]", 3);
+      o.vertices.emplace_back(v[0], v[1], v[2]);
+    }
+    try {
+      (void)robot::ShapeSpec::ConvexHull(o.vertices);
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      in.Fail(vs, key + ".vertices", m.substr(m.find(": ") + 2));
+    }
+    forbid("size");
+    forbid("radius");
+    forbid("length");
   } else {
-    in.Fail(type, key + ".type", "expected one of box, cylinder, sphere, capsule, found '" + t + "'");
+    in.Fail(type, key + ".type", "expected one of box, cylinder, sphere, capsule, convex, found '" + t + "'");
   }
   o.pose = ReadPose(in, in.Require(node, key, "pose"), key + ".pose");
   return o;
@@ -247,6 +265,7 @@ const char* ToString(ObstacleType type) {
     case ObstacleType::kCylinder: return "cylinder";
     case ObstacleType::kSphere: return "sphere";
     case ObstacleType::kCapsule: return "capsule";
+    case ObstacleType::kConvex: return "convex";
   }
   return "unknown";
 }

@@ -21,6 +21,7 @@ robot::CollisionWorld BuildCollisionWorld(const Scene& scene) {
       case ObstacleType::kCylinder: shape = robot::ShapeSpec::Cylinder(o.radius, o.length); break;
       case ObstacleType::kSphere: shape = robot::ShapeSpec::Sphere(o.radius); break;
       case ObstacleType::kCapsule: shape = robot::ShapeSpec::Capsule(o.radius, o.length); break;
+      case ObstacleType::kConvex: shape = robot::ShapeSpec::ConvexHull(o.vertices); break;
     }
     world.Add(o.name, shape, o.pose.ToIsometry());
   }

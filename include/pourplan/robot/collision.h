@@ -32,6 +32,10 @@ struct ShapeSpec {
   static ShapeSpec Sphere(double radius);
   static ShapeSpec Cylinder(double radius, double length);
   static ShapeSpec Capsule(double radius, double length);
+  /// The convex hull of `points` [m] (at least 4, not all in one plane; throws InputError
+  /// otherwise), with polygon faces. Brute force over point triples: meant for obstacles of
+  /// tens of points, not meshes.
+  static ShapeSpec ConvexHull(const std::vector<Eigen::Vector3d>& points);
   /// The convex hull of a solid of revolution about z whose half cross-section is `section`
   /// ((r, z) points, r >= 0), as a polyhedron with `segments` sides circumscribing it, so the
   /// hull contains the true solid. Used for containers (their outer hull, opening closed).

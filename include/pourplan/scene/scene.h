@@ -54,7 +54,7 @@ struct LiquidSpec {
   std::optional<std::filesystem::path> model;  ///< identified reduced model file
 };
 
-enum class ObstacleType { kBox, kCylinder, kSphere, kCapsule };
+enum class ObstacleType { kBox, kCylinder, kSphere, kCapsule, kConvex };
 const char* ToString(ObstacleType type);
 
 struct Obstacle {
@@ -63,6 +63,7 @@ struct Obstacle {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box full extents [m]
   double radius = 0.0;                             ///< cylinder, sphere, capsule [m]
   double length = 0.0;                             ///< cylinder, capsule: along local z [m]
+  std::vector<Eigen::Vector3d> vertices;           ///< convex: hull points in the obstacle frame [m]
   Pose pose;                                       ///< centre in the world
 };
 

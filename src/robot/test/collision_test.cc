@@ -5,6 +5,7 @@
 #include <random>
 
 #include "arms.h"
+#include "pourplan/common/error.h"
 
 namespace pourplan::robot {
 namespace {
@@ -143,6 +144,27 @@ TEST(CollisionTest, RevolvedHullContainsTheContainerAndClosesItsOpening) {
     EXPECT_LE(all[0].distance, exact + 1e-6);
     EXPECT_GE(all[0].distance, exact - 0.043 * (1 / std::cos(M_PI / 24) - 1) - 1e-6);
   }
+}
+
+TEST(CollisionTest, ConvexHullOfACubeActsAsTheBox) {
+  // The 8 corners, plus a face centre and the body centre that are not corners.
+  std::vector<Eigen::Vector3d> pts;
+  for (int c = 0; c < 8; ++c) pts.emplace_back(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.1 : -0.1);
+  pts.emplace_back(0, 0, 0.1);
+  pts.emplace_back(0, 0, 0);
+  const ShapeSpec hull = ShapeSpec::ConvexHull(pts);
+  EXPECT_EQ(hull.vertices.size(), 8u);
+  EXPECT_EQ(hull.faces.size(), 6u);
+  for (const auto& f : hull.faces) EXPECT_EQ(f.size(), 4u);
+  const RobotModel probe = Probe("<sphere radius=\"0.1\"/>");
+  CollisionWorld world;
+  world.Add("hull", hull, Eigen::Isometry3d::Identity());
+  CheckCases(probe, world,
+             {{"apart", {0.2, 0.1, 0.5}, 0.3, {0.2, 0.1, 0.4}, {0.2, 0.1, 0.1}, {0, 0, 1}},
+              {"beside", {0.7, 0.0, 0.0}, 0.1, {0.6, 0, 0}, {0.5, 0, 0}, {1, 0, 0}}},
+             1e-6);
+  EXPECT_THROW(ShapeSpec::ConvexHull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), InputError);
+  EXPECT_THROW(ShapeSpec::ConvexHull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}), InputError);
 }
 
 TEST(CollisionTest, PandaDistanceGradientMatchesFiniteDifferences) {

@@ -78,6 +78,12 @@ TEST_F(SceneFileTest, LoadsAMinimalSceneWithDefaults) {
   EXPECT_EQ(s.obstacles[0].type, ObstacleType::kBox);
   EXPECT_EQ(s.obstacles[0].name, "obstacles[0]");
   EXPECT_DOUBLE_EQ(s.obstacles[1].radius, 0.05);
+  const Scene c =
+      LoadSceneFile(Write("convex.yaml", kScene + "  - {type: convex, vertices: [[0, 0, 0], [0.1, 0, 0], "
+                                                  "[0, 0.1, 0], [0, 0, 0.1]], pose: {xyz: [0.4, 0, 0]}}\n"));
+  ASSERT_EQ(c.obstacles.size(), 3u);
+  EXPECT_EQ(c.obstacles[2].type, ObstacleType::kConvex);
+  EXPECT_EQ(c.obstacles[2].vertices.size(), 4u);
   EXPECT_EQ(s.planner.waypoints, 100);
   EXPECT_FALSE(s.table.has_value());
 }
@@ -118,7 +124,12 @@ TEST_F(SceneFileTest, EachBadInputHasOneClearMessage) {
             "scene.yaml:12: target.container: expected a container file or a built-in container name, "
             "found 'teapot'");
   EXPECT_EQ(ErrorOf(Replace(kScene, "type: sphere", "type: cone")),
-            "scene.yaml:17: obstacles[1].type: expected one of box, cylinder, sphere, capsule, found 'cone'");
+            "scene.yaml:17: obstacles[1].type: expected one of box, cylinder, sphere, capsule, convex, found "
+            "'cone'");
+  EXPECT_EQ(
+      ErrorOf(kScene + "  - {type: convex, vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]], "
+                       "pose: {xyz: [0, 0, 0]}}\n"),
+      "scene.yaml:18: obstacles[2].vertices: expected points spanning a volume, found them all in one plane");
   EXPECT_EQ(ErrorOf(Replace(kScene, "size: [0.1, 0.2, 0.3]", "size: [0.1, 0.2]")),
             "scene.yaml:16: obstacles[0].size: expected a list of 3 numbers, found 2");
   EXPECT_EQ(ErrorOf(Replace(kScene, "density: 1000", "density: -5")),
