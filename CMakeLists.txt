@@ -38,6 +38,7 @@ endif()
 add_subdirectory(src/common)
 add_subdirectory(src/geometry)
 add_subdirectory(src/robot)
+add_subdirectory(src/fluid)
 add_subdirectory(src/scene)
 add_subdirectory(apps)
 

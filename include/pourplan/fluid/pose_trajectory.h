@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// A rigid body's pose over time, from samples: translation linear and rotation slerped
+/// between samples, so the body's velocity at a point is the rigid-body velocity v + w x r
+/// of the segment it is in. Sample densely (100 Hz or more) for a smooth motion.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace pourplan::fluid {
+
+class PoseTrajectory {
+ public:
+  /// A body that never moves.
+  static PoseTrajectory Constant(const Eigen::Isometry3d& pose);
+  /// Samples at strictly increasing `times` [s]; throws InputError when sizes differ, there
+  /// are none, or the times do not increase.
+  PoseTrajectory(std::vector<double> times, std::vector<Eigen::Isometry3d> poses);
+
+  /// Pose at time t [s] (held before the first and after the last sample).
+  Eigen::Isometry3d Pose(double t) const;
+  /// Linear velocity of the body origin [m/s] and angular velocity [rad/s], world frame.
+  void Twist(double t, Eigen::Vector3d* linear, Eigen::Vector3d* angular) const;
+  /// Velocity [m/s] at time t of the world point x moving with the body.
+  Eigen::Vector3d PointVelocity(double t, const Eigen::Vector3d& x) const;
+
+  double start_time() const { return times_.front(); }
+  double end_time() const { return times_.back(); }
+
+ private:
+  PoseTrajectory() = default;
+  std::size_t Segment(double t) const;
+  std::vector<double> times_;
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<Eigen::Quaterniond> rotations_;
+};
+
+}  // namespace pourplan::fluid

@@ -1,0 +1,103 @@
+#pragma once
+/// \file
+/// The full liquid simulator: particles on a 3D MAC grid (FLIP/PIC, Zhu & Bridson 2005) with
+/// variational solid boundaries (Batty, Bertails & Bridson 2007) for moving containers, a
+/// ghost-fluid free surface, and a MIC(0)-preconditioned conjugate gradient pressure solve
+/// over liquid cells only.
+///
+/// A step reads like the algorithm:
+///   AdvectParticles   move particles through the grid velocity, swept against the solids in
+///                     each solid's own frame so none tunnels through a thin wall;
+///   UpdateSolids      solid distances at grid nodes and open-face fractions at t + dt;
+///   TransferToGrid    particle velocities to the MAC faces (trilinear weights);
+///   ApplyBodyForces   gravity;
+///   Project           make the velocity divergence-free against moving walls;
+///   Extrapolate       carry velocities into air and solid faces (no normal flow into walls);
+///   TransferToParticles  FLIP/PIC blend back to the particles.
+///
+/// References: Y. Zhu, R. Bridson, "Animating sand as a fluid", SIGGRAPH 2005;
+/// C. Batty, F. Bertails, R. Bridson, "A fast variational framework for accurate solid-fluid
+/// coupling", SIGGRAPH 2007; R. Bridson, "Fluid Simulation for Computer Graphics", 2nd ed.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pourplan/fluid/solids.h"
+
+namespace pourplan::fluid {
+
+struct SimulatorOptions {
+  double dx = 0.005;            ///< cell size [m], > 0
+  double cfl = 1.0;             ///< the most cells a particle or wall moves in a step, (0, 5]
+  double max_dt = 1.0 / 120.0;  ///< longest step [s]
+  double flip_ratio = 0.95;     ///< 0 = PIC, 1 = pure FLIP
+  int particles_per_cell = 8;   ///< seeding density, jittered
+  double density = 1000.0;      ///< [kg/m^3]
+  double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)
+  int pcg_max_iterations = 2000;
+  unsigned seed = 1;            ///< particle jitter
+  /// Throws InputError naming the field when an option is out of range.
+  void Validate() const;
+};
+
+/// Where the particles are; every particle is in exactly one of in_source, in_target,
+/// spilled and in_flight (in_solid counts those of any class found inside a solid).
+struct ParticleCounts {
+  int total = 0;
+  int in_source = 0;   ///< inside the source container's bounding volume B
+  int in_target = 0;   ///< inside the target container's B
+  int spilled = 0;     ///< left the domain
+  int in_flight = 0;   ///< the rest: between containers
+  int in_solid = 0;    ///< found inside a solid after a step (should stay 0)
+};
+
+struct StepReport {
+  double time = 0.0;             ///< [s] at the end of the step
+  double dt = 0.0;               ///< [s]
+  double volume_in_source = 0.0; ///< [m^3], particles in B times the particle volume
+  double v_out = 0.0;            ///< mean speed [m/s] of particles in B last step and out of it now
+  int left_source = 0;           ///< how many did that
+  ParticleCounts counts;
+  double max_speed = 0.0;        ///< [m/s]
+  int pressure_iterations = 0;
+  double pressure_residual = 0.0;  ///< relative, max norm
+  bool pressure_converged = true;
+  int liquid_cells = 0;
+};
+
+class Simulator {
+ public:
+  /// The domain box (world frame) is padded to whole cells; `source` is required, `target`
+  /// may be null. Throws InputError for invalid options or an empty domain.
+  Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d& domain,
+            std::shared_ptr<const ContainerSolid> source, std::shared_ptr<const ContainerSolid> target,
+            std::vector<std::shared_ptr<const Solid>> obstacles);
+  ~Simulator();
+
+  /// Seeds liquid in the source container (at its pose at the current time) up to the level,
+  /// along its axis, that holds `volume` [m^3]; returns the seeded particle volume.
+  double FillSource(double volume);
+  /// Seeds liquid in a world box (cells whose centre is in the box and outside all solids).
+  double FillBox(const Eigen::AlignedBox3d& box);
+
+  /// Advances by one step of at most `max_dt` [s] (and the CFL limit).
+  StepReport Step(double max_dt);
+
+  double time() const;
+  double particle_volume() const;
+  ParticleCounts Count() const;
+  /// Particle positions and velocities (world), spilled ones included.
+  const std::vector<Eigen::Vector3d>& positions() const;
+  const std::vector<Eigen::Vector3d>& velocities() const;
+  /// Mean particle speed relative to `solid` [m/s] (for rest tests).
+  double MeanSpeedRelativeTo(const Solid& solid) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pourplan::fluid

@@ -1,0 +1,76 @@
+#pragma once
+/// \file
+/// The solids the liquid meets, as exact signed distances (negative inside the solid) with
+/// rigid-body velocities: containers moving along a pose trajectory or fixed, boxes, and the
+/// table top.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pourplan/fluid/pose_trajectory.h"
+#include "pourplan/geometry/container.h"
+
+namespace pourplan::fluid {
+
+class Solid {
+ public:
+  virtual ~Solid() = default;
+  /// Signed distance [m] at world point x at time t (negative inside).
+  virtual double Distance(const Eigen::Vector3d& x, double t) const = 0;
+  /// Velocity [m/s] of the solid's material at world point x at time t.
+  virtual Eigen::Vector3d Velocity(const Eigen::Vector3d& x, double t) const = 0;
+  /// The thinnest part of the solid [m]: the swept particle test steps at a quarter of it.
+  virtual double Thinnest() const = 0;
+  /// Moves world point x at time t0 to where the same material point is at time t1.
+  virtual Eigen::Vector3d Carry(const Eigen::Vector3d& x, double t0, double t1) const = 0;
+  virtual const std::string& name() const = 0;
+  /// A sphere enclosing the solid at time t (to skip distance queries far from it).
+  virtual void Bounds(double t, Eigen::Vector3d* centre, double* radius) const = 0;
+};
+
+/// A container (wall + base) whose local frame follows `motion`.
+class ContainerSolid : public Solid {
+ public:
+  ContainerSolid(std::string name, geometry::Container container, PoseTrajectory motion);
+  double Distance(const Eigen::Vector3d& x, double t) const override;
+  Eigen::Vector3d Velocity(const Eigen::Vector3d& x, double t) const override;
+  double Thinnest() const override;
+  Eigen::Vector3d Carry(const Eigen::Vector3d& x, double t0, double t1) const override;
+  const std::string& name() const override { return name_; }
+  void Bounds(double t, Eigen::Vector3d* centre, double* radius) const override;
+
+  const geometry::Container& container() const { return container_; }
+  const PoseTrajectory& motion() const { return motion_; }
+  /// True when world point x is inside the container's bounding volume B at time t.
+  bool InsideBoundingVolume(const Eigen::Vector3d& x, double t) const;
+
+ private:
+  std::string name_;
+  geometry::Container container_;
+  PoseTrajectory motion_;
+};
+
+/// A fixed box of full extents `size` at `pose`.
+class BoxSolid : public Solid {
+ public:
+  BoxSolid(std::string name, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose);
+  double Distance(const Eigen::Vector3d& x, double t) const override;
+  Eigen::Vector3d Velocity(const Eigen::Vector3d&, double) const override { return Eigen::Vector3d::Zero(); }
+  double Thinnest() const override { return half_.minCoeff() * 2; }
+  Eigen::Vector3d Carry(const Eigen::Vector3d& x, double, double) const override { return x; }
+  const std::string& name() const override { return name_; }
+  void Bounds(double, Eigen::Vector3d* centre, double* radius) const override {
+    *centre = pose_.translation();
+    *radius = half_.norm();
+  }
+
+ private:
+  std::string name_;
+  Eigen::Vector3d half_;
+  Eigen::Isometry3d pose_;
+  Eigen::Isometry3d inverse_;
+};
+
+}  // namespace pourplan::fluid

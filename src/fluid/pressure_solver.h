@@ -1,0 +1,29 @@
+#pragma once
+// The pressure Poisson system over liquid cells only, in the grid's lexicographic order, and
+// its MIC(0)-preconditioned conjugate gradient solve (Bridson 2015, ch. 5).
+
+#include <array>
+#include <vector>
+
+namespace pourplan::fluid {
+
+struct PoissonSystem {
+  // Row r: diag[r] p_r + sum over the six neighbours n of off[r][n] p_n = rhs[r]. Neighbour
+  // rows are -1 where the neighbour is not an unknown. Order: -x, +x, -y, +y, -z, +z.
+  std::vector<double> diag;
+  std::vector<std::array<double, 6>> off;
+  std::vector<std::array<int, 6>> nbr;
+  std::vector<double> rhs;
+  int size() const { return static_cast<int>(diag.size()); }
+};
+
+struct PcgResult {
+  int iterations = 0;
+  double residual = 0.0;  // max norm, relative to the right-hand side's
+  bool converged = false;
+};
+
+/// Solves into `p` (resized, zero start). The system must be symmetric positive (semi)definite.
+PcgResult SolvePcg(const PoissonSystem& a, double tolerance, int max_iterations, std::vector<double>* p);
+
+}  // namespace pourplan::fluid

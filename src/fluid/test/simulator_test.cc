@@ -1,0 +1,99 @@
+#include "pourplan/fluid/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pourplan/common/math.h"
+
+namespace pourplan::fluid {
+namespace {
+
+geometry::Container Cup() {
+  return geometry::Container(geometry::ContainerSpec{"cup", {{0.04, 0.0}, {0.04, 0.12}}, 0.004, 0.005});
+}
+
+Eigen::AlignedBox3d BoxAround(double half, double lo, double hi) {
+  return Eigen::AlignedBox3d(Eigen::Vector3d(-half, -half, lo), Eigen::Vector3d(half, half, hi));
+}
+
+TEST(SimulatorTest, HydrostaticRestInAStaticCup) {
+  auto cup = std::make_shared<ContainerSolid>("cup", Cup(), PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+  SimulatorOptions o;
+  o.dx = 0.005;
+  Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
+  const double seeded = sim.FillSource(300e-6);
+  EXPECT_NEAR(seeded / 300e-6, 1.0, 0.08);
+  const int total = sim.Count().total;
+  StepReport r;
+  while (sim.time() < 0.5) {
+    r = sim.Step(1.0 / 60);
+    ASSERT_TRUE(r.pressure_converged) << "t " << r.time;
+  }
+  EXPECT_EQ(r.counts.total, total);
+  EXPECT_EQ(r.counts.in_source, total);
+  EXPECT_EQ(r.counts.spilled, 0);
+  EXPECT_EQ(r.counts.in_solid, 0);
+  EXPECT_LT(sim.MeanSpeedRelativeTo(*cup), 0.005);
+  // The surface stays flat: the highest particles lie within a cell of each other.
+  double top_inner = -1, top_outer = -1;
+  for (const auto& x : sim.positions()) {
+    const double rho = std::hypot(x.x(), x.y());
+    (rho < 0.015 ? top_inner : top_outer) = std::max(rho < 0.015 ? top_inner : top_outer, x.z());
+  }
+  EXPECT_NEAR(top_inner, top_outer, o.dx);
+}
+
+TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsOpening) {
+  // A 90 % full cup turned upside down in half a second about its centre, for walls from
+  // 0.8 to 3 cells thick: every particle is accounted for at every step, none is
+  // ever inside a wall, and every particle that leaves the cup's interior B does so at the
+  // opening (its position in the cup's frame is then at the opening's height or beyond).
+  for (double wall : {0.004, 0.015}) {
+    std::vector<double> times;
+    std::vector<Eigen::Isometry3d> poses;
+    for (int i = 0; i <= 50; ++i) {
+      const double t = i * 0.01;
+      const double angle = kPi * std::min(1.0, t / 0.5);
+      Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+      p.translation() = Eigen::Vector3d(0, 0, 0.06);
+      p.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      p = p * Eigen::Translation3d(0, 0, -0.06);
+      times.push_back(t);
+      poses.push_back(p);
+    }
+    auto cup = std::make_shared<ContainerSolid>(
+        "cup", geometry::Container(geometry::ContainerSpec{"cup", {{0.04, 0.0}, {0.04, 0.12}}, wall, wall}),
+        PoseTrajectory(times, poses));
+    SimulatorOptions o;
+    o.dx = 0.005;
+    Simulator sim(o, BoxAround(0.09, -0.05, 0.18), cup, nullptr, {});
+    sim.FillSource(0.9 * cup->container().bounding_volume());
+    const int total = sim.Count().total;
+    std::vector<char> inside(sim.positions().size());
+    for (std::size_t p = 0; p < inside.size(); ++p) inside[p] = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
+    int worst_in_solid = 0, through_wall = 0, left = 0;
+    while (sim.time() < 0.5) {
+      const StepReport r = sim.Step(1.0 / 60);
+      const auto& c = r.counts;
+      ASSERT_EQ(c.in_source + c.in_target + c.spilled + c.in_flight, total);
+      worst_in_solid = std::max(worst_in_solid, c.in_solid);
+      const Eigen::Isometry3d to_local = cup->motion().Pose(sim.time()).inverse();
+      for (std::size_t p = 0; p < inside.size(); ++p) {
+        const bool now = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
+        if (inside[p] && !now) {
+          ++left;
+          const Eigen::Vector3d q = to_local * sim.positions()[p];
+          if (q.z() < 0.12 - 2 * o.dx) ++through_wall;
+        }
+        inside[p] = now;
+      }
+    }
+    EXPECT_EQ(worst_in_solid, 0) << "wall " << wall;
+    EXPECT_EQ(through_wall, 0) << "wall " << wall << ", of " << left << " that left";
+    EXPECT_GT(left, total / 4) << "wall " << wall;
+  }
+}
+
+}  // namespace
+}  // namespace pourplan::fluid
