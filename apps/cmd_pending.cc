@@ -23,8 +23,6 @@ void AddPending(CLI::App& app, Action* action, const char* name, const char* des
 }  // namespace
 
 void RegisterPending(CLI::App& app, Action* action) {
-  AddPending(app, action, "simulate", "Run the full 3D FLIP/APIC liquid simulator",
-             "the full liquid simulator is the next module (docs/roadmap.md)");
   AddPending(app, action, "identify", "Fit the reduced outflow model g(theta, vol) from simulated pours",
              "identification needs the full simulator first (docs/roadmap.md)");
   AddPending(app, action, "plan", "Plan a pour for a scene (trust-region SQP, the paper's Algorithm 1)",

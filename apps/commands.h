@@ -21,6 +21,7 @@ using Action = std::function<int()>;
 void RegisterTables(CLI::App& app, Action* action);
 void RegisterDemo(CLI::App& app, Action* action);
 void RegisterRobot(CLI::App& app, Action* action);
+void RegisterSimulate(CLI::App& app, Action* action);
 void RegisterPending(CLI::App& app, Action* action);
 
 }  // namespace pourplan::apps

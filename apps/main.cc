@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   RegisterTables(app, &action);
   RegisterDemo(app, &action);
   RegisterRobot(app, &action);
+  RegisterSimulate(app, &action);
   RegisterPending(app, &action);
   try {
     app.parse(argc, argv);

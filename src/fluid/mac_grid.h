@@ -47,13 +47,17 @@ struct MacGrid {
   }
   std::size_t FaceIndex(int a, int i, int j, int k) const {
     return static_cast<std::size_t>(i) +
-           static_cast<std::size_t>(FaceDim(a, 0)) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(FaceDim(a, 1)) * k);
+           static_cast<std::size_t>(FaceDim(a, 0)) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(FaceDim(a, 1)) * k);
   }
   std::size_t CellIndex(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * k);
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(nx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * k);
   }
   std::size_t NodeIndex(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(nx + 1) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny + 1) * k);
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(nx + 1) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny + 1) * k);
   }
   // World position of face (a; i, j, k), of a cell centre, of a node.
   Eigen::Vector3d FacePosition(int a, int i, int j, int k) const {
@@ -61,7 +65,9 @@ struct MacGrid {
     p[a] -= 0.5;
     return origin + dx * p;
   }
-  Eigen::Vector3d CellCentre(int i, int j, int k) const { return origin + dx * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5); }
+  Eigen::Vector3d CellCentre(int i, int j, int k) const {
+    return origin + dx * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5);
+  }
   Eigen::Vector3d NodePosition(int i, int j, int k) const { return origin + dx * Eigen::Vector3d(i, j, k); }
 
   // Trilinear interpolation of a face field of component a at world point x.

@@ -22,7 +22,8 @@ PoseTrajectory::PoseTrajectory(std::vector<double> times, std::vector<Eigen::Iso
   }
   for (std::size_t i = 1; i < times_.size(); ++i) {
     if (!(times_[i] > times_[i - 1])) {
-      throw InputError("pose trajectory: times[" + std::to_string(i) + "]: expected times strictly increasing");
+      throw InputError("pose trajectory: times[" + std::to_string(i) +
+                       "]: expected times strictly increasing");
     }
   }
   for (const auto& p : poses) {

@@ -24,7 +24,8 @@ void Multiply(const PoissonSystem& a, const std::vector<double>& x, std::vector<
     double s = a.diag[static_cast<std::size_t>(r)] * x[static_cast<std::size_t>(r)];
     for (int d = 0; d < 6; ++d) {
       const int c = a.nbr[static_cast<std::size_t>(r)][static_cast<std::size_t>(d)];
-      if (c >= 0) s += a.off[static_cast<std::size_t>(r)][static_cast<std::size_t>(d)] * x[static_cast<std::size_t>(c)];
+      if (c >= 0)
+        s += a.off[static_cast<std::size_t>(r)][static_cast<std::size_t>(d)] * x[static_cast<std::size_t>(c)];
     }
     (*y)[static_cast<std::size_t>(r)] = s;
   }
@@ -46,9 +47,10 @@ void BuildPreconditioner(const PoissonSystem& a, std::vector<double>* inv_e) {
       const auto& lo = a.off[static_cast<std::size_t>(l)];
       const double il = (*inv_e)[static_cast<std::size_t>(l)];
       const double c = lo[static_cast<std::size_t>(d + 1)];  // coupling lower -> r
-      double other = 0.0;                                  // the lower row's other upper couplings
+      double other = 0.0;                                    // the lower row's other upper couplings
       for (int d2 = 1; d2 < 6; d2 += 2) {
-        if (d2 != d + 1 && a.nbr[static_cast<std::size_t>(l)][static_cast<std::size_t>(d2)] >= 0) other += lo[static_cast<std::size_t>(d2)];
+        if (d2 != d + 1 && a.nbr[static_cast<std::size_t>(l)][static_cast<std::size_t>(d2)] >= 0)
+          other += lo[static_cast<std::size_t>(d2)];
       }
       e -= c * c * il * il + kTau * c * other * il * il;
     }
@@ -57,8 +59,8 @@ void BuildPreconditioner(const PoissonSystem& a, std::vector<double>* inv_e) {
   }
 }
 
-void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_e, const std::vector<double>& r,
-                         std::vector<double>* z, std::vector<double>* q) {
+void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_e,
+                         const std::vector<double>& r, std::vector<double>* z, std::vector<double>* q) {
   const int n = a.size();
   // Solve L q = r (forward).
   for (int i = 0; i < n; ++i) {
@@ -66,7 +68,9 @@ void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_
     const auto& nb = a.nbr[static_cast<std::size_t>(i)];
     for (int d = 0; d < 6; d += 2) {
       const int l = nb[static_cast<std::size_t>(d)];
-      if (l >= 0) t -= a.off[static_cast<std::size_t>(l)][static_cast<std::size_t>(d + 1)] * inv_e[static_cast<std::size_t>(l)] * (*q)[static_cast<std::size_t>(l)];
+      if (l >= 0)
+        t -= a.off[static_cast<std::size_t>(l)][static_cast<std::size_t>(d + 1)] *
+             inv_e[static_cast<std::size_t>(l)] * (*q)[static_cast<std::size_t>(l)];
     }
     (*q)[static_cast<std::size_t>(i)] = t * inv_e[static_cast<std::size_t>(i)];
   }
@@ -76,7 +80,9 @@ void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_
     const auto& nb = a.nbr[static_cast<std::size_t>(i)];
     for (int d = 1; d < 6; d += 2) {
       const int u = nb[static_cast<std::size_t>(d)];
-      if (u >= 0) t -= a.off[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)] * inv_e[static_cast<std::size_t>(i)] * (*z)[static_cast<std::size_t>(u)];
+      if (u >= 0)
+        t -= a.off[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)] *
+             inv_e[static_cast<std::size_t>(i)] * (*z)[static_cast<std::size_t>(u)];
     }
     (*z)[static_cast<std::size_t>(i)] = t * inv_e[static_cast<std::size_t>(i)];
   }

@@ -26,12 +26,16 @@ double TriangleInside(double a, double b, double c) {
   if (n == 3) return 1.0;
   // Rotate so that the odd one out is first.
   if (n == 1) {
-    if (b < 0) std::swap(a, b);
-    else if (c < 0) std::swap(a, c);
+    if (b < 0)
+      std::swap(a, b);
+    else if (c < 0)
+      std::swap(a, c);
     return (a / (a - b)) * (a / (a - c));
   }
-  if (b >= 0) std::swap(a, b);
-  else if (c >= 0) std::swap(a, c);
+  if (b >= 0)
+    std::swap(a, b);
+  else if (c >= 0)
+    std::swap(a, c);
   return 1.0 - (a / (a - b)) * (a / (a - c));
 }
 
@@ -55,13 +59,15 @@ double FractionInside(double a, double b) {
 
 void SimulatorOptions::Validate() const {
   auto fail = [](const std::string& field, const std::string& expected, double found) {
-    throw InputError("simulator options: " + field + ": expected " + expected + ", found " + FormatNumber(found));
+    throw InputError("simulator options: " + field + ": expected " + expected + ", found " +
+                     FormatNumber(found));
   };
   if (!(dx > 0)) fail("dx", "a cell size > 0 m", dx);
   if (!(cfl > 0 && cfl <= 5)) fail("cfl", "a number in (0, 5]", cfl);
   if (!(max_dt > 0)) fail("max_dt", "a time > 0 s", max_dt);
   if (!(flip_ratio >= 0 && flip_ratio <= 1)) fail("flip_ratio", "a number in [0, 1]", flip_ratio);
-  if (particles_per_cell < 1 || particles_per_cell > 64) fail("particles_per_cell", "1 to 64", particles_per_cell);
+  if (particles_per_cell < 1 || particles_per_cell > 64)
+    fail("particles_per_cell", "1 to 64", particles_per_cell);
   if (!(density > 0)) fail("density", "a density > 0 kg/m^3", density);
   if (!(pcg_tolerance > 0 && pcg_tolerance < 1)) fail("pcg_tolerance", "a number in (0, 1)", pcg_tolerance);
   if (pcg_max_iterations < 1) fail("pcg_max_iterations", "at least 1", pcg_max_iterations);
@@ -231,7 +237,8 @@ struct Simulator::Impl {
               const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
               int which = -1;
               SolidDistance(p, t, &which);
-              if (which >= 0) grid.face_solid[a][f] = solids[static_cast<std::size_t>(which)]->Velocity(p, t)[a];
+              if (which >= 0)
+                grid.face_solid[a][f] = solids[static_cast<std::size_t>(which)]->Velocity(p, t)[a];
             }
             // The domain's walls are open: liquid leaving it is counted as spilled.
           }
@@ -313,8 +320,8 @@ struct Simulator::Impl {
       for (int j = 0; j < grid.ny; ++j)
         for (int i = 0; i < grid.nx; ++i) {
           if (grid.liquid_phi[grid.CellIndex(i, j, k)] >= 0) continue;
-          const double total = open(0, i, j, k) + open(0, i + 1, j, k) + open(1, i, j, k) + open(1, i, j + 1, k) +
-                               open(2, i, j, k) + open(2, i, j, k + 1);
+          const double total = open(0, i, j, k) + open(0, i + 1, j, k) + open(1, i, j, k) +
+                               open(1, i, j + 1, k) + open(2, i, j, k) + open(2, i, j, k + 1);
           if (total <= 0) continue;
           row[grid.CellIndex(i, j, k)] = sys.size();
           sys.diag.push_back(0.0);
@@ -342,7 +349,8 @@ struct Simulator::Impl {
             if (w <= 0) continue;
             int n[3] = {i, j, k};
             n[a] += side == 1 ? 1 : -1;
-            const bool inside = n[0] >= 0 && n[1] >= 0 && n[2] >= 0 && n[0] < grid.nx && n[1] < grid.ny && n[2] < grid.nz;
+            const bool inside =
+                n[0] >= 0 && n[1] >= 0 && n[2] >= 0 && n[0] < grid.nx && n[1] < grid.ny && n[2] < grid.nz;
             const double phi_n = inside ? grid.liquid_phi[grid.CellIndex(n[0], n[1], n[2])] : 3 * dx;
             const int rn = inside ? row[grid.CellIndex(n[0], n[1], n[2])] : -1;
             if (phi_n < 0 && rn >= 0) {
@@ -367,7 +375,11 @@ struct Simulator::Impl {
             if (grid.face_weight[a][fi] <= 0) continue;
             int lo[3] = {i, j, k};
             lo[a] -= 1;
-            const bool has_lo = lo[a] >= 0, has_hi = (a == 0 ? i : a == 1 ? j : k) < (a == 0 ? grid.nx : a == 1 ? grid.ny : grid.nz);
+            const bool has_lo = lo[a] >= 0, has_hi = (a == 0   ? i
+                                                      : a == 1 ? j
+                                                               : k) < (a == 0   ? grid.nx
+                                                                       : a == 1 ? grid.ny
+                                                                                : grid.nz);
             const double phi_lo = has_lo ? grid.liquid_phi[grid.CellIndex(lo[0], lo[1], lo[2])] : 3 * dx;
             const double phi_hi = has_hi ? grid.liquid_phi[grid.CellIndex(i, j, k)] : 3 * dx;
             if (!(phi_lo < 0 || phi_hi < 0)) continue;
@@ -400,7 +412,8 @@ struct Simulator::Impl {
               if (valid[f]) continue;
               double sum = 0;
               int count = 0;
-              const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+              const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k},
+                                    {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
               for (const auto& n : nb) {
                 if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
                 const std::size_t g = grid.FaceIndex(a, n[0], n[1], n[2]);
@@ -448,9 +461,13 @@ struct Simulator::Impl {
       double r;
       s->Bounds(t, &c, &r);
       // The fastest point of a rigid body within its bounding sphere: |v| + |w| r.
-      Eigen::Vector3d probe[7] = {c, c + r * Eigen::Vector3d::UnitX(), c - r * Eigen::Vector3d::UnitX(),
-                                  c + r * Eigen::Vector3d::UnitY(), c - r * Eigen::Vector3d::UnitY(),
-                                  c + r * Eigen::Vector3d::UnitZ(), c - r * Eigen::Vector3d::UnitZ()};
+      Eigen::Vector3d probe[7] = {c,
+                                  c + r * Eigen::Vector3d::UnitX(),
+                                  c - r * Eigen::Vector3d::UnitX(),
+                                  c + r * Eigen::Vector3d::UnitY(),
+                                  c - r * Eigen::Vector3d::UnitY(),
+                                  c + r * Eigen::Vector3d::UnitZ(),
+                                  c - r * Eigen::Vector3d::UnitZ()};
       for (const auto& q : probe) m = std::max(m, s->Velocity(q, t).norm());
     }
     return m;
@@ -458,7 +475,8 @@ struct Simulator::Impl {
 };
 
 Simulator::Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d& domain,
-                     std::shared_ptr<const ContainerSolid> source, std::shared_ptr<const ContainerSolid> target,
+                     std::shared_ptr<const ContainerSolid> source,
+                     std::shared_ptr<const ContainerSolid> target,
                      std::vector<std::shared_ptr<const Solid>> obstacles)
     : impl_(std::make_unique<Impl>()) {
   options.Validate();
@@ -495,8 +513,8 @@ double Simulator::FillSource(double volume) {
   Impl& m = *impl_;
   const auto& c = m.source->container();
   if (!(volume > 0 && volume <= c.bounding_volume())) {
-    throw InputError("simulator: fill volume: expected (0, " + FormatNumber(c.bounding_volume()) + "] m^3, found " +
-                     FormatNumber(volume));
+    throw InputError("simulator: fill volume: expected (0, " + FormatNumber(c.bounding_volume()) +
+                     "] m^3, found " + FormatNumber(volume));
   }
   // The level along the axis that holds `volume` (frustum sums, bisection).
   auto held = [&](double h) {
@@ -516,10 +534,16 @@ double Simulator::FillSource(double volume) {
   }
   const double level = 0.5 * (lo + hi);
   const Eigen::Isometry3d inv = m.source->motion().Pose(m.time).inverse();
-  return m.Seed([&](const Eigen::Vector3d& p) {
+  const std::size_t before = m.x.size();
+  const double seeded = m.Seed([&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d q = inv * p;
     return q.z() <= level && c.InsideBoundingVolume(q);
   });
+  // Seeding leaves a thin gap at the walls, so the particles fill a few percent less than
+  // asked; each particle then stands for an equal share of the volume asked for.
+  const std::size_t added = m.x.size() - before;
+  if (before == 0 && added > 0) m.particle_volume = volume / static_cast<double>(added);
+  return before == 0 && added > 0 ? volume : seeded;
 }
 
 double Simulator::FillBox(const Eigen::AlignedBox3d& box) {
@@ -564,10 +588,21 @@ StepReport Simulator::Step(double max_dt) {
   return report;
 }
 
-double Simulator::time() const { return impl_->time; }
-double Simulator::particle_volume() const { return impl_->particle_volume; }
-const std::vector<Eigen::Vector3d>& Simulator::positions() const { return impl_->x; }
-const std::vector<Eigen::Vector3d>& Simulator::velocities() const { return impl_->v; }
+double Simulator::time() const {
+  return impl_->time;
+}
+const Eigen::AlignedBox3d& Simulator::domain() const {
+  return impl_->domain;
+}
+double Simulator::particle_volume() const {
+  return impl_->particle_volume;
+}
+const std::vector<Eigen::Vector3d>& Simulator::positions() const {
+  return impl_->x;
+}
+const std::vector<Eigen::Vector3d>& Simulator::velocities() const {
+  return impl_->v;
+}
 
 ParticleCounts Simulator::Count() const {
   const Impl& m = *impl_;

@@ -135,7 +135,7 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 }
 
 TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
-  for (const char* sub : {"simulate", "identify", "plan", "validate", "bench"}) {
+  for (const char* sub : {"identify", "plan", "validate", "bench"}) {
     const CliRun r = Pourplan(sub);
     EXPECT_EQ(r.code, 3) << sub;
     EXPECT_NE(r.err.find("not built yet"), std::string::npos) << sub << ": " << r.err;
@@ -185,6 +185,41 @@ TEST_F(CliTest, RobotBadInput) {
   EXPECT_EQ(xml.code, 2);
   EXPECT_EQ(Lines(xml.err), 1) << xml.err;
   EXPECT_NE(xml.err.find("broken.urdf:3: malformed XML"), std::string::npos) << xml.err;
+}
+
+TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
+  const CliRun r = Pourplan(
+      "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
+      "0.01 "
+      "--out sim --fps 20 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"particles_total", "particles_in_source", "particles_in_target", "particles_spilled",
+        "particles_in_solid", "volume_in_source_m3", "steps", "wall_seconds"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["particles_in_source"].get<int>() + j["particles_in_target"].get<int>() +
+                j["particles_spilled"].get<int>() + j["particles_in_flight"].get<int>(),
+            j["particles_total"].get<int>());
+  EXPECT_EQ(j["particles_in_solid"].get<int>(), 0);
+  EXPECT_GT(j["steps"].get<int>(), 0);
+  EXPECT_TRUE(fs::exists(dir_ / "sim" / "steps.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "sim" / "particles_00000.vtk"));
+  const std::string vtk = Slurp(dir_ / "sim" / "particles_00000.vtk");
+  EXPECT_EQ(vtk.rfind("# vtk DataFile Version 3.0", 0), 0u);
+}
+
+TEST_F(CliTest, SimulateBadInput) {
+  const CliRun f = Pourplan("simulate tilt cylinder --fill-fraction 1.5");
+  EXPECT_EQ(f.code, 2);
+  EXPECT_EQ(f.err, "pourplan: error: --fill-fraction: expected a fraction in (0, 1], found 1.5\n");
+  const CliRun d = Pourplan("simulate tilt cylinder --dx -1");
+  EXPECT_EQ(d.code, 2);
+  EXPECT_EQ(d.err, "pourplan: error: simulator options: dx: expected a cell size > 0 m, found -1\n");
+  const CliRun p = Pourplan("simulate tilt cylinder --pivot top");
+  EXPECT_EQ(p.code, 2);
+  EXPECT_EQ(p.err, "pourplan: error: --pivot: expected lip or center, found 'top'\n");
 }
 
 TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {

@@ -37,7 +37,7 @@ struct SimulatorOptions {
   double density = 1000.0;      ///< [kg/m^3]
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)
   int pcg_max_iterations = 2000;
-  unsigned seed = 1;            ///< particle jitter
+  unsigned seed = 1;  ///< particle jitter
   /// Throws InputError naming the field when an option is out of range.
   void Validate() const;
 };
@@ -46,21 +46,21 @@ struct SimulatorOptions {
 /// spilled and in_flight (in_solid counts those of any class found inside a solid).
 struct ParticleCounts {
   int total = 0;
-  int in_source = 0;   ///< inside the source container's bounding volume B
-  int in_target = 0;   ///< inside the target container's B
-  int spilled = 0;     ///< left the domain
-  int in_flight = 0;   ///< the rest: between containers
-  int in_solid = 0;    ///< found inside a solid after a step (should stay 0)
+  int in_source = 0;  ///< inside the source container's bounding volume B
+  int in_target = 0;  ///< inside the target container's B
+  int spilled = 0;    ///< left the domain
+  int in_flight = 0;  ///< the rest: between containers
+  int in_solid = 0;   ///< found inside a solid after a step (should stay 0)
 };
 
 struct StepReport {
-  double time = 0.0;             ///< [s] at the end of the step
-  double dt = 0.0;               ///< [s]
-  double volume_in_source = 0.0; ///< [m^3], particles in B times the particle volume
-  double v_out = 0.0;            ///< mean speed [m/s] of particles in B last step and out of it now
-  int left_source = 0;           ///< how many did that
+  double time = 0.0;              ///< [s] at the end of the step
+  double dt = 0.0;                ///< [s]
+  double volume_in_source = 0.0;  ///< [m^3], particles in B times the particle volume
+  double v_out = 0.0;             ///< mean speed [m/s] of particles in B last step and out of it now
+  int left_source = 0;            ///< how many did that
   ParticleCounts counts;
-  double max_speed = 0.0;        ///< [m/s]
+  double max_speed = 0.0;  ///< [m/s]
   int pressure_iterations = 0;
   double pressure_residual = 0.0;  ///< relative, max norm
   bool pressure_converged = true;
@@ -77,7 +77,8 @@ class Simulator {
   ~Simulator();
 
   /// Seeds liquid in the source container (at its pose at the current time) up to the level,
-  /// along its axis, that holds `volume` [m^3]; returns the seeded particle volume.
+  /// along its axis, that holds `volume` [m^3]. Seeding keeps a thin gap at the walls, so on
+  /// a first fill each particle then stands for volume / count (returned: `volume`).
   double FillSource(double volume);
   /// Seeds liquid in a world box (cells whose centre is in the box and outside all solids).
   double FillBox(const Eigen::AlignedBox3d& box);
@@ -86,6 +87,8 @@ class Simulator {
   StepReport Step(double max_dt);
 
   double time() const;
+  /// The simulated box, padded to whole cells [m].
+  const Eigen::AlignedBox3d& domain() const;
   double particle_volume() const;
   ParticleCounts Count() const;
   /// Particle positions and velocities (world), spilled ones included.

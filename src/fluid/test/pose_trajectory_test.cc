@@ -34,7 +34,8 @@ TEST(PoseTrajectoryTest, InterpolatesAndGivesTheRigidBodyVelocity) {
 }
 
 TEST(PoseTrajectoryTest, BadSamplesAreInputErrors) {
-  EXPECT_THROW(PoseTrajectory({0.0, 0.0}, {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}), InputError);
+  EXPECT_THROW(PoseTrajectory({0.0, 0.0}, {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()}),
+               InputError);
   EXPECT_THROW(PoseTrajectory({0.0}, {}), InputError);
 }
 

@@ -18,12 +18,16 @@ Eigen::AlignedBox3d BoxAround(double half, double lo, double hi) {
 }
 
 TEST(SimulatorTest, HydrostaticRestInAStaticCup) {
-  auto cup = std::make_shared<ContainerSolid>("cup", Cup(), PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+  auto cup =
+      std::make_shared<ContainerSolid>("cup", Cup(), PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
   SimulatorOptions o;
   o.dx = 0.005;
   Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
   const double seeded = sim.FillSource(300e-6);
-  EXPECT_NEAR(seeded / 300e-6, 1.0, 0.08);
+  EXPECT_DOUBLE_EQ(seeded, 300e-6);
+  EXPECT_NEAR(sim.Count().total * sim.particle_volume(), 300e-6, 1e-12);
+  // The particles' own share of the grid is within a few percent of that.
+  EXPECT_NEAR(sim.Count().total * std::pow(o.dx, 3) / 8 / 300e-6, 1.0, 0.08);
   const int total = sim.Count().total;
   StepReport r;
   while (sim.time() < 0.5) {
@@ -71,7 +75,8 @@ TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsO
     sim.FillSource(0.9 * cup->container().bounding_volume());
     const int total = sim.Count().total;
     std::vector<char> inside(sim.positions().size());
-    for (std::size_t p = 0; p < inside.size(); ++p) inside[p] = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
+    for (std::size_t p = 0; p < inside.size(); ++p)
+      inside[p] = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
     int worst_in_solid = 0, through_wall = 0, left = 0;
     while (sim.time() < 0.5) {
       const StepReport r = sim.Step(1.0 / 60);
