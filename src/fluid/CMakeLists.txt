@@ -6,5 +6,5 @@ pourplan_set_warnings(pourplan_fluid)
 if(POURPLAN_BUILD_TESTS)
   pourplan_add_test(NAME fluid_unit_test SOURCES test/pose_trajectory_test.cc LIBS pourplan_fluid)
   # Physics tests run the simulator for a while: seconds each, labelled so they can be picked.
-  pourplan_add_test(NAME fluid_physics_test SOURCES test/simulator_test.cc LIBS pourplan_fluid LABELS physics)
+  pourplan_add_test(NAME fluid_physics_test SOURCES test/simulator_test.cc LIBS pourplan_fluid pourplan_geometry LABELS physics)
 endif()

@@ -125,7 +125,7 @@ struct Simulator::Impl {
             const Eigen::Vector3d local((a + jitter(rng)) / per_axis, (b + jitter(rng)) / per_axis,
                                         (c + jitter(rng)) / per_axis);
             const Eigen::Vector3d p = grid.origin + grid.dx * (Eigen::Vector3d(i, j, k) + local);
-            if (!inside(p) || SolidDistance(p, time) < 0.25 * grid.dx / per_axis) continue;
+            if (!inside(p) || SolidDistance(p, time) <= 0.0) continue;
             x.push_back(p);
             v.push_back(solids.empty() ? Eigen::Vector3d::Zero() : source->Velocity(p, time));
             alive.push_back(1);
@@ -534,16 +534,10 @@ double Simulator::FillSource(double volume) {
   }
   const double level = 0.5 * (lo + hi);
   const Eigen::Isometry3d inv = m.source->motion().Pose(m.time).inverse();
-  const std::size_t before = m.x.size();
-  const double seeded = m.Seed([&](const Eigen::Vector3d& p) {
+  return m.Seed([&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d q = inv * p;
     return q.z() <= level && c.InsideBoundingVolume(q);
   });
-  // Seeding leaves a thin gap at the walls, so the particles fill a few percent less than
-  // asked; each particle then stands for an equal share of the volume asked for.
-  const std::size_t added = m.x.size() - before;
-  if (before == 0 && added > 0) m.particle_volume = volume / static_cast<double>(added);
-  return before == 0 && added > 0 ? volume : seeded;
 }
 
 double Simulator::FillBox(const Eigen::AlignedBox3d& box) {

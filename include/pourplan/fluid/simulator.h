@@ -77,8 +77,9 @@ class Simulator {
   ~Simulator();
 
   /// Seeds liquid in the source container (at its pose at the current time) up to the level,
-  /// along its axis, that holds `volume` [m^3]. Seeding keeps a thin gap at the walls, so on
-  /// a first fill each particle then stands for volume / count (returned: `volume`).
+  /// along its axis, that holds `volume` [m^3], particles_per_cell jittered per cell (each
+  /// dx^3 / particles_per_cell of liquid); returns the seeded volume, which samples the
+  /// asked-for volume to within a few percent.
   double FillSource(double volume);
   /// Seeds liquid in a world box (cells whose centre is in the box and outside all solids).
   double FillBox(const Eigen::AlignedBox3d& box);

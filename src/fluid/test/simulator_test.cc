@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pourplan/common/math.h"
+#include "pourplan/geometry/container_tables.h"
 
 namespace pourplan::fluid {
 namespace {
@@ -24,10 +25,8 @@ TEST(SimulatorTest, HydrostaticRestInAStaticCup) {
   o.dx = 0.005;
   Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
   const double seeded = sim.FillSource(300e-6);
-  EXPECT_DOUBLE_EQ(seeded, 300e-6);
-  EXPECT_NEAR(sim.Count().total * sim.particle_volume(), 300e-6, 1e-12);
-  // The particles' own share of the grid is within a few percent of that.
-  EXPECT_NEAR(sim.Count().total * std::pow(o.dx, 3) / 8 / 300e-6, 1.0, 0.08);
+  EXPECT_NEAR(seeded / 300e-6, 1.0, 0.03);
+  EXPECT_NEAR(sim.Count().total * sim.particle_volume(), seeded, 1e-12);
   const int total = sim.Count().total;
   StepReport r;
   while (sim.time() < 0.5) {
@@ -46,6 +45,70 @@ TEST(SimulatorTest, HydrostaticRestInAStaticCup) {
     (rho < 0.015 ? top_inner : top_outer) = std::max(rho < 0.015 ? top_inner : top_outer, x.z());
   }
   EXPECT_NEAR(top_inner, top_outer, o.dx);
+}
+
+TEST(SimulatorTest, RestInACupMovingAtConstantVelocity) {
+  // The same cup carried sideways at 0.2 m/s: relative to the cup the liquid stays at rest.
+  const Eigen::Vector3d velocity(0.2, 0.0, 0.0);
+  std::vector<double> times;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i <= 10; ++i) {
+    times.push_back(0.1 * i);
+    poses.push_back(Eigen::Isometry3d(Eigen::Translation3d(0.1 * i * velocity)));
+  }
+  auto cup = std::make_shared<ContainerSolid>("cup", Cup(), PoseTrajectory(times, poses));
+  SimulatorOptions o;
+  o.dx = 0.005;
+  Simulator sim(o,
+                Eigen::AlignedBox3d(Eigen::Vector3d(-0.06, -0.06, -0.02), Eigen::Vector3d(0.18, 0.06, 0.14)),
+                cup, nullptr, {});
+  sim.FillSource(250e-6);
+  const int total = sim.Count().total;
+  StepReport r;
+  while (sim.time() < 0.5) r = sim.Step(1.0 / 60);
+  EXPECT_EQ(r.counts.in_source, total);
+  EXPECT_EQ(r.counts.in_solid, 0);
+  EXPECT_LT(sim.MeanSpeedRelativeTo(*cup), 0.005);
+}
+
+TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
+  // Two modules, one answer: tilted slowly to 50 deg and held, the simulated cup keeps what
+  // the watershed tables say it holds at 50 deg. It never keeps less (the liquid does not
+  // drain below the lip). It keeps more, today about 10 % more, and that excess does not
+  // shrink with dx (403 ml at dx 5 mm, 400 ml at 3.5 mm, against 364 ml: docs/fluid.md): a
+  // known gap of the simulator issue, still open. The upper bound guards against it growing.
+  const geometry::Container c = Cup();
+  const double theta = DegToRad(50.0);
+  std::vector<double> times;
+  std::vector<Eigen::Isometry3d> poses;
+  const Eigen::Vector3d pivot(0.0, 0.0, 0.06);
+  for (int i = 0; i <= 150; ++i) {
+    const double t = 0.01 * i;
+    const double s = std::min(1.0, t / 1.0);
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translate(pivot);
+    p.rotate(Eigen::AngleAxisd(theta * s * s * (3 - 2 * s), Eigen::Vector3d::UnitY()));
+    p.translate(-pivot);
+    times.push_back(t);
+    poses.push_back(p);
+  }
+  auto cup = std::make_shared<ContainerSolid>("cup", c, PoseTrajectory(times, poses));
+  SimulatorOptions o;
+  o.dx = 0.005;
+  // Poured liquid soon leaves this box and stops costing anything.
+  Simulator sim(o,
+                Eigen::AlignedBox3d(Eigen::Vector3d(-0.07, -0.06, -0.02), Eigen::Vector3d(0.11, 0.06, 0.15)),
+                cup, nullptr, {});
+  const double fill = 0.95 * c.bounding_volume();
+  sim.FillSource(fill);
+  StepReport r;
+  while (sim.time() < 2.5) r = sim.Step(1.0 / 60);
+  const double capacity = geometry::ContainerTables::Build(c).Capacity(theta);
+  ASSERT_LT(capacity, fill);
+  EXPECT_GT(r.volume_in_source, 0.99 * capacity) << "held " << r.volume_in_source * 1e6 << " ml";
+  EXPECT_LT(r.volume_in_source, 1.18 * capacity)
+      << "held " << r.volume_in_source * 1e6 << " ml, tables say " << capacity * 1e6 << " ml";
+  EXPECT_EQ(r.counts.in_solid, 0);
 }
 
 TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsOpening) {
