@@ -1,10 +1,13 @@
 // pourplan demo: the main job on the built-in scene, as far as the pipeline is built.
 
+#include <chrono>
 #include <cstdio>
 
 #include "commands.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/math.h"
+#include "pourplan/fluid/simulator.h"
+#include "pourplan/fluid/tilt_motion.h"
 #include "pourplan/geometry/container_tables.h"
 #include "pourplan/robot/collision.h"
 #include "pourplan/robot/kinematics.h"
@@ -90,12 +93,46 @@ int RunDemo(const DemoArgs& a) {
     std::printf("  closest pair: %s and %s, %.1f mm apart\n", bodies.name(closest->robot_body).c_str(),
                 world.name(closest->obstacle).c_str(), closest->distance * 1e3);
   }
-  std::printf("\n[3/5] full simulator ............ not built yet\n");
+  // The full simulator on the source cup alone: tilt it about its lip and see at which tilt
+  // the liquid starts to leave, against the tables' onset.
+  {
+    constexpr double kDx = 0.006, kTo = 90.0, kSeconds = 2.0;
+    const fluid::TiltMotion motion =
+        fluid::MakeTiltMotion(source, DegToRad(kTo), kSeconds, fluid::TiltPivot::kLip, kDx);
+    fluid::SimulatorOptions options;
+    options.dx = kDx;
+    options.density = s.liquid.density;
+    auto held_cup = std::make_shared<fluid::ContainerSolid>("source", source, motion.trajectory);
+    fluid::Simulator sim(options, motion.domain, held_cup, nullptr, {});
+    const double seeded = sim.FillSource(s.source.fill_volume_m3);
+    const int total = sim.Count().total;
+    double sim_onset = -1.0;
+    int steps = 0;
+    const auto start = std::chrono::steady_clock::now();
+    fluid::StepReport r;
+    while (sim.time() < kSeconds - 1e-9) {
+      r = sim.Step(kSeconds - sim.time());
+      ++steps;
+      // Onset: the first 0.5 % of the liquid has left the cup.
+      if (sim_onset < 0 && r.counts.in_source < 0.995 * total) {
+        sim_onset = RadToDeg(fluid::TiltAngleAt(sim.time(), DegToRad(kTo), kSeconds));
+      }
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf(
+        "\n[3/5] full simulator (FLIP, dx %.0f mm, %d particles, %.0f ml): tilted about the lip to %.0f deg "
+        "in %.1f s\n",
+        kDx * 1e3, total, seeded * 1e6, kTo, kSeconds);
+    std::printf(
+        "  outflow began at %.0f deg (tables: %.0f deg); %.0f%% poured by %.0f deg; %d steps in %.1f s\n",
+        sim_onset, onset_deg, 100.0 * (1.0 - static_cast<double>(r.counts.in_source) / total), kTo, steps,
+        wall);
+  }
   std::printf("[4/5] reduced model identification not built yet\n");
   std::printf("[5/5] SQP planner and validation . not built yet\n");
   std::printf(
-      "\nThe demo grows with the pipeline: today it loads the scene, builds the source's tables and\n"
-      "checks the arm against the world at its start pose.\n");
+      "\nThe demo grows with the pipeline: today it loads the scene, builds the source's tables,\n"
+      "checks the arm against the world and pours the cup in the simulator.\n");
   return kExitOk;
 }
 

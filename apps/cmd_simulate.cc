@@ -16,6 +16,7 @@
 #include "pourplan/common/math.h"
 #include "pourplan/fluid/output.h"
 #include "pourplan/fluid/simulator.h"
+#include "pourplan/fluid/tilt_motion.h"
 #include "pourplan/scene/container_file.h"
 
 namespace pourplan::apps {
@@ -34,12 +35,6 @@ struct TiltArgs {
   double fps = 30.0;
   bool json = false;
 };
-
-// theta(t) rises from 0 to `to` over `seconds` with zero rate at both ends (smoothstep).
-double TiltAt(double t, double to, double seconds) {
-  const double s = std::clamp(t / seconds, 0.0, 1.0);
-  return to * s * s * (3 - 2 * s);
-}
 
 int RunTilt(const TiltArgs& a) {
   const geometry::Container container =
@@ -60,35 +55,12 @@ int RunTilt(const TiltArgs& a) {
   options.dx = a.dx;
   options.Validate();
 
-  // The motion: a rotation about the tilt axis (world y) through the pivot.
-  const Eigen::Vector3d pivot = a.pivot == "lip"
-                                    ? Eigen::Vector3d(container.lip_radius(), 0, container.height())
-                                    : Eigen::Vector3d(0, 0, 0.5 * container.height());
   const double duration = a.tilt_seconds + a.hold_seconds;
-  std::vector<double> times;
-  std::vector<Eigen::Isometry3d> poses;
-  Eigen::AlignedBox3d domain;
-  const double r = container.max_outer_radius(), lo = -container.spec().base_thickness,
-               hi = container.height();
-  for (int i = 0; i <= static_cast<int>(std::ceil(a.tilt_seconds * 200)); ++i) {
-    const double t = std::min(a.tilt_seconds, i / 200.0);
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translate(pivot);
-    pose.rotate(Eigen::AngleAxisd(DegToRad(TiltAt(t, a.to_deg, a.tilt_seconds)), Eigen::Vector3d::UnitY()));
-    pose.translate(-pivot);
-    if (!times.empty() && t <= times.back()) continue;
-    times.push_back(t);
-    poses.push_back(pose);
-    for (int c = 0; c < 8; ++c) {
-      domain.extend(pose * Eigen::Vector3d(c & 1 ? r : -r, c & 2 ? r : -r, c & 4 ? hi : lo));
-    }
-  }
-  const double margin = 3 * a.dx;
-  domain.min() -= Eigen::Vector3d(margin, margin, margin + 0.10);  // room for the stream to fall
-  domain.max() += Eigen::Vector3d::Constant(margin);
-  if (a.pivot == "lip") domain.max().x() += 0.10;  // and to fly out
-  auto source =
-      std::make_shared<fluid::ContainerSolid>("source", container, fluid::PoseTrajectory(times, poses));
+  const fluid::TiltMotion motion =
+      fluid::MakeTiltMotion(container, DegToRad(a.to_deg), a.tilt_seconds,
+                            a.pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter, a.dx);
+  const Eigen::AlignedBox3d& domain = motion.domain;
+  auto source = std::make_shared<fluid::ContainerSolid>("source", container, motion.trajectory);
 
   std::ofstream csv;
   if (!a.out_dir.empty()) {

@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// The motion of a tilt test: a container rotated about the world y axis through a pivot,
+/// with a smoothstep theta(t) from 0 to a final tilt, and a simulation box that covers it.
+
+#include <Eigen/Geometry>
+
+#include "pourplan/fluid/pose_trajectory.h"
+#include "pourplan/geometry/container.h"
+
+namespace pourplan::fluid {
+
+enum class TiltPivot { kLip, kCenter };
+
+/// theta(t) [rad]: 0 at t = 0, `final_theta` from t = `seconds` on, zero rate at both ends.
+double TiltAngleAt(double t, double final_theta, double seconds);
+
+struct TiltMotion {
+  PoseTrajectory trajectory;
+  /// Covers the container over the motion, with 3 cells of margin, 10 cm below for the
+  /// stream, and (for a lip pivot) 10 cm beyond the lip.
+  Eigen::AlignedBox3d domain;
+};
+
+/// Samples the motion at 200 Hz. `dx` sets the domain's margin.
+TiltMotion MakeTiltMotion(const geometry::Container& container, double final_theta, double seconds,
+                          TiltPivot pivot, double dx);
+
+}  // namespace pourplan::fluid
