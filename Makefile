@@ -3,12 +3,13 @@
 #   make test           install deps, build, run every test with ctest (what CI runs)
 #   make test-sanitize  the unit tests once more under AddressSanitizer + UBSan
 #   make bench          build and run bench/, saving JSON to bench/results/
+#   make bench-sim      the simulator's pour benchmark (minutes), bench/results/simulator.json
 JOBS ?= $(shell nproc)
 BUILD ?= build
 BUILD_ASAN ?= build-asan
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPOURPLAN_WERROR=ON
 
-.PHONY: all deps configure build run test test-sanitize bench format clean
+.PHONY: all deps configure build run test test-sanitize bench bench-sim format clean
 
 all: build
 
@@ -37,6 +38,10 @@ bench: build
 	@mkdir -p bench/results
 	$(BUILD)/bench/bench_tables --benchmark_out=bench/results/tables.json --benchmark_out_format=json
 	$(BUILD)/bench/bench_robot --benchmark_out=bench/results/robot.json --benchmark_out_format=json
+
+bench-sim: build
+	@mkdir -p bench/results
+	$(BUILD)/bench/bench_simulator --benchmark_out=bench/results/simulator.json --benchmark_out_format=json
 
 format:
 	@find apps bench include src tests -name '*.h' -o -name '*.cc' | xargs clang-format -i

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -551,15 +552,27 @@ StepReport Simulator::Step(double max_dt) {
   double dt = std::min(max_dt, m.options.max_dt);
   if (speed > 0) dt = std::min(dt, m.options.cfl * m.grid.dx / speed);
   dt = std::max(dt, 1e-6);
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto t0 = Clock::now();
   m.AdvectParticles(dt);
+  report.seconds_advect = since(t0);
   m.time += dt;
+  t0 = Clock::now();
   m.UpdateSolids(m.time);
+  report.seconds_solids = since(t0);
+  t0 = Clock::now();
   m.TransferToGrid();
+  report.seconds_transfer = since(t0);
   m.ApplyBodyForces(dt);
+  t0 = Clock::now();
   m.ComputeLiquidPhi();
   const PcgResult pcg = m.Project(dt, &report.liquid_cells);
+  report.seconds_pressure = since(t0);
   m.Extrapolate(3);
+  t0 = Clock::now();
   m.TransferToParticles();
+  report.seconds_transfer += since(t0);
 
   report.time = m.time;
   report.dt = dt;

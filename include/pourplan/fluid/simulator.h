@@ -65,6 +65,8 @@ struct StepReport {
   double pressure_residual = 0.0;  ///< relative, max norm
   bool pressure_converged = true;
   int liquid_cells = 0;
+  /// Wall time of the stages [s]: advection, solids, both transfers, pressure (build + solve).
+  double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0;
 };
 
 class Simulator {

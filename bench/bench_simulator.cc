@@ -1,0 +1,54 @@
+// The simulator's convergence benchmark (issue: full simulator): a 300 ml cylinder pour,
+// tilted 0 -> 120 deg about the lip over 3 s and held 1 s, at several cell sizes. Reports
+// steps, ms per step, the share of pressure and transfers, wall time, and the final
+// fractions. Run: make bench-sim (writes bench/results/simulator.json). Slow: minutes.
+
+#include <benchmark/benchmark.h>
+
+#include "pourplan/common/math.h"
+#include "pourplan/fluid/simulator.h"
+#include "pourplan/fluid/tilt_motion.h"
+#include "pourplan/scene/container_file.h"
+
+namespace {
+using namespace pourplan;
+
+void BM_CylinderPour(benchmark::State& state) {
+  const double dx = static_cast<double>(state.range(0)) * 1e-4;
+  const geometry::Container c = scene::LoadContainerFile(scene::ResolveContainerArgument("cylinder"));
+  for (auto _ : state) {
+    const fluid::TiltMotion motion = fluid::MakeTiltMotion(c, DegToRad(120), 3.0, fluid::TiltPivot::kLip, dx);
+    fluid::SimulatorOptions o;
+    o.dx = dx;
+    fluid::Simulator sim(o, motion.domain,
+                         std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory), nullptr, {});
+    const double seeded = sim.FillSource(300e-6);
+    int steps = 0;
+    double pressure = 0, transfer = 0, total = 0;
+    fluid::StepReport r;
+    while (sim.time() < 4.0 - 1e-9) {
+      r = sim.Step(4.0 - sim.time());
+      ++steps;
+      pressure += r.seconds_pressure;
+      transfer += r.seconds_transfer;
+      total += r.seconds_advect + r.seconds_solids + r.seconds_transfer + r.seconds_pressure;
+    }
+    state.counters["steps"] = steps;
+    state.counters["particles"] = r.counts.total;
+    state.counters["seeded_ml"] = seeded * 1e6;
+    state.counters["ms_per_step"] = 1e3 * total / steps;
+    state.counters["pressure_share"] = pressure / total;
+    state.counters["transfer_share"] = transfer / total;
+    state.counters["left_in_source"] = static_cast<double>(r.counts.in_source) / r.counts.total;
+    state.counters["spilled_or_in_flight"] =
+        static_cast<double>(r.counts.spilled + r.counts.in_flight) / r.counts.total;
+    state.counters["in_solid"] = r.counts.in_solid;
+  }
+}
+// dx in units of 0.1 mm: 5 mm and 4 mm (2.5 mm takes far longer; run it by hand with
+// --benchmark_filter=BM_CylinderPour/25).
+BENCHMARK(BM_CylinderPour)->Arg(50)->Arg(40)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
