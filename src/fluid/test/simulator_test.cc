@@ -75,7 +75,7 @@ TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // Two modules, one answer: tilted slowly to 50 deg and held, the simulated cup keeps what
   // the watershed tables say it holds at 50 deg. It never keeps less (the liquid does not
   // drain below the lip). It keeps more, today about 10 % more, and that excess does not
-  // shrink with dx (403 ml at dx 5 mm, 400 ml at 3.5 mm, against 364 ml: docs/fluid.md): a
+  // shrink with dx (406 ml at dx 5 mm, 400 ml at 3.5 mm, against 364 ml: docs/fluid.md): a
   // known gap of the simulator issue, still open. The upper bound guards against it growing.
   const geometry::Container c = Cup();
   const double theta = DegToRad(50.0);
