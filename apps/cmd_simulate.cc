@@ -37,8 +37,7 @@ struct TiltArgs {
 };
 
 int RunTilt(const TiltArgs& a) {
-  const geometry::Container container =
-      scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
+  const geometry::Container container = scene::LoadContainerArgument(a.container);
   auto bad = [](const std::string& option, const std::string& expected, double found) {
     throw InputError(option + ": expected " + expected + ", found " + FormatNumber(found));
   };

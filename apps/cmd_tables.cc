@@ -52,8 +52,7 @@ struct BuildArgs {
 
 int RunBuild(const BuildArgs& a) {
   // Validate everything before any work or output.
-  const geometry::Container container =
-      scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
+  const geometry::Container container = scene::LoadContainerArgument(a.container);
   const geometry::TableOptions options = ToTableOptions(a.table);
   const fs::path out = a.output.empty() ? fs::path(container.name() + ".tables.json") : fs::path(a.output);
   CheckOutputFolder(out, "-o");
@@ -81,8 +80,7 @@ struct QueryArgs {
 };
 
 int RunQuery(const QueryArgs& a) {
-  const geometry::Container container =
-      scene::LoadContainerFile(scene::ResolveContainerArgument(a.container));
+  const geometry::Container container = scene::LoadContainerArgument(a.container);
   const geometry::TableOptions options = ToTableOptions(a.table);
   if (!(a.theta_deg >= 0.0 && a.theta_deg <= 180.0)) {
     throw InputError("--theta-deg: expected a tilt in [0, 180] degrees, found " + FormatNumber(a.theta_deg));

@@ -15,7 +15,7 @@ using namespace pourplan;
 
 void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
-  const geometry::Container c = scene::LoadContainerFile(scene::ResolveContainerArgument("cylinder"));
+  const geometry::Container c = scene::LoadContainerArgument("cylinder");
   for (auto _ : state) {
     const fluid::TiltMotion motion = fluid::MakeTiltMotion(c, DegToRad(120), 3.0, fluid::TiltPivot::kLip, dx);
     fluid::SimulatorOptions o;

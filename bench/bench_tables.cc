@@ -15,7 +15,7 @@ using pourplan::geometry::Container;
 using pourplan::geometry::ContainerTables;
 
 Container Load(const char* name) {
-  return pourplan::scene::LoadContainerFile(pourplan::scene::ResolveContainerArgument(name));
+  return pourplan::scene::LoadContainerArgument(name);
 }
 
 void BM_BuildTables(benchmark::State& state, const char* name) {

@@ -77,4 +77,8 @@ fs::path ResolveContainerArgument(const std::string& argument) {
                    ")");
 }
 
+geometry::Container LoadContainerArgument(const std::string& argument) {
+  return LoadContainerFile(ResolveContainerArgument(argument));
+}
+
 }  // namespace pourplan::scene

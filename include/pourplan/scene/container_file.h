@@ -27,4 +27,7 @@ std::vector<std::string> BuiltinContainers();
 /// Throws InputError when it is neither.
 std::filesystem::path ResolveContainerArgument(const std::string& argument);
 
+/// LoadContainerFile(ResolveContainerArgument(argument)): a file path or a built-in name.
+geometry::Container LoadContainerArgument(const std::string& argument);
+
 }  // namespace pourplan::scene
