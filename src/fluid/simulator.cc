@@ -1,6 +1,8 @@
 #include "pourplan/fluid/simulator.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +58,26 @@ double FractionInside(double a, double b) {
   return 0.0;
 }
 
+// Walks the segment a -> b by sphere tracing on a signed distance `distance` (a lower bound
+// of the true distance is enough), with steps of at least `min_step`. True when a sample is
+// inside (negative); *last is then the sample before it (a when a itself is inside), and b
+// otherwise.
+template <class Distance>
+bool MarchHits(Distance&& distance, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double min_step,
+               Eigen::Vector3d* last) {
+  const double len = (b - a).norm();
+  *last = a;
+  double s = 0.0;
+  while (true) {
+    const Eigen::Vector3d q = len > 0 ? Eigen::Vector3d(a + (b - a) * (s / len)) : a;
+    const double d = distance(q);
+    if (d < 0.0) return true;
+    *last = q;
+    if (s >= len) return false;
+    s = std::min(len, s + std::max(d, min_step));
+  }
+}
+
 }  // namespace
 
 void SimulatorOptions::Validate() const {
@@ -86,9 +108,27 @@ struct Simulator::Impl {
   std::vector<char> alive;      // false once out of the domain
   std::vector<char> in_source;  // at the end of the last step
   std::vector<char> in_solid;
+  std::vector<char> now_in_source;  // scratch of Step
   std::mt19937 rng;
+  std::vector<double> transfer_weight[3];  // scratch of TransferToGrid, kept between steps
+  std::vector<int> extrapolate_stamp[3];   // scratch of Extrapolate
+  int stamp_generation[3] = {0, 0, 0};
+  std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
+  std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
 
   // ---- helpers ---------------------------------------------------------------------------
+  // True when x is deeper than `depth` (< 0) inside some solid; skips far solids by their
+  // bounding spheres.
+  bool InsideASolid(const Eigen::Vector3d& p, double t, double depth) const {
+    for (const auto& solid : solids) {
+      Eigen::Vector3d c;
+      double r;
+      solid->Bounds(t, &c, &r);
+      if ((p - c).squaredNorm() > r * r) continue;
+      if (solid->Distance(p, t) < depth) return true;
+    }
+    return false;
+  }
   double SolidDistance(const Eigen::Vector3d& p, double t, int* which = nullptr) const {
     double best = kFar;
     for (std::size_t s = 0; s < solids.size(); ++s) {
@@ -110,6 +150,24 @@ struct Simulator::Impl {
     }
     const double n = g.norm();
     return n > 1e-12 ? Eigen::Vector3d(g / n) : Eigen::Vector3d::UnitZ();
+  }
+
+  // A particle stopped at a wall keeps no velocity into it (relative to the wall): without
+  // this its FLIP velocity would keep gathering gravity while the wall holds it in place.
+  void RemoveInflow(const Solid& solid, const Eigen::Vector3d& at, double t, Eigen::Vector3d* vel) const {
+    const double h = 1e-3 * grid.dx;
+    Eigen::Vector3d n;
+    for (int a = 0; a < 3; ++a) {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e[a] = h;
+      n[a] = solid.Distance(at + e, t) - solid.Distance(at - e, t);
+    }
+    const double norm = n.norm();
+    if (!(norm > 0)) return;
+    n /= norm;
+    const Eigen::Vector3d wall = solid.Velocity(at, t);
+    const double into = (*vel - wall).dot(n);
+    if (into < 0) *vel -= into * n;
   }
 
   double Seed(const std::function<bool(const Eigen::Vector3d&)>& inside) {
@@ -157,26 +215,22 @@ struct Simulator::Impl {
         // Where the particle's start point is carried by the solid's motion: in the solid's
         // frame the particle moves from there to `end`.
         const Eigen::Vector3d from = solid.Carry(start, t0, t1);
-        const double len = (end - from).norm();
         const double step = std::max(1e-6, std::min(0.25 * solid.Thinnest(), 0.25 * grid.dx));
-        const int samples = std::max(1, static_cast<int>(std::ceil(len / step)));
-        Eigen::Vector3d last = from;
-        bool hit = false;
-        for (int k = 1; k <= samples; ++k) {
-          const Eigen::Vector3d q = from + (end - from) * (static_cast<double>(k) / samples);
-          if (solid.Distance(q, t1) < 0.0) {
-            hit = true;
-            break;
-          }
-          last = q;
+        Eigen::Vector3d last;
+        const bool hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, from, end,
+                                   step, &last);
+        if (hit) {
+          end = last;
+          RemoveInflow(solid, end, t1, &v[p]);
         }
-        if (hit) end = last;
       }
       // A particle still inside (it started inside, or two solids overlap): push it out.
       for (int it = 0; it < 3; ++it) {
-        const double d = SolidDistance(end, t1);
+        int which = -1;
+        const double d = SolidDistance(end, t1, &which);
         if (d >= 0.0) break;
         end -= (d - 1e-3 * grid.dx) * SolidGradient(end, t1);
+        RemoveInflow(*solids[static_cast<std::size_t>(which)], end, t1, &v[p]);
       }
       x[p] = end;
       if (!domain.contains(end)) alive[p] = 0;
@@ -188,17 +242,45 @@ struct Simulator::Impl {
     std::vector<Eigen::Vector3d> centres(solids.size());
     std::vector<double> radii(solids.size());
     for (std::size_t s = 0; s < solids.size(); ++s) solids[s]->Bounds(t, &centres[s], &radii[s]);
-    tbb::parallel_for(0, grid.nz + 1, [&](int k) {
-      for (int j = 0; j <= grid.ny; ++j)
-        for (int i = 0; i <= grid.nx; ++i) {
-          const Eigen::Vector3d p = grid.NodePosition(i, j, k);
-          double best = kFar;
-          for (std::size_t s = 0; s < solids.size(); ++s) {
-            const double bound = (p - centres[s]).norm() - radii[s];
-            best = std::min(best, bound > 3 * grid.dx ? bound : solids[s]->Distance(p, t));
+    // Exact distances are needed only near the surfaces. Nodes are visited in blocks of
+    // 4 x 4 x 4: when the distance at a block's centre exceeds its half-diagonal by 2 dx,
+    // every node of the block lies more than 2 dx from the surface on the same side, and
+    // gets that bound (the distance is 1-Lipschitz) instead of an exact value. Consumers only
+    // use exact values within a cell of the surface.
+    constexpr int kB = 4;
+    const double half_diagonal = std::sqrt(3.0) * 0.5 * (kB - 1) * grid.dx;
+    const int bx = (grid.nx + kB) / kB, by = (grid.ny + kB) / kB, bz = (grid.nz + kB) / kB;
+    tbb::parallel_for(0, bx * by * bz, [&](int b) {
+      const int i0 = kB * (b % bx), j0 = kB * ((b / bx) % by), k0 = kB * (b / (bx * by));
+      const int i1 = std::min(grid.nx, i0 + kB - 1), j1 = std::min(grid.ny, j0 + kB - 1),
+                k1 = std::min(grid.nz, k0 + kB - 1);
+      const Eigen::Vector3d mid = 0.5 * (grid.NodePosition(i0, j0, k0) + grid.NodePosition(i1, j1, k1));
+      // Which solids can come near this block, and the far bound for the others.
+      double far = kFar;
+      thread_local std::vector<char> near;
+      const std::size_t ns = solids.size();
+      near.assign(ns, 0);
+      bool any_near = false;
+      for (std::size_t s = 0; s < ns; ++s) {
+        const double bound = (mid - centres[s]).norm() - radii[s];
+        double d = bound;
+        if (bound <= half_diagonal + 2 * grid.dx) d = solids[s]->Distance(mid, t);
+        near[s] = std::abs(d) <= half_diagonal + 2 * grid.dx;
+        any_near = any_near || near[s];
+        if (!near[s]) far = std::min(far, d > 0 ? d - half_diagonal : d + half_diagonal);
+      }
+      for (int k = k0; k <= k1; ++k)
+        for (int j = j0; j <= j1; ++j)
+          for (int i = i0; i <= i1; ++i) {
+            double best = far;
+            if (any_near) {
+              const Eigen::Vector3d p = grid.NodePosition(i, j, k);
+              for (std::size_t s = 0; s < ns; ++s) {
+                if (near[s]) best = std::min(best, solids[s]->Distance(p, t));
+              }
+            }
+            grid.node_solid_phi[grid.NodeIndex(i, j, k)] = best;
           }
-          grid.node_solid_phi[grid.NodeIndex(i, j, k)] = best;
-        }
     });
     double thinnest = grid.dx;
     for (const auto& solid : solids) thinnest = std::min(thinnest, solid->Thinnest());
@@ -224,10 +306,10 @@ struct Simulator::Impl {
               const Eigen::Vector3d centre = grid.FacePosition(a, i, j, k);
               Eigen::Vector3d axis = Eigen::Vector3d::Zero();
               axis[a] = 0.5 * grid.dx;
-              const int samples = std::max(2, static_cast<int>(std::ceil(grid.dx / thin_step)));
-              for (int q = 0; q <= samples && open > 0.0; ++q) {
-                const Eigen::Vector3d p = centre - axis + (2.0 * q / samples) * axis;
-                if (SolidDistance(p, t) < 0.0) open = 0.0;
+              Eigen::Vector3d last;
+              if (MarchHits([&](const Eigen::Vector3d& q) { return SolidDistance(q, t); }, centre - axis,
+                            centre + axis, thin_step, &last)) {
+                open = 0.0;
               }
             }
             if (open < 1e-3) open = 0.0;
@@ -248,10 +330,15 @@ struct Simulator::Impl {
   }
 
   // Particle velocities to the faces (trilinear weights); faces no particle reaches are
-  // left invalid for extrapolation.
+  // left invalid for extrapolation. The three components run in parallel, each summing its
+  // particles in index order, so the result does not depend on the thread count.
   void TransferToGrid() {
-    for (int a = 0; a < 3; ++a) {
-      std::vector<double> sum(grid.FaceCount(a), 0.0), weight(grid.FaceCount(a), 0.0);
+    tbb::parallel_for(0, 3, [&](int a) {
+      std::vector<double>& sum = grid.face[a];
+      std::vector<double>& weight = transfer_weight[a];
+      std::fill(sum.begin(), sum.end(), 0.0);
+      weight.assign(grid.FaceCount(a), 0.0);
+      const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1), fz = grid.FaceDim(a, 2);
       for (std::size_t p = 0; p < x.size(); ++p) {
         if (!alive[p]) continue;
         Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx - Eigen::Vector3d(0.5, 0.5, 0.5);
@@ -262,25 +349,32 @@ struct Simulator::Impl {
           i0[d] = static_cast<int>(std::floor(g[d]));
           fr[d] = g[d] - i0[d];
         }
-        for (int dk = 0; dk < 2; ++dk)
-          for (int dj = 0; dj < 2; ++dj)
+        const double va = v[p][a];
+        for (int dk = 0; dk < 2; ++dk) {
+          const int kk = i0[2] + dk;
+          if (kk < 0 || kk >= fz) continue;
+          const double wk = dk ? fr[2] : 1 - fr[2];
+          for (int dj = 0; dj < 2; ++dj) {
+            const int jj = i0[1] + dj;
+            if (jj < 0 || jj >= fy) continue;
+            const double wjk = wk * (dj ? fr[1] : 1 - fr[1]);
             for (int di = 0; di < 2; ++di) {
-              const int ii = i0[0] + di, jj = i0[1] + dj, kk = i0[2] + dk;
-              if (ii < 0 || jj < 0 || kk < 0 || ii >= grid.FaceDim(a, 0) || jj >= grid.FaceDim(a, 1) ||
-                  kk >= grid.FaceDim(a, 2)) {
-                continue;
-              }
-              const double w = (di ? fr[0] : 1 - fr[0]) * (dj ? fr[1] : 1 - fr[1]) * (dk ? fr[2] : 1 - fr[2]);
+              const int ii = i0[0] + di;
+              if (ii < 0 || ii >= fx) continue;
+              const double w = wjk * (di ? fr[0] : 1 - fr[0]);
               const std::size_t f = grid.FaceIndex(a, ii, jj, kk);
-              sum[f] += w * v[p][a];
+              sum[f] += w * va;
               weight[f] += w;
             }
+          }
+        }
       }
+      std::vector<char>& valid = grid.face_valid[a];
       for (std::size_t f = 0; f < sum.size(); ++f) {
-        grid.face_valid[a][f] = weight[f] > 1e-9;
-        grid.face[a][f] = grid.face_valid[a][f] ? sum[f] / weight[f] : 0.0;
+        valid[f] = weight[f] > 1e-9;
+        sum[f] = valid[f] ? sum[f] / weight[f] : 0.0;
       }
-    }
+    });
     Extrapolate(2);
     for (int a = 0; a < 3; ++a) grid.face_old[a] = grid.face[a];
   }
@@ -314,127 +408,181 @@ struct Simulator::Impl {
   PcgResult Project(double dt, int* liquid_cells) {
     const double dx = grid.dx;
     const double scale = dt / (options.density * dx * dx);
-    std::vector<int> row(grid.liquid_phi.size(), -1);
-    PoissonSystem sys;
+    // Liquid cells in lexicographic order (the order MIC(0) assumes); the unknowns are those
+    // with at least one open face.
+    std::vector<int>& row = project_row;
+    row.assign(grid.liquid_phi.size(), -1);
+    std::vector<std::size_t>& wet = project_wet;
+    wet.clear();
+    for (std::size_t c = 0; c < grid.liquid_phi.size(); ++c) {
+      if (grid.liquid_phi[c] < 0) wet.push_back(c);
+    }
+    const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
+    auto cell_ijk = [&](std::size_t c, int* i, int* j, int* k) {
+      *i = static_cast<int>(c % sy);
+      *j = static_cast<int>((c / sy) % static_cast<std::size_t>(grid.ny));
+      *k = static_cast<int>(c / sz);
+    };
     auto open = [&](int a, int i, int j, int k) { return grid.face_weight[a][grid.FaceIndex(a, i, j, k)]; };
-    for (int k = 0; k < grid.nz; ++k)
-      for (int j = 0; j < grid.ny; ++j)
-        for (int i = 0; i < grid.nx; ++i) {
-          if (grid.liquid_phi[grid.CellIndex(i, j, k)] >= 0) continue;
-          const double total = open(0, i, j, k) + open(0, i + 1, j, k) + open(1, i, j, k) +
-                               open(1, i, j + 1, k) + open(2, i, j, k) + open(2, i, j, k + 1);
-          if (total <= 0) continue;
-          row[grid.CellIndex(i, j, k)] = sys.size();
-          sys.diag.push_back(0.0);
-          sys.off.push_back({0, 0, 0, 0, 0, 0});
-          sys.nbr.push_back({-1, -1, -1, -1, -1, -1});
-          sys.rhs.push_back(0.0);
+    std::vector<std::size_t> unknown;
+    for (std::size_t c : wet) {
+      int i, j, k;
+      cell_ijk(c, &i, &j, &k);
+      const double total = open(0, i, j, k) + open(0, i + 1, j, k) + open(1, i, j, k) + open(1, i, j + 1, k) +
+                           open(2, i, j, k) + open(2, i, j, k + 1);
+      if (total <= 0) continue;
+      row[c] = static_cast<int>(unknown.size());
+      unknown.push_back(c);
+    }
+    PoissonSystem sys;
+    const std::size_t n = unknown.size();
+    sys.diag.assign(n, 0.0);
+    sys.off.assign(n, {0, 0, 0, 0, 0, 0});
+    sys.nbr.assign(n, {-1, -1, -1, -1, -1, -1});
+    sys.rhs.assign(n, 0.0);
+    *liquid_cells = static_cast<int>(n);
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t r) {
+      const std::size_t c = unknown[r];
+      int i, j, k;
+      cell_ijk(c, &i, &j, &k);
+      const double phi_c = grid.liquid_phi[c];
+      double diag = 0.0, rhs = 0.0;
+      for (int d = 0; d < 6; ++d) {
+        const int a = d / 2, side = d % 2;  // side 0: the lower face, 1: the upper face
+        int f[3] = {i, j, k};
+        if (side == 1) f[a] += 1;
+        const std::size_t fi = grid.FaceIndex(a, f[0], f[1], f[2]);
+        const double w = grid.face_weight[a][fi];
+        const double flux = w * grid.face[a][fi] + (1 - w) * grid.face_solid[a][fi];
+        rhs += (side == 1 ? -1.0 : 1.0) * flux / dx;
+        if (w <= 0) continue;
+        int nb[3] = {i, j, k};
+        nb[a] += side == 1 ? 1 : -1;
+        const bool inside =
+            nb[0] >= 0 && nb[1] >= 0 && nb[2] >= 0 && nb[0] < grid.nx && nb[1] < grid.ny && nb[2] < grid.nz;
+        const std::size_t cn = inside ? grid.CellIndex(nb[0], nb[1], nb[2]) : 0;
+        const double phi_n = inside ? grid.liquid_phi[cn] : 3 * dx;
+        const int rn = inside ? row[cn] : -1;
+        if (phi_n < 0 && rn >= 0) {
+          diag += w * scale;
+          sys.off[r][static_cast<std::size_t>(d)] = -w * scale;
+          sys.nbr[r][static_cast<std::size_t>(d)] = rn;
+        } else {
+          const double theta = std::max(0.01, FractionInside(phi_c, phi_n));
+          diag += w * scale / theta;
         }
-    *liquid_cells = sys.size();
-    for (int k = 0; k < grid.nz; ++k)
-      for (int j = 0; j < grid.ny; ++j)
-        for (int i = 0; i < grid.nx; ++i) {
-          const int r = row[grid.CellIndex(i, j, k)];
-          if (r < 0) continue;
-          const double phi_c = grid.liquid_phi[grid.CellIndex(i, j, k)];
-          double& diag = sys.diag[static_cast<std::size_t>(r)];
-          double& rhs = sys.rhs[static_cast<std::size_t>(r)];
-          for (int d = 0; d < 6; ++d) {
-            const int a = d / 2, side = d % 2;  // side 0: the lower face, 1: the upper face
-            int f[3] = {i, j, k};
-            if (side == 1) f[a] += 1;
-            const std::size_t fi = grid.FaceIndex(a, f[0], f[1], f[2]);
-            const double w = grid.face_weight[a][fi];
-            const double flux = w * grid.face[a][fi] + (1 - w) * grid.face_solid[a][fi];
-            rhs += (side == 1 ? -1.0 : 1.0) * flux / dx;
-            if (w <= 0) continue;
-            int n[3] = {i, j, k};
-            n[a] += side == 1 ? 1 : -1;
-            const bool inside =
-                n[0] >= 0 && n[1] >= 0 && n[2] >= 0 && n[0] < grid.nx && n[1] < grid.ny && n[2] < grid.nz;
-            const double phi_n = inside ? grid.liquid_phi[grid.CellIndex(n[0], n[1], n[2])] : 3 * dx;
-            const int rn = inside ? row[grid.CellIndex(n[0], n[1], n[2])] : -1;
-            if (phi_n < 0 && rn >= 0) {
-              diag += w * scale;
-              sys.off[static_cast<std::size_t>(r)][static_cast<std::size_t>(d)] = -w * scale;
-              sys.nbr[static_cast<std::size_t>(r)][static_cast<std::size_t>(d)] = rn;
-            } else {
-              const double theta = std::max(0.01, FractionInside(phi_c, phi_n));
-              diag += w * scale / theta;
-            }
-          }
-        }
+      }
+      sys.diag[r] = diag;
+      sys.rhs[r] = rhs;
+    });
     std::vector<double> pressure;
     const PcgResult result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
-    // Subtract the pressure gradient on every open face next to liquid.
-    for (int a = 0; a < 3; ++a) {
-      std::fill(grid.face_valid[a].begin(), grid.face_valid[a].end(), 0);
-      for (int k = 0; k < grid.FaceDim(a, 2); ++k)
-        for (int j = 0; j < grid.FaceDim(a, 1); ++j)
-          for (int i = 0; i < grid.FaceDim(a, 0); ++i) {
-            const std::size_t fi = grid.FaceIndex(a, i, j, k);
-            if (grid.face_weight[a][fi] <= 0) continue;
-            int lo[3] = {i, j, k};
-            lo[a] -= 1;
-            const bool has_lo = lo[a] >= 0, has_hi = (a == 0   ? i
-                                                      : a == 1 ? j
-                                                               : k) < (a == 0   ? grid.nx
-                                                                       : a == 1 ? grid.ny
-                                                                                : grid.nz);
-            const double phi_lo = has_lo ? grid.liquid_phi[grid.CellIndex(lo[0], lo[1], lo[2])] : 3 * dx;
-            const double phi_hi = has_hi ? grid.liquid_phi[grid.CellIndex(i, j, k)] : 3 * dx;
-            if (!(phi_lo < 0 || phi_hi < 0)) continue;
-            const int r_lo = has_lo ? row[grid.CellIndex(lo[0], lo[1], lo[2])] : -1;
-            const int r_hi = has_hi ? row[grid.CellIndex(i, j, k)] : -1;
-            const double p_lo = r_lo >= 0 ? pressure[static_cast<std::size_t>(r_lo)] : 0.0;
-            const double p_hi = r_hi >= 0 ? pressure[static_cast<std::size_t>(r_hi)] : 0.0;
-            double theta = 1.0;
-            if (phi_lo >= 0 || phi_hi >= 0) theta = std::max(0.01, FractionInside(phi_lo, phi_hi));
-            grid.face[a][fi] -= scale * dx * (p_hi - p_lo) / theta;
-            grid.face_valid[a][fi] = 1;
-          }
+    // Subtract the pressure gradient on every open face next to liquid: each liquid cell
+    // takes its lower faces, and its upper faces where the cell above is not liquid, so every
+    // such face is visited once.
+    for (int a = 0; a < 3; ++a) std::fill(grid.face_valid[a].begin(), grid.face_valid[a].end(), 0);
+    auto phi_at = [&](int i, int j, int k, std::size_t* c) {
+      if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return 3 * dx;
+      *c = grid.CellIndex(i, j, k);
+      return grid.liquid_phi[*c];
+    };
+    // Pressure of the cell at (i, j, k): zero in air, outside the grid and in closed cells.
+    auto pressure_at = [&](int i, int j, int k) {
+      std::size_t c = 0;
+      if (phi_at(i, j, k, &c) >= 0) return 0.0;
+      const int r = row[c];
+      return r >= 0 ? pressure[static_cast<std::size_t>(r)] : 0.0;
+    };
+    // The face of component a at (i, j, k), between the cell one below along a and this cell.
+    auto update = [&](int a, int i, int j, int k) {
+      const std::size_t fi = grid.FaceIndex(a, i, j, k);
+      if (grid.face_weight[a][fi] <= 0) return;
+      int lo[3] = {i, j, k};
+      lo[a] -= 1;
+      std::size_t unused = 0;
+      const double phi_lo = phi_at(lo[0], lo[1], lo[2], &unused);
+      const double phi_hi = phi_at(i, j, k, &unused);
+      double theta = 1.0;
+      if (phi_lo >= 0 || phi_hi >= 0) theta = std::max(0.01, FractionInside(phi_lo, phi_hi));
+      grid.face[a][fi] -= scale * dx * (pressure_at(i, j, k) - pressure_at(lo[0], lo[1], lo[2])) / theta;
+      grid.face_valid[a][fi] = 1;
+    };
+    for (std::size_t c : wet) {
+      int i, j, k;
+      cell_ijk(c, &i, &j, &k);
+      for (int a = 0; a < 3; ++a) {
+        update(a, i, j, k);
+        int up[3] = {i, j, k};
+        up[a] += 1;
+        std::size_t unused = 0;
+        if (phi_at(up[0], up[1], up[2], &unused) >= 0) update(a, up[0], up[1], up[2]);
+      }
     }
     return result;
   }
 
   // Carries valid face velocities outwards by `layers` faces (averaging valid neighbours),
-  // then gives closed faces the solid's velocity.
+  // then gives closed faces the solid's velocity. Each layer visits only the invalid
+  // neighbours of the faces the previous layer made valid, computes all their values from
+  // the valid set as it was, then writes them: the order of visits does not matter.
   void Extrapolate(int layers) {
-    for (int a = 0; a < 3; ++a) {
+    tbb::parallel_for(0, 3, [&](int a) {
       const int nx = grid.FaceDim(a, 0), ny = grid.FaceDim(a, 1), nz = grid.FaceDim(a, 2);
-      std::vector<char> valid = grid.face_valid[a];
+      std::vector<char>& valid = grid.face_valid[a];
+      std::vector<double>& face = grid.face[a];
+      std::vector<int>& stamp = extrapolate_stamp[a];
+      stamp.resize(face.size(), 0);
+      std::vector<std::size_t> frontier, candidates;
+      std::vector<double> values;
+      for (std::size_t f = 0; f < valid.size(); ++f) {
+        if (valid[f]) frontier.push_back(f);
+      }
+      const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = static_cast<std::size_t>(nx) * ny;
+      const std::size_t slab = sz;
+      auto neighbours = [&](std::size_t f, auto&& visit) {
+        const int i = static_cast<int>(f % sy), j = static_cast<int>((f / sy) % ny),
+                  k = static_cast<int>(f / slab);
+        if (i > 0) visit(f - sx);
+        if (i + 1 < nx) visit(f + sx);
+        if (j > 0) visit(f - sy);
+        if (j + 1 < ny) visit(f + sy);
+        if (k > 0) visit(f - sz);
+        if (k + 1 < nz) visit(f + sz);
+      };
       for (int layer = 0; layer < layers; ++layer) {
-        std::vector<char> next = valid;
-        std::vector<double> value = grid.face[a];
-        for (int k = 0; k < nz; ++k)
-          for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i) {
-              const std::size_t f = grid.FaceIndex(a, i, j, k);
-              if (valid[f]) continue;
-              double sum = 0;
-              int count = 0;
-              const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k},
-                                    {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
-              for (const auto& n : nb) {
-                if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= nx || n[1] >= ny || n[2] >= nz) continue;
-                const std::size_t g = grid.FaceIndex(a, n[0], n[1], n[2]);
-                if (valid[g]) {
-                  sum += grid.face[a][g];
-                  ++count;
-                }
-              }
-              if (count > 0) {
-                value[f] = sum / count;
-                next[f] = 1;
-              }
+        ++stamp_generation[a];
+        const int gen = stamp_generation[a];
+        candidates.clear();
+        for (std::size_t f : frontier) {
+          neighbours(f, [&](std::size_t g) {
+            if (!valid[g] && stamp[g] != gen) {
+              stamp[g] = gen;
+              candidates.push_back(g);
             }
-        grid.face[a] = value;
-        valid = next;
+          });
+        }
+        values.resize(candidates.size());
+        for (std::size_t c = 0; c < candidates.size(); ++c) {
+          double sum = 0;
+          int count = 0;
+          neighbours(candidates[c], [&](std::size_t g) {
+            if (valid[g]) {
+              sum += face[g];
+              ++count;
+            }
+          });
+          values[c] = sum / count;
+        }
+        for (std::size_t c = 0; c < candidates.size(); ++c) {
+          face[candidates[c]] = values[c];
+          valid[candidates[c]] = 1;
+        }
+        frontier.swap(candidates);
       }
-      for (std::size_t f = 0; f < grid.face[a].size(); ++f) {
-        if (grid.face_weight[a][f] <= 0) grid.face[a][f] = grid.face_solid[a][f];
+      for (std::size_t f = 0; f < face.size(); ++f) {
+        if (grid.face_weight[a][f] <= 0) face[f] = grid.face_solid[a][f];
       }
-    }
+    });
   }
 
   void TransferToParticles() {
@@ -448,11 +596,15 @@ struct Simulator::Impl {
   }
 
   double MaxSpeed() const {
-    double m = 0.0;
-    for (std::size_t p = 0; p < v.size(); ++p) {
-      if (alive[p]) m = std::max(m, v[p].norm());
-    }
-    return m;
+    return std::sqrt(tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, v.size()), 0.0,
+        [&](const tbb::blocked_range<std::size_t>& range, double m) {
+          for (std::size_t p = range.begin(); p != range.end(); ++p) {
+            if (alive[p]) m = std::max(m, v[p].squaredNorm());
+          }
+          return m;
+        },
+        [](double a, double b) { return std::max(a, b); }));
   }
 
   double MaxWallSpeed(double t) const {
@@ -580,8 +732,12 @@ StepReport Simulator::Step(double max_dt) {
   report.pressure_residual = pcg.residual;
   report.pressure_converged = pcg.converged;
   double out_speed = 0.0;
+  m.now_in_source.resize(m.x.size());
+  tbb::parallel_for(std::size_t{0}, m.x.size(), [&](std::size_t p) {
+    m.now_in_source[p] = m.alive[p] && m.source->InsideBoundingVolume(m.x[p], m.time);
+  });
   for (std::size_t p = 0; p < m.x.size(); ++p) {
-    const bool now = m.alive[p] && m.source->InsideBoundingVolume(m.x[p], m.time);
+    const bool now = m.now_in_source[p];
     if (m.in_source[p] && !now) {
       ++report.left_source;
       out_speed += m.v[p].norm();
@@ -613,22 +769,36 @@ const std::vector<Eigen::Vector3d>& Simulator::velocities() const {
 
 ParticleCounts Simulator::Count() const {
   const Impl& m = *impl_;
-  ParticleCounts c;
+  auto add = [](ParticleCounts a, const ParticleCounts& b) {
+    a.in_source += b.in_source;
+    a.in_target += b.in_target;
+    a.spilled += b.spilled;
+    a.in_flight += b.in_flight;
+    a.in_solid += b.in_solid;
+    return a;
+  };
+  // Integer sums: the same for any split across threads.
+  ParticleCounts c = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, m.x.size()), ParticleCounts{},
+      [&](const tbb::blocked_range<std::size_t>& range, ParticleCounts part) {
+        for (std::size_t p = range.begin(); p != range.end(); ++p) {
+          if (!m.alive[p]) {
+            ++part.spilled;
+            continue;
+          }
+          if (m.InsideASolid(m.x[p], m.time, -0.1 * m.grid.dx)) ++part.in_solid;
+          if (m.source->InsideBoundingVolume(m.x[p], m.time)) {
+            ++part.in_source;
+          } else if (m.target && m.target->InsideBoundingVolume(m.x[p], m.time)) {
+            ++part.in_target;
+          } else {
+            ++part.in_flight;
+          }
+        }
+        return part;
+      },
+      add);
   c.total = static_cast<int>(m.x.size());
-  for (std::size_t p = 0; p < m.x.size(); ++p) {
-    if (!m.alive[p]) {
-      ++c.spilled;
-      continue;
-    }
-    if (m.SolidDistance(m.x[p], m.time) < -0.1 * m.grid.dx) ++c.in_solid;
-    if (m.source->InsideBoundingVolume(m.x[p], m.time)) {
-      ++c.in_source;
-    } else if (m.target && m.target->InsideBoundingVolume(m.x[p], m.time)) {
-      ++c.in_target;
-    } else {
-      ++c.in_flight;
-    }
-  }
   return c;
 }
 

@@ -1,19 +1,55 @@
 #include "pourplan/fluid/solids.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace pourplan::fluid {
+namespace {
+
+std::atomic<std::uint64_t> next_solid_id{1};
+
+// The simulator asks a container for thousands of points at one time in a row. Interpolating
+// the trajectory (a slerp) for each would dominate, so each thread keeps the last few states
+// it computed, keyed by the solid's unique id and the time. Thread-local: no locking.
+struct CachedState {
+  std::uint64_t id = 0;
+  double t = 0.0;
+  ContainerSolid::State state;
+};
+constexpr int kCacheSlots = 4;
+thread_local CachedState cache[kCacheSlots];
+thread_local int cache_next = 0;
+
+}  // namespace
 
 ContainerSolid::ContainerSolid(std::string name, geometry::Container container, PoseTrajectory motion)
-    : name_(std::move(name)), container_(std::move(container)), motion_(std::move(motion)) {}
+    : name_(std::move(name)),
+      container_(std::move(container)),
+      motion_(std::move(motion)),
+      id_(next_solid_id.fetch_add(1)) {}
+
+const ContainerSolid::State& ContainerSolid::StateAt(double t) const {
+  for (const CachedState& c : cache) {
+    if (c.id == id_ && c.t == t) return c.state;
+  }
+  CachedState& c = cache[cache_next];
+  cache_next = (cache_next + 1) % kCacheSlots;
+  c.id = id_;
+  c.t = t;
+  c.state.pose = motion_.Pose(t);
+  c.state.inverse = c.state.pose.inverse();
+  motion_.Twist(t, &c.state.linear, &c.state.angular);
+  return c.state;
+}
 
 double ContainerSolid::Distance(const Eigen::Vector3d& x, double t) const {
-  return container_.SignedDistance(motion_.Pose(t).inverse() * x);
+  return container_.SignedDistance(StateAt(t).inverse * x);
 }
 
 Eigen::Vector3d ContainerSolid::Velocity(const Eigen::Vector3d& x, double t) const {
-  return motion_.PointVelocity(t, x);
+  const State& s = StateAt(t);
+  return s.linear + s.angular.cross(x - s.pose.translation());
 }
 
 double ContainerSolid::Thinnest() const {
@@ -21,17 +57,18 @@ double ContainerSolid::Thinnest() const {
 }
 
 Eigen::Vector3d ContainerSolid::Carry(const Eigen::Vector3d& x, double t0, double t1) const {
-  return motion_.Pose(t1) * (motion_.Pose(t0).inverse() * x);
+  const Eigen::Vector3d local = StateAt(t0).inverse * x;
+  return StateAt(t1).pose * local;
 }
 
 void ContainerSolid::Bounds(double t, Eigen::Vector3d* centre, double* radius) const {
   const double lo = -container_.spec().base_thickness, hi = container_.height();
-  *centre = motion_.Pose(t) * Eigen::Vector3d(0, 0, 0.5 * (lo + hi));
+  *centre = StateAt(t).pose * Eigen::Vector3d(0, 0, 0.5 * (lo + hi));
   *radius = std::hypot(container_.max_outer_radius(), 0.5 * (hi - lo));
 }
 
 bool ContainerSolid::InsideBoundingVolume(const Eigen::Vector3d& x, double t) const {
-  return container_.InsideBoundingVolume(motion_.Pose(t).inverse() * x);
+  return container_.InsideBoundingVolume(StateAt(t).inverse * x);
 }
 
 BoxSolid::BoxSolid(std::string name, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose)

@@ -5,6 +5,7 @@
 /// table top.
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,10 +47,20 @@ class ContainerSolid : public Solid {
   /// True when world point x is inside the container's bounding volume B at time t.
   bool InsideBoundingVolume(const Eigen::Vector3d& x, double t) const;
 
+  /// The container's frame at one time: pose, its inverse, and twist (world frame).
+  struct State {
+    Eigen::Isometry3d pose, inverse;
+    Eigen::Vector3d linear, angular;
+  };
+  /// The state at time t. The last few are kept per thread (keyed by this solid's unique id
+  /// and t), so that point queries at one time cost no trajectory interpolation.
+  const State& StateAt(double t) const;
+
  private:
   std::string name_;
   geometry::Container container_;
   PoseTrajectory motion_;
+  std::uint64_t id_;
 };
 
 /// A fixed box of full extents `size` at `pose`.
