@@ -39,6 +39,7 @@ add_subdirectory(src/common)
 add_subdirectory(src/geometry)
 add_subdirectory(src/robot)
 add_subdirectory(src/fluid)
+add_subdirectory(src/model)
 add_subdirectory(src/scene)
 add_subdirectory(apps)
 

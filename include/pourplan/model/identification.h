@@ -1,0 +1,64 @@
+#pragma once
+/// \file
+/// System identification of the reduced model (paper §IV, Eq. LSR): samples of simulated
+/// pours in, coefficients and their errors out. Pure numerics: the pours themselves are made
+/// by the identify module with the full simulator.
+
+#include <string>
+#include <vector>
+
+#include "pourplan/geometry/container_tables.h"
+#include "pourplan/model/reduced_model.h"
+
+namespace pourplan::model {
+
+/// One simulator step of one pour.
+struct PourSample {
+  int pour = 0;             ///< which pour (0-based, in the order made)
+  double time = 0.0;        ///< [s] at the end of the step
+  double dt = 0.0;          ///< [s]
+  double theta = 0.0;       ///< tilt at the end of the step [rad]
+  double vol = 0.0;         ///< volume in B at the end of the step (from particles) [m^3]
+  double vol_before = 0.0;  ///< ... at its start [m^3]
+  double v_out = 0.0;       ///< mean speed of the particles that left B in this step [m/s]
+  int left = 0;             ///< how many left
+  double dh_table = 0.0;    ///< dh(theta, vol_before) from the tables [m]
+  double dh_dynamic = 0.0;  ///< dh from a cubic fit to the free surface at the lip (NaN if none) [m]
+  double area = 0.0;        ///< A(theta, vol_before) from the tables [m^2]
+};
+
+/// Samples where liquid leaves (left > 0): the ones Eq. LSR fits.
+bool IsOutflowSample(const PourSample& s);
+
+struct FitQuality {
+  int samples = 0;
+  double r2 = 0.0;             ///< of v_out over the outflow samples
+  double rmse = 0.0;           ///< v_out RMSE [m/s]
+  double relative_rmse = 0.0;  ///< RMSE over the mean measured v_out
+};
+
+/// Linear least squares (Eigen column-pivoting QR) of the six coefficients of g on the
+/// outflow samples, s from the table dh; with kDischarge, then kappa by least squares of the
+/// measured volume leaving B per step against A g dt. Throws InputError with fewer than 12
+/// outflow samples.
+ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form,
+                           FitQuality* quality = nullptr);
+
+/// v_out quality of `m` on the outflow samples of `samples`.
+FitQuality EvaluateSpeed(const ModelCoefficients& m, const std::vector<PourSample>& samples);
+
+/// Eq. Pred replayed on one pour's own theta(t) and steps, from its first measured volume.
+struct VolumeReplay {
+  std::vector<double> time, simulated, predicted;  ///< [s], [m^3], [m^3]
+  double max_error_fraction = 0.0;                 ///< max_t |predicted - simulated| / initial volume
+  double poured_error_fraction = 0.0;  ///< (predicted - simulated poured at the end) / initial volume
+};
+/// `pour_samples` are one pour's samples in time order. Throws InputError when empty.
+VolumeReplay ReplayVolume(const geometry::ContainerTables& tables, const ModelCoefficients& m,
+                          const std::vector<PourSample>& pour_samples);
+
+/// Splits pour indices 0..n-1 into training and held-out (every pour whose index falls in the
+/// held-out share by a fixed, seed-independent stride: pours 4, 9, 14, ... for 20 %).
+bool IsHeldOut(int pour, double held_out_fraction);
+
+}  // namespace pourplan::model

@@ -1,0 +1,77 @@
+#pragma once
+/// \file
+/// The reduced liquid model of the paper (§IV, Eq. Pred and Eq. Model): the state
+/// p = (vol, v_out) of the liquid in the held container, stepped along a tilt sequence.
+///
+///   v_{i+1}   = g(theta_{i+1}, vol_i)
+///   vol_{i+1} = vol_i - kappa * A(theta_{i+1}, vol_i) * v_{i+1} * dt_i
+///   g = a s + b s^2 + c s^3 + d w + e w^2 + f w^3,  s = sqrt(2 |g| dh),  w = sin(max(theta - pi/2, 0))
+///
+/// A and dh come from the container's tables (geometry module). kappa is 1 in the paper's
+/// model (`ModelForm::kPaper`); `ModelForm::kDischarge` fits it as a discharge factor: g
+/// still predicts the outflow speed (what the planner's stream needs), kappa the volume
+/// that flows through the flooded area A at that speed. This module knows nothing of the
+/// simulator: the planner uses it with tables and coefficients alone.
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "pourplan/geometry/container_tables.h"
+
+namespace pourplan::model {
+
+enum class ModelForm {
+  kPaper,      ///< the paper's six terms, kappa = 1
+  kDischarge,  ///< the six terms and a fitted discharge factor kappa on the outflow volume
+};
+const char* ToString(ModelForm form);
+/// "paper" or "discharge"; throws InputError naming `field` otherwise.
+ModelForm ParseModelForm(const std::string& text, const std::string& field);
+
+struct ModelCoefficients {
+  ModelForm form = ModelForm::kPaper;
+  std::array<double, 6> g{};  ///< a, b, c, d, e, f
+  double discharge = 1.0;     ///< kappa (1 for kPaper)
+};
+
+/// The two feature variables of g: s = sqrt(2 |g| dh) [m/s] and w = sin(max(theta - pi/2, 0)).
+double BernoulliSpeed(double dh);
+double TiltFeature(double theta);
+/// The six regressors [s, s^2, s^3, w, w^2, w^3] of g at (theta, dh).
+std::array<double, 6> Regressors(double theta, double dh);
+
+/// g(theta, dh) [m/s], and its partial derivatives when asked.
+double OutflowSpeed(const ModelCoefficients& m, double theta, double dh,
+                    double* d_dtheta_at_fixed_dh = nullptr, double* d_ddh = nullptr);
+
+/// One step of a rollout: the state after step i and the partials the planner needs, taken
+/// with the state P held fixed (the paper's inner loop): how v_out, A and e move with this
+/// step's theta at the previous step's volume.
+struct RolloutStep {
+  double theta = 0.0;       ///< [rad]
+  double dt = 0.0;          ///< [s]
+  double vol_before = 0.0;  ///< vol_i [m^3]
+  double vol = 0.0;         ///< vol_{i+1} [m^3]
+  double v_out = 0.0;       ///< g(theta_{i+1}, vol_i) where liquid leaves (A > 0), else 0 [m/s]
+  double area = 0.0;        ///< A(theta_{i+1}, vol_i) [m^2]
+  double dh = 0.0;          ///< dh(theta_{i+1}, vol_i) [m]
+  Eigen::Vector2d exit = Eigen::Vector2d::Zero();  ///< e(theta_{i+1}, vol_i): centroid [x, z], tilt frame [m]
+  double poured = 0.0;                             ///< vol_i - vol_{i+1} [m^3]
+  double d_v_out_d_theta = 0.0;                    ///< [m/s/rad]
+  double d_area_d_theta = 0.0;                     ///< [m^2/rad]
+  Eigen::Vector2d d_exit_d_theta = Eigen::Vector2d::Zero();  ///< [m/rad]
+};
+
+/// Runs Eq. Pred from `vol0` [m^3] along theta_1..theta_N [rad] with steps dt_i [s] (one per
+/// theta). The poured volume sums to vol0 - vol_N exactly; vol never goes below 0.
+/// Throws InputError when the sizes differ, a dt is not positive or vol0 is out of [0, |B|].
+std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const ModelCoefficients& m,
+                                 const std::vector<double>& theta, const std::vector<double>& dt,
+                                 double vol0);
+/// The same with one fixed step dt.
+std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const ModelCoefficients& m,
+                                 const std::vector<double>& theta, double dt, double vol0);
+
+}  // namespace pourplan::model

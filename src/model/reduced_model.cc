@@ -1,0 +1,102 @@
+#include "pourplan/model/reduced_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
+#include "pourplan/common/math.h"
+
+namespace pourplan::model {
+
+const char* ToString(ModelForm form) {
+  switch (form) {
+    case ModelForm::kPaper: return "paper";
+    case ModelForm::kDischarge: return "discharge";
+  }
+  return "paper";
+}
+
+ModelForm ParseModelForm(const std::string& text, const std::string& field) {
+  if (text == "paper") return ModelForm::kPaper;
+  if (text == "discharge") return ModelForm::kDischarge;
+  throw InputError(field + ": expected paper or discharge, found '" + text + "'");
+}
+
+double BernoulliSpeed(double dh) {
+  return std::sqrt(2.0 * kGravity * std::max(0.0, dh));
+}
+
+double TiltFeature(double theta) {
+  return std::sin(std::max(theta - 0.5 * kPi, 0.0));
+}
+
+std::array<double, 6> Regressors(double theta, double dh) {
+  const double s = BernoulliSpeed(dh), w = TiltFeature(theta);
+  return {s, s * s, s * s * s, w, w * w, w * w * w};
+}
+
+double OutflowSpeed(const ModelCoefficients& m, double theta, double dh, double* d_dtheta_at_fixed_dh,
+                    double* d_ddh) {
+  const double s = BernoulliSpeed(dh), w = TiltFeature(theta);
+  const auto& c = m.g;
+  const double value =
+      c[0] * s + c[1] * s * s + c[2] * s * s * s + c[3] * w + c[4] * w * w + c[5] * w * w * w;
+  if (d_dtheta_at_fixed_dh != nullptr) {
+    const double dw = theta > 0.5 * kPi ? std::cos(theta - 0.5 * kPi) : 0.0;
+    *d_dtheta_at_fixed_dh = (c[3] + 2 * c[4] * w + 3 * c[5] * w * w) * dw;
+  }
+  if (d_ddh != nullptr) {
+    // ds/d(dh) = g / s, unbounded as dh -> 0: the head's onset is a kink, taken as 0 there.
+    const double ds = s > 1e-9 ? kGravity / s : 0.0;
+    *d_ddh = (c[0] + 2 * c[1] * s + 3 * c[2] * s * s) * ds;
+  }
+  return value;
+}
+
+std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const ModelCoefficients& m,
+                                 const std::vector<double>& theta, const std::vector<double>& dt,
+                                 double vol0) {
+  if (theta.size() != dt.size()) {
+    throw InputError("rollout: expected one dt per theta, found " + std::to_string(dt.size()) + " and " +
+                     std::to_string(theta.size()));
+  }
+  if (!(vol0 >= 0 && vol0 <= tables.bounding_volume() * (1 + 1e-9))) {
+    throw InputError("rollout: vol0: expected [0, " + FormatNumber(tables.bounding_volume()) +
+                     "] m^3, found " + FormatNumber(vol0));
+  }
+  const double kappa = m.form == ModelForm::kDischarge ? m.discharge : 1.0;
+  std::vector<RolloutStep> out(theta.size());
+  double vol = vol0;
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    if (!(dt[i] > 0))
+      throw InputError("rollout: dt[" + std::to_string(i) + "]: expected > 0 s, found " +
+                       FormatNumber(dt[i]));
+    RolloutStep& r = out[i];
+    r.theta = theta[i];
+    r.dt = dt[i];
+    r.vol_before = vol;
+    const geometry::TableSample t = tables.Lookup(theta[i], vol);
+    r.area = t.area_m2;
+    r.dh = t.dh_m;
+    r.exit = t.centroid_m;
+    r.d_area_d_theta = t.d_area_d_theta;
+    r.d_exit_d_theta = t.d_centroid_d_theta;
+    if (t.area_m2 > 0) {
+      double dg_dtheta = 0.0, dg_ddh = 0.0;
+      r.v_out = std::max(0.0, OutflowSpeed(m, theta[i], t.dh_m, &dg_dtheta, &dg_ddh));
+      if (r.v_out > 0) r.d_v_out_d_theta = dg_dtheta + dg_ddh * t.d_dh_d_theta;
+    }
+    r.poured = std::min(vol, kappa * r.area * r.v_out * dt[i]);
+    vol -= r.poured;
+    r.vol = vol;
+  }
+  return out;
+}
+
+std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const ModelCoefficients& m,
+                                 const std::vector<double>& theta, double dt, double vol0) {
+  return Rollout(tables, m, theta, std::vector<double>(theta.size(), dt), vol0);
+}
+
+}  // namespace pourplan::model

@@ -1,0 +1,117 @@
+#include "pourplan/model/identification.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/math.h"
+
+namespace pourplan::model {
+namespace {
+
+// Samples made by a known model, with seeded Gaussian noise on v_out.
+std::vector<PourSample> Synthetic(const ModelCoefficients& truth, double noise, unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> theta(DegToRad(60), DegToRad(150)), dh(0.0, 0.012);
+  std::normal_distribution<double> err(0.0, noise);
+  std::vector<PourSample> out;
+  for (int i = 0; i < n; ++i) {
+    PourSample s;
+    s.pour = i / 100;
+    s.theta = theta(rng);
+    s.dh_table = dh(rng);
+    s.v_out = OutflowSpeed(truth, s.theta, s.dh_table) + err(rng);
+    s.left = 3;
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(IdentificationTest, RecoversKnownCoefficientsFromNoisySamples) {
+  ModelCoefficients truth;
+  truth.g = {0.8, 0.5, -0.2, 0.6, -0.3, 0.4};
+  FitQuality q;
+  const ModelCoefficients fit = FitModel(Synthetic(truth, 0.01, 7, 20000), ModelForm::kPaper, &q);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(fit.g[static_cast<std::size_t>(k)], truth.g[static_cast<std::size_t>(k)], 0.05) << k;
+  EXPECT_EQ(q.samples, 20000);
+  EXPECT_NEAR(q.rmse, 0.01, 0.001);  // what is left is the noise
+  EXPECT_GT(q.r2, 0.95);
+  // Without noise the fit is exact.
+  const ModelCoefficients exact = FitModel(Synthetic(truth, 0.0, 7, 500), ModelForm::kPaper);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(exact.g[static_cast<std::size_t>(k)], truth.g[static_cast<std::size_t>(k)], 1e-8);
+}
+
+TEST(IdentificationTest, OnlyOutflowSamplesAreFitted) {
+  ModelCoefficients truth;
+  truth.g = {1.0, 0, 0, 0.5, 0, 0};
+  auto samples = Synthetic(truth, 0.0, 3, 200);
+  for (int i = 0; i < 100; ++i) {
+    PourSample s;
+    s.theta = 1.0;
+    s.v_out = 42.0;  // would spoil the fit, but nothing left in this step
+    s.left = 0;
+    samples.push_back(s);
+  }
+  const ModelCoefficients fit = FitModel(samples, ModelForm::kPaper);
+  EXPECT_NEAR(fit.g[0], 1.0, 1e-8);
+  EXPECT_THROW(FitModel(std::vector<PourSample>(5), ModelForm::kPaper), InputError);
+}
+
+TEST(IdentificationTest, DischargeFactorIsTheRatioOfMeasuredToModelledOutflow) {
+  ModelCoefficients truth;
+  truth.g = {0.9, 0, 0, 0.2, 0, 0};
+  auto samples = Synthetic(truth, 0.0, 5, 300);
+  for (auto& s : samples) {
+    s.area = 1e-4;
+    s.dt = 0.01;
+    s.vol_before = 1e-4;
+    s.vol = s.vol_before - 0.6 * s.area * OutflowSpeed(truth, s.theta, s.dh_table) * s.dt;
+  }
+  const ModelCoefficients fit = FitModel(samples, ModelForm::kDischarge);
+  EXPECT_NEAR(fit.discharge, 0.6, 1e-9);
+  EXPECT_EQ(FitModel(samples, ModelForm::kPaper).discharge, 1.0);
+}
+
+TEST(IdentificationTest, ReplayComparesPredictedWithSimulatedVolume) {
+  const auto tables = geometry::ContainerTables::Build(
+      geometry::Container(geometry::ContainerSpec{"cup", {{0.04, 0.0}, {0.04, 0.12}}, 0.004, 0.005}));
+  ModelCoefficients m;
+  m.g = {0.9, 0.3, -0.1, 0.4, 0.2, 0.1};
+  // "Simulated" samples made by the model itself: the replay matches them exactly.
+  std::vector<double> theta;
+  for (int i = 1; i <= 200; ++i) theta.push_back(DegToRad(130.0) * i / 200);
+  const double vol0 = 0.8 * tables.bounding_volume();
+  const auto steps = Rollout(tables, m, theta, 0.01, vol0);
+  std::vector<PourSample> pour;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    PourSample s;
+    s.time = 0.01 * static_cast<double>(i + 1);
+    s.dt = 0.01;
+    s.theta = theta[i];
+    s.vol_before = steps[i].vol_before;
+    s.vol = steps[i].vol;
+    pour.push_back(s);
+  }
+  const VolumeReplay r = ReplayVolume(tables, m, pour);
+  EXPECT_LT(r.max_error_fraction, 1e-12);
+  // A model that pours half as fast is off by a measurable share.
+  ModelCoefficients slow = m;
+  for (double& c : slow.g) c *= 0.5;
+  EXPECT_GT(ReplayVolume(tables, slow, pour).max_error_fraction, 0.05);
+}
+
+TEST(IdentificationTest, HeldOutPoursAreOneInFive) {
+  int held = 0;
+  for (int p = 0; p < 127; ++p) held += IsHeldOut(p, 0.2);
+  EXPECT_EQ(held, 25);
+  EXPECT_FALSE(IsHeldOut(0, 0.2));
+  EXPECT_TRUE(IsHeldOut(4, 0.2));
+  EXPECT_FALSE(IsHeldOut(4, 0.0));
+}
+
+}  // namespace
+}  // namespace pourplan::model
