@@ -11,11 +11,21 @@ double TiltAngleAt(double t, double final_theta, double seconds) {
   return final_theta * s * s * (3 - 2 * s);
 }
 
+Eigen::Vector3d TiltPivotPoint(const geometry::Container& container, TiltPivot pivot) {
+  return pivot == TiltPivot::kLip ? Eigen::Vector3d(container.lip_radius(), 0, container.height())
+                                  : Eigen::Vector3d(0, 0, 0.5 * container.height());
+}
+
 TiltMotion MakeTiltMotion(const geometry::Container& container, double final_theta, double seconds,
                           TiltPivot pivot, double dx) {
-  const Eigen::Vector3d p = pivot == TiltPivot::kLip
-                                ? Eigen::Vector3d(container.lip_radius(), 0, container.height())
-                                : Eigen::Vector3d(0, 0, 0.5 * container.height());
+  return MakeTiltMotion(
+      container, [&](double t) { return TiltAngleAt(t, final_theta, seconds); }, seconds, pivot, dx);
+}
+
+TiltMotion MakeTiltMotion(const geometry::Container& container,
+                          const std::function<double(double)>& theta_of_t, double seconds, TiltPivot pivot,
+                          double dx) {
+  const Eigen::Vector3d p = TiltPivotPoint(container, pivot);
   std::vector<double> times;
   std::vector<Eigen::Isometry3d> poses;
   Eigen::AlignedBox3d domain;
@@ -26,7 +36,7 @@ TiltMotion MakeTiltMotion(const geometry::Container& container, double final_the
     const double t = seconds * i / samples;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translate(p);
-    pose.rotate(Eigen::AngleAxisd(TiltAngleAt(t, final_theta, seconds), Eigen::Vector3d::UnitY()));
+    pose.rotate(Eigen::AngleAxisd(theta_of_t(t), Eigen::Vector3d::UnitY()));
     pose.translate(-p);
     times.push_back(t);
     poses.push_back(pose);

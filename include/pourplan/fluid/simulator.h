@@ -11,6 +11,7 @@
 ///   UpdateSolids      solid distances at grid nodes and open-face fractions at t + dt;
 ///   TransferToGrid    particle velocities to the MAC faces (trilinear weights);
 ///   ApplyBodyForces   gravity;
+///   ApplyViscosity    implicit viscous diffusion of each velocity component;
 ///   Project           make the velocity divergence-free against moving walls;
 ///   Extrapolate       carry velocities into air and solid faces (no normal flow into walls);
 ///   TransferToParticles  FLIP/PIC blend back to the particles.
@@ -35,6 +36,12 @@ struct SimulatorOptions {
   double flip_ratio = 0.95;     ///< 0 = PIC, 1 = pure FLIP
   int particles_per_cell = 8;   ///< seeding density, jittered
   double density = 1000.0;      ///< [kg/m^3]
+  /// Dynamic viscosity [Pa s], >= 0 (0: inviscid). Applied implicitly (backward Euler) to
+  /// each velocity component with the Laplacian form of the viscous term: no-slip at walls,
+  /// zero normal gradient at the free surface. Stable for any viscosity and step.
+  double viscosity = 0.0;
+  bool viscosity_implicit =
+      true;  ///< false: one explicit step (only for tests; unstable when dt nu / dx^2 > 1/6)
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)
   int pcg_max_iterations = 2000;
   unsigned seed = 1;  ///< particle jitter
@@ -65,6 +72,7 @@ struct StepReport {
   double pressure_residual = 0.0;  ///< relative, max norm
   bool pressure_converged = true;
   int liquid_cells = 0;
+  int viscosity_iterations = 0;  ///< CG iterations of the viscous solve, summed over components
   /// Wall time of the stages [s]: advection, solids, both transfers, pressure (build + solve).
   double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0;
 };

@@ -4,6 +4,7 @@
 /// with a smoothstep theta(t) from 0 to a final tilt, and a simulation box that covers it.
 
 #include <Eigen/Geometry>
+#include <functional>
 
 #include "pourplan/fluid/pose_trajectory.h"
 #include "pourplan/geometry/container.h"
@@ -25,5 +26,11 @@ struct TiltMotion {
 /// Samples the motion at 200 Hz. `dx` sets the domain's margin.
 TiltMotion MakeTiltMotion(const geometry::Container& container, double final_theta, double seconds,
                           TiltPivot pivot, double dx);
+/// The same for any tilt profile theta(t) [rad] over [0, seconds] (held after).
+TiltMotion MakeTiltMotion(const geometry::Container& container,
+                          const std::function<double(double)>& theta_of_t, double seconds, TiltPivot pivot,
+                          double dx);
+/// The pivot point of a tilt, in the container's frame.
+Eigen::Vector3d TiltPivotPoint(const geometry::Container& container, TiltPivot pivot);
 
 }  // namespace pourplan::fluid

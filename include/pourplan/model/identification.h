@@ -12,6 +12,13 @@
 
 namespace pourplan::model {
 
+/// The liquid a model was identified for.
+struct Liquid {
+  std::string name = "water";
+  double density = 1000.0;   ///< [kg/m^3]
+  double viscosity = 0.001;  ///< dynamic [Pa s]
+};
+
 /// One simulator step of one pour.
 struct PourSample {
   int pour = 0;             ///< which pour (0-based, in the order made)

@@ -1,0 +1,54 @@
+#pragma once
+/// \file
+/// Files of identified reduced models (YAML, docs/identify.md) and liquid files. A model
+/// file records what it was made from (container and its content hash, liquid, cell size,
+/// pours, seed), both fitted forms with their training and held-out errors, which form the
+/// planner uses, and the exact command with its wall time.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "pourplan/model/identification.h"
+
+namespace pourplan::scene {
+
+struct ModelQuality {
+  model::FitQuality training;
+  std::optional<model::FitQuality> held_out;         ///< none when no pour was held out
+  std::optional<double> held_out_max_volume_error;   ///< worst over held-out pours, of |B|-relative
+  std::optional<double> held_out_mean_volume_error;  ///< of the initial volume, fractions
+};
+
+struct ModelFile {
+  std::string container_name, container_hash;
+  model::Liquid liquid;
+  double dx = 0.0;
+  int runs = 0;            ///< pours the fit used (training and held out)
+  int runs_requested = 0;  ///< pours asked for (127 by default)
+  int held_out_runs = 0;
+  unsigned seed = 1;
+  int samples = 0, outflow_samples = 0;
+  model::ModelForm use = model::ModelForm::kPaper;  ///< the form the planner uses
+  model::ModelCoefficients paper, discharge;
+  ModelQuality paper_quality, discharge_quality;
+  std::string command;
+  double wall_seconds = 0.0;  ///< simulation and fit, all shards together
+  std::string note;
+
+  /// The coefficients of the form in `use`.
+  const model::ModelCoefficients& Selected() const {
+    return use == model::ModelForm::kPaper ? paper : discharge;
+  }
+};
+
+void SaveModelFile(const ModelFile& m, const std::filesystem::path& path);
+/// Throws InputError "FILE:LINE: KEY: expected ..., found ..." for a malformed file.
+ModelFile LoadModelFile(const std::filesystem::path& path);
+
+/// Liquid files: `name`, `density` [kg/m^3] > 0, `viscosity` [Pa s] >= 0.
+model::Liquid LoadLiquidFile(const std::filesystem::path& path);
+/// A liquid file path or a built-in name (data/liquids/NAME.yaml).
+model::Liquid LoadLiquidArgument(const std::string& argument);
+
+}  // namespace pourplan::scene

@@ -1,0 +1,80 @@
+#include "pourplan/identify/run_pour.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pourplan/common/math.h"
+
+namespace pourplan::identify {
+namespace {
+
+geometry::Container Cup() {
+  return geometry::Container(geometry::ContainerSpec{"cup", {{0.04, 0.0}, {0.04, 0.12}}, 0.004, 0.005});
+}
+
+TEST(RunPourTest, DynamicHeadOfAFlatSurfaceIsItsHeightOverTheLip) {
+  // An upright cup: the lip is at (0.04, 0, 0.12). Particles fill a flat sheet at z = 0.125
+  // in the tilt plane (and one far off it, ignored).
+  const geometry::Container c = Cup();
+  std::vector<Eigen::Vector3d> x;
+  for (int i = 0; i < 40; ++i) x.emplace_back(0.04 - 0.001 * i, 0.0, 0.125);
+  x.emplace_back(0.03, 0.03, 0.2);
+  const std::vector<char> in_b(x.size(), 1);
+  EXPECT_NEAR(DynamicHead(x, in_b, Eigen::Isometry3d::Identity(), c, 0.005), 0.005, 1e-9);
+  // A sloped surface z = 0.12 + 0.1 (0.04 - x) reaches the lip at exactly its height.
+  for (int i = 0; i < 40; ++i) x[static_cast<std::size_t>(i)].z() = 0.12 + 0.1 * 0.001 * i;
+  EXPECT_NEAR(DynamicHead(x, in_b, Eigen::Isometry3d::Identity(), c, 0.005), 0.0, 1e-9);
+  // Too few bins with liquid: no estimate.
+  const std::vector<Eigen::Vector3d> few = {{0.039, 0, 0.1}, {0.033, 0, 0.1}};
+  EXPECT_TRUE(std::isnan(DynamicHead(few, {1, 1}, Eigen::Isometry3d::Identity(), c, 0.005)));
+}
+
+TEST(RunPourTest, ACoarsePourRecordsEveryStepAndBalancesItsVolume) {
+  const geometry::Container c = Cup();
+  const auto tables = geometry::ContainerTables::Build(c);
+  PourSpec spec = RandomPour(1, 0);
+  spec.hold_seconds = 0.3;
+  const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
+  ASSERT_EQ(static_cast<int>(r.samples.size()), r.steps);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_NEAR(r.samples.back().time, spec.total_seconds(), 1e-9);
+  // The volume left the cup step by step: the first step starts from the seeded volume and
+  // each starts where the last ended.
+  EXPECT_DOUBLE_EQ(r.samples.front().vol_before, r.seeded_volume);
+  int outflow = 0;
+  for (std::size_t i = 1; i < r.samples.size(); ++i) {
+    EXPECT_DOUBLE_EQ(r.samples[i].vol_before, r.samples[i - 1].vol);
+    if (model::IsOutflowSample(r.samples[i])) {
+      ++outflow;
+      EXPECT_GT(r.samples[i].v_out, 0.0);
+    }
+  }
+  EXPECT_GT(outflow, 20);
+  // Tilted past 90 deg and held, most of the liquid is out.
+  EXPECT_LT(r.samples.back().vol, 0.5 * r.seeded_volume);
+  EXPECT_EQ(r.final_counts.in_solid, 0);
+}
+
+TEST(RunPourTest, ASmallIdentificationPredictsAHeldOutPour) {
+  // Five coarse pours: fit on four, test on the fifth (the end-to-end check CI can afford).
+  const geometry::Container c = Cup();
+  const auto tables = geometry::ContainerTables::Build(c);
+  std::vector<model::PourSample> train, held;
+  for (int i = 0; i < 5; ++i) {
+    PourSpec spec = RandomPour(2, i);
+    spec.hold_seconds = 0.3;
+    const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
+    auto& into = i == 4 ? held : train;
+    into.insert(into.end(), r.samples.begin(), r.samples.end());
+  }
+  model::FitQuality fit;
+  const model::ModelCoefficients m = model::FitModel(train, model::ModelForm::kPaper, &fit);
+  const model::FitQuality test = model::EvaluateSpeed(m, held);
+  EXPECT_GT(fit.r2, 0.0);
+  EXPECT_GT(test.samples, 10);
+  EXPECT_GT(test.r2, 0.0) << "held-out relative RMSE " << test.relative_rmse;
+}
+
+}  // namespace
+}  // namespace pourplan::identify

@@ -1,0 +1,90 @@
+#include "pourplan/identify/sample_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/file_io.h"
+
+namespace pourplan::identify {
+namespace {
+namespace fs = std::filesystem;
+
+SampleSet Example(int first, int count) {
+  SampleSet s;
+  s.container_name = "cup";
+  s.container_hash = "0123456789abcdef";
+  s.dx = 0.006;
+  s.seed = 3;
+  s.runs = 10;
+  s.shard = "1/2";
+  s.command = "pourplan identify cup";
+  for (int i = first; i < first + count; ++i) {
+    PourResult p;
+    p.spec = RandomPour(3, i);
+    p.seeded_volume = 1e-4;
+    for (int k = 0; k < 3; ++k) {
+      model::PourSample m;
+      m.pour = i;
+      m.time = 0.01 * (k + 1);
+      m.dt = 0.01;
+      m.v_out = k == 1 ? std::nan("") : 0.5;
+      m.dh_dynamic = k == 2 ? std::nan("") : 0.002;
+      m.left = k;
+      p.samples.push_back(m);
+    }
+    s.pours.push_back(p);
+  }
+  return s;
+}
+
+fs::path Temp(const std::string& name) {
+  return fs::temp_directory_path() / ("pourplan_sample_file_test_" + name);
+}
+
+TEST(SampleFileTest, RoundTripKeepsEverySampleAndNaN) {
+  const SampleSet s = Example(0, 2);
+  SaveSampleSet(s, Temp("a.json"));
+  const SampleSet r = LoadSampleSet(Temp("a.json"));
+  EXPECT_EQ(r.container_hash, s.container_hash);
+  EXPECT_EQ(r.dx, s.dx);
+  ASSERT_EQ(r.pours.size(), 2u);
+  EXPECT_EQ(r.pours[1].spec.knot_times, s.pours[1].spec.knot_times);
+  ASSERT_EQ(r.AllSamples().size(), 6u);
+  EXPECT_TRUE(std::isnan(r.pours[0].samples[1].v_out));
+  EXPECT_TRUE(std::isnan(r.pours[0].samples[2].dh_dynamic));
+  EXPECT_EQ(r.pours[0].samples[2].left, 2);
+}
+
+TEST(SampleFileTest, MergeJoinsShardsAndRefusesMismatches) {
+  const SampleSet merged = MergeSampleSets({Example(5, 5), Example(0, 5)}, {"b.json", "a.json"});
+  ASSERT_EQ(merged.pours.size(), 10u);
+  EXPECT_EQ(merged.pours.front().spec.index, 0);
+  EXPECT_EQ(merged.shard, "");
+  EXPECT_THROW(MergeSampleSets({Example(0, 5), Example(4, 2)}, {"a", "b"}), InputError);
+  SampleSet other = Example(5, 5);
+  other.dx = 0.005;
+  try {
+    MergeSampleSets({Example(0, 5), other}, {"a.json", "b.json"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("b.json: dx_m"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SampleFileTest, MalformedFilesAreRefusedWithTheKey) {
+  WriteFileAtomically(Temp("bad.json"), "{\"schema\": \"pourplan.samples/1\", \"container\": {\"name\": 3}}");
+  try {
+    LoadSampleSet(Temp("bad.json"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("container.name: expected a string"), std::string::npos) << e.what();
+  }
+  WriteFileAtomically(Temp("bad2.json"), "not json");
+  EXPECT_THROW(LoadSampleSet(Temp("bad2.json")), InputError);
+}
+
+}  // namespace
+}  // namespace pourplan::identify

@@ -1,0 +1,196 @@
+#include "pourplan/scene/model_file.h"
+
+#include <sstream>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/file_io.h"
+#include "pourplan/common/format.h"
+#include "pourplan/scene/container_file.h"
+#include "yaml_reader.h"
+
+namespace pourplan::scene {
+namespace fs = std::filesystem;
+namespace {
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string Num(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  return o.str();
+}
+
+void WriteQuality(std::ostringstream& o, const char* indent, const model::FitQuality& q) {
+  o << indent << "samples: " << q.samples << "\n"
+    << indent << "r2: " << Num(q.r2) << "\n"
+    << indent << "v_out_rmse_m_s: " << Num(q.rmse) << "\n"
+    << indent << "v_out_relative_rmse: " << Num(q.relative_rmse) << "\n";
+}
+
+void WriteForm(std::ostringstream& o, const char* name, const model::ModelCoefficients& c,
+               const ModelQuality& q) {
+  o << "  " << name << ":\n"
+    << "    coefficients: {a: " << Num(c.g[0]) << ", b: " << Num(c.g[1]) << ", c: " << Num(c.g[2])
+    << ", d: " << Num(c.g[3]) << ", e: " << Num(c.g[4]) << ", f: " << Num(c.g[5]) << "}\n"
+    << "    discharge: " << Num(c.discharge) << "\n"
+    << "    training:\n";
+  WriteQuality(o, "      ", q.training);
+  if (q.held_out) {
+    o << "    held_out:\n";
+    WriteQuality(o, "      ", *q.held_out);
+    o << "      max_volume_error: " << Num(q.held_out_max_volume_error.value_or(0)) << "\n"
+      << "      mean_volume_error: " << Num(q.held_out_mean_volume_error.value_or(0)) << "\n";
+  }
+}
+
+model::FitQuality ReadQuality(const YamlReader& in, const YAML::Node& node, const std::string& key) {
+  in.ExpectMap(
+      node, key,
+      {"samples", "r2", "v_out_rmse_m_s", "v_out_relative_rmse", "max_volume_error", "mean_volume_error"});
+  model::FitQuality q;
+  q.samples = in.Integer(in.Require(node, key, "samples"), YamlReader::Join(key, "samples"));
+  q.r2 = in.Number(in.Require(node, key, "r2"), YamlReader::Join(key, "r2"));
+  q.rmse = in.Number(in.Require(node, key, "v_out_rmse_m_s"), YamlReader::Join(key, "v_out_rmse_m_s"));
+  q.relative_rmse =
+      in.Number(in.Require(node, key, "v_out_relative_rmse"), YamlReader::Join(key, "v_out_relative_rmse"));
+  return q;
+}
+
+void ReadForm(const YamlReader& in, const YAML::Node& forms, const char* name, model::ModelForm form,
+              model::ModelCoefficients* c, ModelQuality* q) {
+  const std::string key = std::string("forms.") + name;
+  const YAML::Node node = in.Require(forms, "forms", name);
+  in.ExpectMap(node, key, {"coefficients", "discharge", "training", "held_out"});
+  const std::string ck = key + ".coefficients";
+  const YAML::Node co = in.Require(node, key, "coefficients");
+  in.ExpectMap(co, ck, {"a", "b", "c", "d", "e", "f"});
+  const char* names[6] = {"a", "b", "c", "d", "e", "f"};
+  c->form = form;
+  for (int i = 0; i < 6; ++i) {
+    c->g[static_cast<std::size_t>(i)] =
+        in.Number(in.Require(co, ck, names[i]), YamlReader::Join(ck, names[i]));
+  }
+  c->discharge = in.Number(in.Require(node, key, "discharge"), key + ".discharge");
+  if (!(c->discharge > 0)) in.Fail(node["discharge"], key + ".discharge", "expected a factor > 0");
+  q->training = ReadQuality(in, in.Require(node, key, "training"), key + ".training");
+  if (node["held_out"]) {
+    const YAML::Node h = node["held_out"];
+    q->held_out = ReadQuality(in, h, key + ".held_out");
+    q->held_out_max_volume_error =
+        in.Number(in.Require(h, key + ".held_out", "max_volume_error"), key + ".held_out.max_volume_error");
+    q->held_out_mean_volume_error =
+        in.Number(in.Require(h, key + ".held_out", "mean_volume_error"), key + ".held_out.mean_volume_error");
+  }
+}
+
+}  // namespace
+
+void SaveModelFile(const ModelFile& m, const fs::path& path) {
+  std::ostringstream o;
+  o << "# pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model\n"
+    << "version: 1\n"
+    << "container: {name: " << Quote(m.container_name) << ", hash: " << Quote(m.container_hash) << "}\n"
+    << "liquid: {name: " << Quote(m.liquid.name) << ", density: " << Num(m.liquid.density)
+    << ", viscosity: " << Num(m.liquid.viscosity) << "}\n"
+    << "dx_m: " << Num(m.dx) << "\n"
+    << "runs: " << m.runs << "\n"
+    << "runs_requested: " << m.runs_requested << "\n"
+    << "held_out_runs: " << m.held_out_runs << "\n"
+    << "seed: " << m.seed << "\n"
+    << "samples: " << m.samples << "\n"
+    << "outflow_samples: " << m.outflow_samples << "\n"
+    << "use: " << model::ToString(m.use) << "   # the form the planner uses: paper | discharge\n"
+    << "forms:\n";
+  WriteForm(o, "paper", m.paper, m.paper_quality);
+  WriteForm(o, "discharge", m.discharge, m.discharge_quality);
+  o << "command: " << Quote(m.command) << "\n"
+    << "wall_seconds: " << Num(m.wall_seconds) << "\n"
+    << "note: " << Quote(m.note) << "\n";
+  WriteFileAtomically(path, o.str());
+}
+
+ModelFile LoadModelFile(const fs::path& path) {
+  const YamlReader in(path);
+  const YAML::Node& root = in.root();
+  in.ExpectMap(root, "",
+               {"version", "container", "liquid", "dx_m", "runs", "runs_requested", "held_out_runs", "seed",
+                "samples", "outflow_samples", "use", "forms", "command", "wall_seconds", "note"});
+  const YAML::Node version = in.Require(root, "", "version");
+  if (in.Integer(version, "version") != 1) in.Fail(version, "version", "expected 1");
+  ModelFile m;
+  const YAML::Node c = in.Require(root, "", "container");
+  in.ExpectMap(c, "container", {"name", "hash"});
+  m.container_name = in.String(in.Require(c, "container", "name"), "container.name");
+  m.container_hash = in.String(in.Require(c, "container", "hash"), "container.hash");
+  const YAML::Node l = in.Require(root, "", "liquid");
+  in.ExpectMap(l, "liquid", {"name", "density", "viscosity"});
+  m.liquid.name = in.String(in.Require(l, "liquid", "name"), "liquid.name");
+  m.liquid.density = in.Number(in.Require(l, "liquid", "density"), "liquid.density");
+  m.liquid.viscosity = in.Number(in.Require(l, "liquid", "viscosity"), "liquid.viscosity");
+  m.dx = in.Number(in.Require(root, "", "dx_m"), "dx_m");
+  m.runs = in.Integer(in.Require(root, "", "runs"), "runs");
+  m.runs_requested = in.Integer(in.Require(root, "", "runs_requested"), "runs_requested");
+  m.held_out_runs = in.Integer(in.Require(root, "", "held_out_runs"), "held_out_runs");
+  m.seed = static_cast<unsigned>(in.Integer(in.Require(root, "", "seed"), "seed"));
+  m.samples = in.Integer(in.Require(root, "", "samples"), "samples");
+  m.outflow_samples = in.Integer(in.Require(root, "", "outflow_samples"), "outflow_samples");
+  const YAML::Node use = in.Require(root, "", "use");
+  try {
+    m.use = model::ParseModelForm(in.String(use, "use"), "use");
+  } catch (const InputError&) {
+    in.Fail(use, "use", "expected paper or discharge");
+  }
+  const YAML::Node forms = in.Require(root, "", "forms");
+  in.ExpectMap(forms, "forms", {"paper", "discharge"});
+  ReadForm(in, forms, "paper", model::ModelForm::kPaper, &m.paper, &m.paper_quality);
+  ReadForm(in, forms, "discharge", model::ModelForm::kDischarge, &m.discharge, &m.discharge_quality);
+  m.paper.discharge = 1.0;
+  m.command = in.String(in.Require(root, "", "command"), "command");
+  m.wall_seconds = in.Number(in.Require(root, "", "wall_seconds"), "wall_seconds");
+  m.note = root["note"] ? in.String(root["note"], "note") : "";
+  return m;
+}
+
+model::Liquid LoadLiquidFile(const fs::path& path) {
+  const YamlReader in(path);
+  const YAML::Node& root = in.root();
+  in.ExpectMap(root, "", {"name", "density", "viscosity"});
+  model::Liquid l;
+  l.name = in.String(in.Require(root, "", "name"), "name");
+  const YAML::Node d = in.Require(root, "", "density"), v = in.Require(root, "", "viscosity");
+  l.density = in.Number(d, "density");
+  l.viscosity = in.Number(v, "viscosity");
+  if (!(l.density > 0))
+    in.Fail(d, "density", "expected a density > 0 kg/m^3, found " + FormatNumber(l.density));
+  if (!(l.viscosity >= 0 && l.viscosity <= 1e4)) {
+    in.Fail(v, "viscosity",
+            "expected a dynamic viscosity in [0, 1e4] Pa s, found " + FormatNumber(l.viscosity));
+  }
+  return l;
+}
+
+model::Liquid LoadLiquidArgument(const std::string& argument) {
+  std::error_code ec;
+  if (fs::exists(argument, ec)) return LoadLiquidFile(argument);
+  const bool plain =
+      argument.find('/') == std::string::npos && fs::path(argument).extension().empty() && !argument.empty();
+  if (plain) {
+    const fs::path builtin = DataDir() / "liquids" / (argument + ".yaml");
+    if (fs::exists(builtin, ec)) return LoadLiquidFile(builtin);
+  }
+  std::string list;
+  for (const auto& e : fs::directory_iterator(DataDir() / "liquids", ec)) {
+    if (e.path().extension() == ".yaml") list += (list.empty() ? "" : ", ") + e.path().stem().string();
+  }
+  throw InputError(argument + ": file not found, expected a liquid file or a built-in name (" + list + ")");
+}
+
+}  // namespace pourplan::scene

@@ -1,0 +1,91 @@
+#include "pourplan/scene/model_file.h"
+
+#include <gtest/gtest.h>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/file_io.h"
+#include "temp_files.h"
+
+namespace pourplan::scene {
+namespace {
+
+class ModelFileTest : public testing::TempDirTest {};
+
+ModelFile Example() {
+  ModelFile m;
+  m.container_name = "cylinder";
+  m.container_hash = "00aa11bb22cc33dd";
+  m.liquid = {"water", 1000, 0.001};
+  m.dx = 0.005;
+  m.runs = 127;
+  m.runs_requested = 127;
+  m.held_out_runs = 25;
+  m.seed = 4;
+  m.samples = 20000;
+  m.outflow_samples = 9000;
+  m.use = model::ModelForm::kDischarge;
+  m.paper.g = {0.9, 0.1, -0.02, 0.3, 0.2, 0.1};
+  m.discharge = m.paper;
+  m.discharge.form = model::ModelForm::kDischarge;
+  m.discharge.discharge = 0.72;
+  m.paper_quality.training = {100, 0.8, 0.05, 0.1};
+  m.paper_quality.held_out = model::FitQuality{20, 0.7, 0.06, 0.12};
+  m.paper_quality.held_out_max_volume_error = 0.04;
+  m.paper_quality.held_out_mean_volume_error = 0.02;
+  m.discharge_quality = m.paper_quality;
+  m.command = "pourplan identify cylinder --liquid \"water\" -o m.yaml";
+  m.wall_seconds = 1234.5;
+  m.note = "made from 127 pours";
+  return m;
+}
+
+TEST_F(ModelFileTest, RoundTrip) {
+  const ModelFile m = Example();
+  SaveModelFile(m, dir_ / "m.yaml");
+  const ModelFile r = LoadModelFile(dir_ / "m.yaml");
+  EXPECT_EQ(r.container_hash, m.container_hash);
+  EXPECT_EQ(r.use, model::ModelForm::kDischarge);
+  EXPECT_DOUBLE_EQ(r.Selected().discharge, 0.72);
+  EXPECT_DOUBLE_EQ(r.paper.discharge, 1.0);
+  EXPECT_DOUBLE_EQ(r.paper.g[2], -0.02);
+  ASSERT_TRUE(r.paper_quality.held_out.has_value());
+  EXPECT_DOUBLE_EQ(r.paper_quality.held_out->relative_rmse, 0.12);
+  EXPECT_DOUBLE_EQ(*r.discharge_quality.held_out_max_volume_error, 0.04);
+  EXPECT_EQ(r.command, m.command);
+  EXPECT_EQ(r.runs, 127);
+}
+
+TEST_F(ModelFileTest, ErrorsNameTheLineAndKey) {
+  SaveModelFile(Example(), dir_ / "m.yaml");
+  std::string text = ReadFile(dir_ / "m.yaml");
+  const auto at = text.find("use: discharge");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "use: cubic    ");
+  const auto bad = Write("bad.yaml", text);
+  try {
+    LoadModelFile(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use: expected paper or discharge"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ModelFileTest, LiquidFiles) {
+  const model::Liquid water = LoadLiquidArgument("water");
+  EXPECT_EQ(water.name, "water");
+  EXPECT_DOUBLE_EQ(water.viscosity, 0.001);
+  EXPECT_DOUBLE_EQ(LoadLiquidArgument("viscous").viscosity, 0.01);
+  EXPECT_THROW(LoadLiquidArgument("honey_from_mars"), InputError);
+  const auto bad = Write("bad.yaml", "name: x\ndensity: -3\nviscosity: 0.1\n");
+  try {
+    LoadLiquidFile(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2: density: expected a density > 0"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pourplan::scene
