@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.h"
 #include "pourplan/common/error.h"
@@ -21,6 +22,13 @@ int main(int argc, char** argv) {
   RegisterRobot(app, &action);
   RegisterSimulate(app, &action);
   RegisterPending(app, &action);
+  std::string command_line = "pourplan";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool plain = !arg.empty() && arg.find_first_of(" \t\"'\\$") == std::string::npos;
+    command_line += " " + (plain ? arg : "'" + arg + "'");
+  }
+  RegisterIdentify(app, &action, &command_line);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

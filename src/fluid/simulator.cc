@@ -116,6 +116,7 @@ struct Simulator::Impl {
   std::vector<double> transfer_weight[3];  // scratch of TransferToGrid, kept between steps
   std::vector<int> extrapolate_stamp[3];   // scratch of Extrapolate
   int stamp_generation[3] = {0, 0, 0};
+  std::vector<std::pair<std::size_t, double>> constrained[3];  // scratch of ConstrainClosedFaces
   std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
   std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
 
@@ -157,7 +158,8 @@ struct Simulator::Impl {
 
   // A particle stopped at a wall keeps no velocity into it (relative to the wall): without
   // this its FLIP velocity would keep gathering gravity while the wall holds it in place.
-  void RemoveInflow(const Solid& solid, const Eigen::Vector3d& at, double t, Eigen::Vector3d* vel) const {
+  // Unit gradient of one solid's distance (pointing out of it); zero where it vanishes.
+  Eigen::Vector3d SurfaceNormal(const Solid& solid, const Eigen::Vector3d& at, double t) const {
     const double h = 1e-3 * grid.dx;
     Eigen::Vector3d n;
     for (int a = 0; a < 3; ++a) {
@@ -166,8 +168,11 @@ struct Simulator::Impl {
       n[a] = solid.Distance(at + e, t) - solid.Distance(at - e, t);
     }
     const double norm = n.norm();
-    if (!(norm > 0)) return;
-    n /= norm;
+    return norm > 0 ? Eigen::Vector3d(n / norm) : Eigen::Vector3d::Zero();
+  }
+  void RemoveInflow(const Solid& solid, const Eigen::Vector3d& at, double t, Eigen::Vector3d* vel) const {
+    const Eigen::Vector3d n = SurfaceNormal(solid, at, t);
+    if (n.isZero()) return;
     const Eigen::Vector3d wall = solid.Velocity(at, t);
     const double into = (*vel - wall).dot(n);
     if (into < 0) *vel -= into * n;
@@ -223,7 +228,14 @@ struct Simulator::Impl {
         const bool hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, from, end,
                                    step, &last);
         if (hit) {
-          end = last;
+          // Slide: keep the part of the rest of the path along the wall, if that stays out.
+          const Eigen::Vector3d n = SurfaceNormal(solid, last, t1);
+          Eigen::Vector3d rest = end - last;
+          rest -= rest.dot(n) * n;
+          end = solid.Distance(last + rest, t1) >= 0.0 ? Eigen::Vector3d(last + rest) : last;
+          // The particle's own (FLIP) velocity could keep gathering what the wall stops;
+          // restart it from the grid velocity that moved it, without its part into the wall.
+          v[p] = grid.Velocity(mid);
           RemoveInflow(solid, end, t1, &v[p]);
         }
       }
@@ -658,10 +670,49 @@ struct Simulator::Impl {
         }
         frontier.swap(candidates);
       }
-      for (std::size_t f = 0; f < face.size(); ++f) {
-        if (grid.face_weight[a][f] <= 0) face[f] = grid.face_solid[a][f];
-      }
     });
+    ConstrainClosedFaces();
+  }
+
+  // Closed (solid) faces: no flow into the wall, free slip along it. Where the extrapolation
+  // reached a closed face, the full velocity there is interpolated, its part into the solid
+  // (relative to the wall, along the distance gradient) removed, and component a kept; faces
+  // it did not reach take the solid's velocity. Liquid may leave a wall but not enter it, and
+  // slides along it instead of sticking to it.
+  void ConstrainClosedFaces() {
+    for (int a = 0; a < 3; ++a) {
+      std::vector<std::pair<std::size_t, double>>& out = constrained[a];
+      out.clear();
+      const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1);
+      for (std::size_t f = 0; f < grid.face[a].size(); ++f) {
+        if (grid.face_weight[a][f] > 0) continue;
+        if (!grid.face_valid[a][f] || !options.free_slip) {
+          out.emplace_back(f, grid.face_solid[a][f]);
+          continue;
+        }
+        out.emplace_back(f, 0.0);
+      }
+      tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t q) {
+        const std::size_t f = out[q].first;
+        if (!grid.face_valid[a][f] || !options.free_slip) return;
+        const int i = static_cast<int>(f % static_cast<std::size_t>(fx));
+        const int j = static_cast<int>((f / static_cast<std::size_t>(fx)) % static_cast<std::size_t>(fy));
+        const int k = static_cast<int>(f / (static_cast<std::size_t>(fx) * static_cast<std::size_t>(fy)));
+        const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
+        int which = -1;
+        SolidDistance(p, time, &which);
+        const Solid& solid = *solids[static_cast<std::size_t>(std::max(0, which))];
+        const Eigen::Vector3d wall = solid.Velocity(p, time);
+        Eigen::Vector3d rel = grid.Velocity(p) - wall;
+        const Eigen::Vector3d n = SolidGradient(p, time);  // out of the solid
+        const double into = rel.dot(n);
+        if (into < 0) rel -= into * n;
+        out[q].second = wall[a] + rel[a];
+      });
+    }
+    for (int a = 0; a < 3; ++a) {
+      for (const auto& [f, value] : constrained[a]) grid.face[a][f] = value;
+    }
   }
 
   void TransferToParticles() {

@@ -40,7 +40,7 @@ double DynamicHead(const std::vector<Eigen::Vector3d>& positions, const std::vec
 }
 
 PourResult SimulatePour(const geometry::Container& container, const geometry::ContainerTables& tables,
-                        const Liquid& liquid, const PourSpec& spec, double dx,
+                        const Liquid& liquid, const PourSpec& spec, double dx, double sample_seconds,
                         const std::function<bool()>& cancelled, const std::function<void(double)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   const MonotoneProfile profile = spec.Profile();
@@ -59,22 +59,32 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
   double vol = result.seeded_volume;
   const double end = spec.total_seconds();
   std::vector<char> in_b;
+  // One sample per frame of `sample_seconds`: the simulator's own steps are short (the CFL
+  // limit) and few particles leave in each, so v_out is the mean over the frame's leavers.
+  double frame_start = sim.time(), speed_sum = 0.0;
+  int left = 0;
   while (sim.time() < end - 1e-9) {
     if (cancelled && cancelled()) {
       result.interrupted = true;
       break;
     }
-    const fluid::StepReport r = sim.Step(end - sim.time());
+    const double frame_end = std::min(end, frame_start + sample_seconds);
+    const fluid::StepReport r = sim.Step(frame_end - sim.time());
     ++result.steps;
+    left += r.left_source;
+    speed_sum += r.v_out * r.left_source;
+    result.final_counts = r.counts;
+    if (progress) progress(sim.time() / end);
+    if (sim.time() < frame_end - 1e-9) continue;
     model::PourSample s;
     s.pour = spec.index;
     s.time = r.time;
-    s.dt = r.dt;
+    s.dt = r.time - frame_start;
     s.theta = profile(r.time);
     s.vol_before = vol;
     s.vol = r.volume_in_source;
-    s.v_out = r.v_out;
-    s.left = r.left_source;
+    s.left = left;
+    s.v_out = left > 0 ? speed_sum / left : 0.0;
     const geometry::TableSample t = tables.Lookup(s.theta, std::min(vol, tables.bounding_volume()));
     s.dh_table = t.dh_m;
     s.area = t.area_m2;
@@ -86,8 +96,9 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
     s.dh_dynamic = DynamicHead(x, in_b, pose, container, dx);
     result.samples.push_back(s);
     vol = s.vol;
-    result.final_counts = r.counts;
-    if (progress) progress(sim.time() / end);
+    frame_start = r.time;
+    left = 0;
+    speed_sum = 0.0;
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

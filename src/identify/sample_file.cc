@@ -34,7 +34,13 @@ std::vector<model::PourSample> SampleSet::AllSamples() const {
 void SaveSampleSet(const SampleSet& set, const std::filesystem::path& path) {
   Json j;
   j["schema"] = kSchema;
-  j["container"] = {{"name", set.container_name}, {"hash", set.container_hash}};
+  Json profile = Json::array();
+  for (const auto& rz : set.container.profile) profile.push_back(Json::array({rz.x(), rz.y()}));
+  j["container"] = {{"name", set.container.name},
+                    {"hash", set.container_hash},
+                    {"profile", profile},
+                    {"wall_thickness", set.container.wall_thickness},
+                    {"base_thickness", set.container.base_thickness}};
   j["liquid"] = {
       {"name", set.liquid.name}, {"density", set.liquid.density}, {"viscosity", set.liquid.viscosity}};
   j["dx_m"] = set.dx;
@@ -97,8 +103,26 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
     throw InputError(where + ": schema: expected " + std::string(kSchema) + ", found " + j["schema"].dump());
   }
   SampleSet s;
-  s.container_name = text(need(j, "container", ""), "name", "container.");
-  s.container_hash = text(need(j, "container", ""), "hash", "container.");
+  const Json& container = need(j, "container", "");
+  s.container.name = text(container, "name", "container.");
+  s.container_hash = text(container, "hash", "container.");
+  const Json& profile = need(container, "profile", "container.");
+  if (!profile.is_array()) throw InputError(where + ": container.profile: expected a list of [r, z]");
+  for (const Json& rz : profile) {
+    if (!rz.is_array() || rz.size() != 2 || !rz[0].is_number() || !rz[1].is_number()) {
+      throw InputError(where + ": container.profile: expected [r, z] pairs, found " + rz.dump());
+    }
+    s.container.profile.emplace_back(rz[0].get<double>(), rz[1].get<double>());
+  }
+  s.container.wall_thickness = number(container, "wall_thickness", "container.");
+  s.container.base_thickness = number(container, "base_thickness", "container.");
+  if (auto problem = geometry::CheckContainerSpec(s.container)) {
+    throw InputError(where + ": container." + problem->field + ": " + problem->message);
+  }
+  if (geometry::Container(s.container).content_hash() != s.container_hash) {
+    throw InputError(where + ": container.hash: expected the hash of the recorded geometry, found " +
+                     s.container_hash);
+  }
   const Json& liquid = need(j, "liquid", "");
   s.liquid.name = text(liquid, "name", "liquid.");
   s.liquid.density = number(liquid, "density", "liquid.");

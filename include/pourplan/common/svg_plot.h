@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Plots as standalone SVG text: heat maps (the paper's Fig. AFunc) and, later, line plots.
+/// Plots as standalone SVG text: heat maps (the paper's Fig. AFunc) and line plots (Fig. Error,
+/// Fig. Synthesis).
 /// Written here because no Debian plotting library fits a C++ CLI without pulling in a GUI
 /// toolkit; SVG opens in any browser and converts to PNG with rsvg-convert.
 
@@ -28,5 +29,19 @@ struct HeatMap {
 /// Renders `map` as an SVG document with axes, ticks and a colour bar (viridis).
 /// Throws InputError when values.size() != nx * ny or a range is empty.
 std::string RenderHeatMapSvg(const HeatMap& map);
+
+/// One series of a line plot: points (x[i], y[i]); non-finite points break the line.
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+  bool markers = false;  ///< dots instead of a line (measured samples)
+};
+struct LinePlot {
+  std::string title, x_label, y_label;
+  std::vector<PlotSeries> series;
+};
+/// Renders `plot` as an SVG document with axes, ticks and a legend; the ranges cover every
+/// finite point. Throws InputError when a series' x and y differ in size or no point is finite.
+std::string RenderLinePlotSvg(const LinePlot& plot);
 
 }  // namespace pourplan

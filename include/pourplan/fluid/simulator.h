@@ -45,6 +45,9 @@ struct SimulatorOptions {
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)
   int pcg_max_iterations = 2000;
   unsigned seed = 1;  ///< particle jitter
+  /// Walls: true = free slip (no flow into a wall, liquid slides along it); false = no slip
+  /// (closed faces take the wall's velocity in full).
+  bool free_slip = true;
   /// Throws InputError naming the field when an option is out of range.
   void Validate() const;
 };

@@ -20,7 +20,7 @@ struct PourResult {
   std::vector<model::PourSample> samples;
   double seeded_volume = 0.0;  ///< [m^3]
   int particles = 0;
-  int steps = 0;
+  int steps = 0;  ///< simulator steps (more than samples)
   double wall_seconds = 0.0;
   bool interrupted = false;
   fluid::ParticleCounts final_counts;
@@ -33,10 +33,14 @@ struct PourResult {
 double DynamicHead(const std::vector<Eigen::Vector3d>& positions, const std::vector<char>& in_b,
                    const Eigen::Isometry3d& pose, const geometry::Container& container, double dx);
 
-/// Runs `spec` at cell size `dx`; `cancelled` is polled every step (a true answer ends the
-/// pour early with `interrupted` set); `progress` gets the simulated fraction done.
+/// Runs `spec` at cell size `dx`, recording one sample per frame of `sample_seconds` (the
+/// simulator steps land on the frame ends; v_out is the mean speed of every particle that
+/// left B during the frame). `cancelled` is polled every step (a true answer ends the pour
+/// early with `interrupted` set); `progress` gets the simulated fraction done.
+inline constexpr double kDefaultSampleSeconds = 1.0 / 60.0;
 PourResult SimulatePour(const geometry::Container& container, const geometry::ContainerTables& tables,
                         const Liquid& liquid, const PourSpec& spec, double dx,
+                        double sample_seconds = kDefaultSampleSeconds,
                         const std::function<bool()>& cancelled = {},
                         const std::function<void(double)>& progress = {});
 

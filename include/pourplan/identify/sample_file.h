@@ -13,8 +13,8 @@
 namespace pourplan::identify {
 
 struct SampleSet {
-  std::string container_name;
-  std::string container_hash;  ///< geometry::Container::content_hash()
+  geometry::ContainerSpec container;  ///< the geometry, so that a merge can rebuild the tables
+  std::string container_hash;        ///< geometry::Container::content_hash()
   Liquid liquid;
   double dx = 0.0;
   unsigned seed = 1;
@@ -29,7 +29,8 @@ struct SampleSet {
 
 /// Writes `set` atomically.
 void SaveSampleSet(const SampleSet& set, const std::filesystem::path& path);
-/// Reads a sample file; throws InputError "FILE: KEY: expected ..., found ..." when malformed.
+/// Reads a sample file; throws InputError "FILE: KEY: expected ..., found ..." when malformed
+/// or when the container geometry does not match its recorded hash.
 SampleSet LoadSampleSet(const std::filesystem::path& path);
 /// Joins shards of one run: same container, liquid, dx, seed and run size, no pour twice.
 /// Throws InputError naming the shard that disagrees.

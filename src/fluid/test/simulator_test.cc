@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "pourplan/common/math.h"
@@ -161,6 +162,60 @@ TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsO
     EXPECT_EQ(through_wall, 0) << "wall " << wall << ", of " << left << " that left";
     EXPECT_GT(left, total / 4) << "wall " << wall;
   }
+}
+
+// A column of liquid standing in the middle of a wide dish, released at t = 0.
+struct Slump {
+  double spread = 0.0;             // farthest particle from the axis after `seconds`
+  std::vector<Eigen::Vector3d> x;  // final positions
+};
+Slump RunSlump(double viscosity, bool implicit, double seconds) {
+  auto dish = std::make_shared<ContainerSolid>(
+      "dish", geometry::Container(geometry::ContainerSpec{"dish", {{0.08, 0.0}, {0.08, 0.04}}, 0.005, 0.005}),
+      PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+  SimulatorOptions o;
+  o.dx = 0.005;
+  o.viscosity = viscosity;
+  o.viscosity_implicit = implicit;
+  o.max_dt = 1.0 / 240;
+  Simulator sim(o, BoxAround(0.09, -0.01, 0.08), dish, nullptr, {});
+  sim.FillBox(Eigen::AlignedBox3d(Eigen::Vector3d(-0.02, -0.02, 0.0), Eigen::Vector3d(0.02, 0.02, 0.06)));
+  while (sim.time() < seconds - 1e-9) sim.Step(seconds - sim.time());
+  Slump r;
+  r.x = sim.positions();
+  for (const auto& p : r.x) r.spread = std::max(r.spread, std::hypot(p.x(), p.y()));
+  EXPECT_EQ(sim.Count().in_solid, 0);
+  return r;
+}
+
+double MeanDistance(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]).norm();
+  return sum / static_cast<double>(a.size());
+}
+
+TEST(SimulatorTest, AViscousColumnSlumpsSlowerThanWater) {
+  // A 4 cm wide, 6 cm tall column released in a dish: after 0.1 s water has spread furthest,
+  // a thick liquid (0.2 Pa s) less, syrup (1 Pa s) least. (The Laplacian form of the viscous
+  // term resists the spreading along the floor; it cannot resist the column's uniform
+  // vertical squeeze, which only the stress form would: docs/fluid.md.)
+  const double water = RunSlump(0.001, true, 0.1).spread;
+  const double thick = RunSlump(0.2, true, 0.1).spread;
+  const double syrup = RunSlump(1.0, true, 0.1).spread;
+  EXPECT_GT(water, thick + 0.005) << "water " << water << ", 0.2 Pa s " << thick;
+  EXPECT_GT(thick, syrup + 0.002) << "0.2 Pa s " << thick << ", 1 Pa s " << syrup;
+}
+
+TEST(SimulatorTest, ImplicitViscosityMatchesAnExplicitStepWhereBothAreStable) {
+  // nu dt / dx^2 = 5e-5 * (1/240) / 2.5e-5 = 0.008: the explicit step is stable, and the two
+  // integrators differ by far less than either differs from no viscosity at all.
+  const Slump implicit = RunSlump(0.05, true, 0.1);
+  const Slump explicit_ = RunSlump(0.05, false, 0.1);
+  const Slump inviscid = RunSlump(0.0, true, 0.1);
+  const double between = MeanDistance(implicit.x, explicit_.x);
+  const double effect = MeanDistance(implicit.x, inviscid.x);
+  EXPECT_GT(effect, 1e-4);
+  EXPECT_LT(between, 0.25 * effect) << "implicit vs explicit " << between << " m, viscosity's effect " << effect << " m";
 }
 
 }  // namespace

@@ -36,7 +36,10 @@ TEST(RunPourTest, ACoarsePourRecordsEveryStepAndBalancesItsVolume) {
   PourSpec spec = RandomPour(1, 0);
   spec.hold_seconds = 0.3;
   const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
-  ASSERT_EQ(static_cast<int>(r.samples.size()), r.steps);
+  // One sample per 1/60 s frame, each frame one or more simulator steps.
+  ASSERT_EQ(static_cast<int>(r.samples.size()), static_cast<int>(std::ceil(spec.total_seconds() * 60 - 1e-6)));
+  EXPECT_GE(r.steps, static_cast<int>(r.samples.size()));
+  for (const auto& s : r.samples) EXPECT_LE(s.dt, 1.0 / 60 + 1e-9);
   EXPECT_FALSE(r.interrupted);
   EXPECT_NEAR(r.samples.back().time, spec.total_seconds(), 1e-9);
   // The volume left the cup step by step: the first step starts from the seeded volume and
@@ -50,7 +53,7 @@ TEST(RunPourTest, ACoarsePourRecordsEveryStepAndBalancesItsVolume) {
       EXPECT_GT(r.samples[i].v_out, 0.0);
     }
   }
-  EXPECT_GT(outflow, 20);
+  EXPECT_GT(outflow, 10);
   // Tilted past 90 deg and held, most of the liquid is out.
   EXPECT_LT(r.samples.back().vol, 0.5 * r.seeded_volume);
   EXPECT_EQ(r.final_counts.in_solid, 0);

@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 
 SampleSet Example(int first, int count) {
   SampleSet s;
-  s.container_name = "cup";
-  s.container_hash = "0123456789abcdef";
+  s.container = geometry::ContainerSpec{"cup", {{0.04, 0.0}, {0.04, 0.12}}, 0.004, 0.005};
+  s.container_hash = geometry::Container(s.container).content_hash();
   s.dx = 0.006;
   s.seed = 3;
   s.runs = 10;
@@ -49,6 +49,7 @@ TEST(SampleFileTest, RoundTripKeepsEverySampleAndNaN) {
   SaveSampleSet(s, Temp("a.json"));
   const SampleSet r = LoadSampleSet(Temp("a.json"));
   EXPECT_EQ(r.container_hash, s.container_hash);
+  EXPECT_EQ(r.container.profile.size(), 2u);
   EXPECT_EQ(r.dx, s.dx);
   ASSERT_EQ(r.pours.size(), 2u);
   EXPECT_EQ(r.pours[1].spec.knot_times, s.pours[1].spec.knot_times);

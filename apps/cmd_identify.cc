@@ -1,0 +1,336 @@
+// pourplan identify: simulated training pours -> reduced model (paper §IV-B, Eq. LSR).
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "commands.h"
+#include "interrupt.h"
+#include "pourplan/common/error.h"
+#include "pourplan/common/file_io.h"
+#include "pourplan/common/format.h"
+#include "pourplan/common/math.h"
+#include "pourplan/common/svg_plot.h"
+#include "pourplan/identify/sample_file.h"
+#include "pourplan/scene/container_file.h"
+#include "pourplan/scene/model_file.h"
+
+namespace pourplan::apps {
+namespace {
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct IdentifyArgs {
+  std::string container;
+  std::string liquid = "water";
+  int runs = 127;
+  unsigned seed = 1;
+  double dx = 0.005;
+  int jobs = 1;
+  std::string shard;
+  std::string output;
+  std::string samples;
+  std::string plots;
+  double held_out = 0.2;
+};
+
+struct MergeArgs {
+  std::vector<std::string> shards;
+  std::string output;
+  std::string plots;
+  double held_out = 0.2;
+};
+
+// "i/n" with 1 <= i <= n.
+std::pair<int, int> ParseShard(const std::string& text) {
+  int i = 0, n = 0;
+  char slash = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d", &i, &slash, &n) != 3 || slash != '/' || n < 1 || i < 1 || i > n ||
+      text.find_first_not_of("0123456789/") != std::string::npos) {
+    throw InputError("--shard: expected i/n with 1 <= i <= n (e.g. 3/8), found '" + text + "'");
+  }
+  return {i, n};
+}
+
+void CheckOutputFolder(const std::string& option, const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw InputError(option + ": " + path + ": expected a path in an existing folder");
+  }
+}
+
+// Plots of one held-out pour (Fig. Error and Fig. Synthesis of the paper).
+void WritePlots(const fs::path& dir, const identify::PourResult& pour, const geometry::ContainerTables& tables,
+                const model::ModelCoefficients& m) {
+  EnsureDirectory(dir);
+  const std::string which = "held-out pour " + std::to_string(pour.spec.index);
+  std::vector<double> t, v_meas, v_model, bern, theta, dh, dh_dyn;
+  for (const auto& s : pour.samples) {
+    t.push_back(s.time);
+    v_meas.push_back(model::IsOutflowSample(s) ? s.v_out : kNaN);
+    const bool flowing = s.area > 0;
+    v_model.push_back(flowing ? model::OutflowSpeed(m, s.theta, s.dh_table) : kNaN);
+    bern.push_back(flowing ? model::BernoulliSpeed(s.dh_table) : kNaN);
+    theta.push_back(s.theta * 180 / kPi);
+    dh.push_back(1e3 * s.dh_table);
+    dh_dyn.push_back(1e3 * s.dh_dynamic);
+  }
+  LinePlot speed{"Outflow speed, " + which, "time [s]", "speed [m/s]",
+                 {{"v_out simulated", t, v_meas, true}, {"g(theta, vol)", t, v_model, false},
+                  {"sqrt(2 g dh)", t, bern, false}}};
+  WriteFileAtomically(dir / "error_speed.svg", RenderLinePlotSvg(speed));
+  LinePlot state{"Tilt and head, " + which, "time [s]", "theta [deg] / dh [mm]",
+                 {{"theta [deg]", t, theta, false}, {"dh tables [mm]", t, dh, false},
+                  {"dh dynamic [mm]", t, dh_dyn, false}}};
+  WriteFileAtomically(dir / "error_state.svg", RenderLinePlotSvg(state));
+  const model::VolumeReplay r = model::ReplayVolume(tables, m, pour.samples);
+  std::vector<double> sim_ml, pred_ml;
+  for (double v : r.simulated) sim_ml.push_back(1e6 * v);
+  for (double v : r.predicted) pred_ml.push_back(1e6 * v);
+  LinePlot volume{"Volume in the cup, " + which, "time [s]", "volume [ml]",
+                  {{"simulated", r.time, sim_ml, false}, {"predicted (Eq. Pred)", r.time, pred_ml, false}}};
+  WriteFileAtomically(dir / "synthesis_volume.svg", RenderLinePlotSvg(volume));
+}
+
+scene::ModelQuality Assess(const model::ModelCoefficients& m, const std::vector<model::PourSample>& training,
+                           const std::vector<const identify::PourResult*>& held, const geometry::ContainerTables& tables) {
+  scene::ModelQuality q;
+  q.training = model::EvaluateSpeed(m, training);
+  if (held.empty()) return q;
+  std::vector<model::PourSample> all;
+  double worst = 0, sum = 0;
+  for (const auto* p : held) {
+    all.insert(all.end(), p->samples.begin(), p->samples.end());
+    if (p->samples.empty()) continue;
+    const double e = model::ReplayVolume(tables, m, p->samples).max_error_fraction;
+    worst = std::max(worst, e);
+    sum += e;
+  }
+  q.held_out = model::EvaluateSpeed(m, all);
+  q.held_out_max_volume_error = worst;
+  q.held_out_mean_volume_error = sum / static_cast<double>(held.size());
+  return q;
+}
+
+// Fits both forms on the training pours, assesses them on the held-out ones, writes the model.
+int FitAndWrite(const identify::SampleSet& set, double held_out, const std::string& output, const std::string& plots,
+                int runs_requested, double wall_before) {
+  const auto start = std::chrono::steady_clock::now();
+  const geometry::Container container(set.container);
+  const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);
+  std::vector<model::PourSample> training;
+  std::vector<const identify::PourResult*> held;
+  for (const auto& p : set.pours) {
+    if (model::IsHeldOut(p.spec.index, held_out)) {
+      held.push_back(&p);
+    } else {
+      training.insert(training.end(), p.samples.begin(), p.samples.end());
+    }
+  }
+  scene::ModelFile m;
+  m.container_name = set.container.name;
+  m.container_hash = set.container_hash;
+  m.liquid = set.liquid;
+  m.dx = set.dx;
+  m.runs = static_cast<int>(set.pours.size());
+  m.runs_requested = runs_requested;
+  m.held_out_runs = static_cast<int>(held.size());
+  m.seed = set.seed;
+  for (const auto& p : set.pours) {
+    m.samples += static_cast<int>(p.samples.size());
+    for (const auto& s : p.samples) m.outflow_samples += model::IsOutflowSample(s);
+  }
+  m.paper = model::FitModel(training, model::ModelForm::kPaper);
+  m.discharge = model::FitModel(training, model::ModelForm::kDischarge);
+  m.paper_quality = Assess(m.paper, training, held, tables);
+  m.discharge_quality = Assess(m.discharge, training, held, tables);
+  // The planner uses the form that predicts the held-out volumes better (the paper's when
+  // nothing was held out); both stay in the file.
+  m.use = model::ModelForm::kPaper;
+  if (m.paper_quality.held_out && m.discharge_quality.held_out_max_volume_error.value() <
+                                      m.paper_quality.held_out_max_volume_error.value()) {
+    m.use = model::ModelForm::kDischarge;
+  }
+  m.command = set.command;
+  m.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (m.runs < 127) m.note = "made from " + std::to_string(m.runs) + " pours, fewer than the paper's and the default 127";
+  if (held.empty()) m.note += std::string(m.note.empty() ? "" : "; ") + "no pour held out: no held-out errors";
+  scene::SaveModelFile(m, output);
+  if (!plots.empty() && !held.empty()) WritePlots(plots, *held.front(), tables, m.Selected());
+
+  auto line = [&](const char* name, const scene::ModelQuality& q) {
+    std::printf("  %-9s training R2 %.3f, v_out RMSE %.3f m/s (%.1f %%)", name, q.training.r2, q.training.rmse,
+                100 * q.training.relative_rmse);
+    if (q.held_out) {
+      std::printf("; held out: v_out RMSE %.1f %%, R2 %.3f, volume error max %.1f %% mean %.1f %% of the fill",
+                  100 * q.held_out->relative_rmse, q.held_out->r2, 100 * *q.held_out_max_volume_error,
+                  100 * *q.held_out_mean_volume_error);
+    }
+    std::printf("\n");
+  };
+  std::printf("%s with %s: %d pours (%d held out), %d samples (%d with outflow), dx %s m -> %s\n",
+              m.container_name.c_str(), m.liquid.name.c_str(), m.runs, m.held_out_runs, m.samples, m.outflow_samples,
+              FormatNumber(m.dx).c_str(), output.c_str());
+  line("paper", m.paper_quality);
+  line("discharge", m.discharge_quality);
+  std::printf("  uses: %s (kappa %.3f); %.0f s in all\n", model::ToString(m.use), m.discharge.discharge, m.wall_seconds);
+  return kExitOk;
+}
+
+int RunIdentify(const IdentifyArgs& a, const std::string& command) {
+  const geometry::Container container = scene::LoadContainerArgument(a.container);
+  const model::Liquid liquid = scene::LoadLiquidArgument(a.liquid);
+  if (a.runs < 1 || a.runs > 100000) throw InputError("--runs: expected 1 to 100000 pours, found " + std::to_string(a.runs));
+  if (a.jobs < 1 || a.jobs > 256) throw InputError("--jobs: expected 1 to 256, found " + std::to_string(a.jobs));
+  if (!(a.held_out >= 0 && a.held_out < 1)) throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
+  fluid::SimulatorOptions check;
+  check.dx = a.dx;
+  check.density = liquid.density;
+  check.viscosity = liquid.viscosity;
+  check.Validate();
+  int shard_i = 1, shard_n = 1;
+  if (!a.shard.empty()) std::tie(shard_i, shard_n) = ParseShard(a.shard);
+  CheckOutputFolder("-o", a.output);
+  if (!a.samples.empty()) CheckOutputFolder("--samples", a.samples);
+  const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);
+
+  std::vector<int> mine;
+  for (int i = 0; i < a.runs; ++i) {
+    if (i % shard_n == shard_i - 1) mine.push_back(i);
+  }
+  identify::SampleSet set;
+  set.container = container.spec();
+  set.container_hash = container.content_hash();
+  set.liquid = liquid;
+  set.dx = a.dx;
+  set.seed = a.seed;
+  set.runs = a.runs;
+  set.shard = a.shard;
+  set.command = command;
+  set.pours.resize(mine.size());
+
+  InstallInterruptHandler();
+  const bool tty = isatty(2);
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<int> next{0}, done{0};
+  std::mutex print;
+  std::vector<double> fraction(static_cast<std::size_t>(a.jobs), 0.0);
+  std::string failure;
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto report = [&] {
+    if (!tty) return;
+    double running = 0;
+    for (double f : fraction) running += f;
+    const double progress = (done.load() + running) / static_cast<double>(mine.size());
+    const double t = elapsed();
+    const int bars = static_cast<int>(30 * progress);
+    std::fprintf(stderr, "\r[%-30s] %3.0f%%  pours %d/%zu  %.0f s, about %.0f s left   ", std::string(bars, '=').c_str(),
+                 100 * progress, done.load(), mine.size(), t, progress > 0.01 ? t * (1 - progress) / progress : 0.0);
+  };
+  auto worker = [&](int slot) {
+    while (!Interrupted()) {
+      const int k = next.fetch_add(1);
+      if (k >= static_cast<int>(mine.size())) return;
+      try {
+        identify::PourSpec spec = identify::RandomPour(a.seed, mine[static_cast<std::size_t>(k)]);
+        set.pours[static_cast<std::size_t>(k)] = identify::SimulatePour(
+            container, tables, liquid, spec, a.dx, identify::kDefaultSampleSeconds, [] { return Interrupted(); },
+            [&](double f) {
+              std::lock_guard<std::mutex> lock(print);
+              fraction[static_cast<std::size_t>(slot)] = f;
+              static auto last = std::chrono::steady_clock::now();
+              if (std::chrono::steady_clock::now() - last > std::chrono::milliseconds(250)) {
+                last = std::chrono::steady_clock::now();
+                report();
+              }
+            });
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(print);
+        if (failure.empty()) failure = e.what();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(print);
+      fraction[static_cast<std::size_t>(slot)] = 0.0;
+      if (!set.pours[static_cast<std::size_t>(k)].interrupted) ++done;
+      report();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < a.jobs; ++j) threads.emplace_back(worker, j);
+  for (auto& t : threads) t.join();
+  if (tty) std::fprintf(stderr, "\n");
+  if (!failure.empty()) throw InputError("identify: a pour failed: " + failure);
+  if (Interrupted()) {
+    std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; nothing written\n", done.load(),
+                 mine.size());
+    return kExitInterrupted;
+  }
+  set.wall_seconds = elapsed();
+  std::printf("%zu pours simulated in %.0f s (%.1f s per pour, %d at a time)\n", mine.size(), set.wall_seconds,
+              set.wall_seconds / static_cast<double>(mine.size()), a.jobs);
+  if (!a.shard.empty()) {
+    identify::SaveSampleSet(set, a.output);
+    std::printf("shard %s: samples of %zu pours -> %s (fit them with 'pourplan identify merge')\n", a.shard.c_str(),
+                mine.size(), a.output.c_str());
+    return kExitOk;
+  }
+  if (!a.samples.empty()) identify::SaveSampleSet(set, a.samples);
+  return FitAndWrite(set, a.held_out, a.output, a.plots, a.runs, set.wall_seconds);
+}
+
+int RunMerge(const MergeArgs& a, const std::string& command) {
+  if (!(a.held_out >= 0 && a.held_out < 1)) throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
+  CheckOutputFolder("-o", a.output);
+  std::vector<identify::SampleSet> shards;
+  for (const auto& s : a.shards) shards.push_back(identify::LoadSampleSet(s));
+  identify::SampleSet merged = identify::MergeSampleSets(shards, a.shards);
+  const int requested = merged.runs;
+  merged.command = shards.front().command + " (shards merged by: " + command + ")";
+  if (static_cast<int>(merged.pours.size()) < requested) {
+    std::fprintf(stderr, "pourplan identify merge: warning: %zu of the run's %d pours are present\n",
+                 merged.pours.size(), requested);
+  }
+  return FitAndWrite(merged, a.held_out, a.output, a.plots, requested, merged.wall_seconds);
+}
+
+}  // namespace
+
+void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_line) {
+  CLI::App* id = app.add_subcommand("identify", "Fit the reduced outflow model g(theta, vol) from simulated pours");
+  auto args = std::make_shared<IdentifyArgs>();
+  id->add_option("container", args->container, "Container file (YAML) or built-in name");
+  id->add_option("--liquid", args->liquid, "Liquid file (YAML) or built-in name (water, viscous)")->capture_default_str();
+  id->add_option("--runs", args->runs, "Training pours in the whole run")->capture_default_str();
+  id->add_option("--seed", args->seed, "Seed of the random pours")->capture_default_str();
+  id->add_option("--dx", args->dx, "Simulator cell size [m]")->capture_default_str();
+  id->add_option("--jobs", args->jobs, "Pours simulated at a time")->capture_default_str();
+  id->add_option("--shard", args->shard, "Make only pours i, i+n, ... of the run (1-based i/n) and write their samples");
+  id->add_option("--samples", args->samples, "Also write the samples of the whole run (JSON) here");
+  id->add_option("--plots", args->plots, "Folder for the plots of the first held-out pour (SVG)");
+  id->add_option("--held-out", args->held_out, "Share of pours held out of the fit")->capture_default_str();
+  id->add_option("-o,--output", args->output, "Model file (YAML), or the sample file (JSON) with --shard");
+  auto merge = std::make_shared<MergeArgs>();
+  CLI::App* m = id->add_subcommand("merge", "Fit a model from the sample files of shards");
+  m->add_option("shards", merge->shards, "Sample files made with --shard")->required();
+  m->add_option("-o,--output", merge->output, "Model file (YAML)")->required();
+  m->add_option("--plots", merge->plots, "Folder for the plots of the first held-out pour (SVG)");
+  m->add_option("--held-out", merge->held_out, "Share of pours held out of the fit")->capture_default_str();
+  m->callback([action, merge, command_line] { *action = [merge, command_line] { return RunMerge(*merge, *command_line); }; });
+  id->callback([action, args, command_line, m] {
+    if (m->parsed()) return;
+    *action = [args, command_line] {
+      if (args->container.empty()) throw InputError("identify: expected a container (file or built-in name)");
+      if (args->output.empty()) throw InputError("identify: -o: expected the model file to write");
+      return RunIdentify(*args, *command_line);
+    };
+  });
+}
+
+}  // namespace pourplan::apps
