@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "commands.h"
@@ -38,6 +39,7 @@ struct IdentifyArgs {
   std::string samples;
   std::string plots;
   double held_out = 0.2;
+  bool json = false;
 };
 
 struct MergeArgs {
@@ -45,6 +47,7 @@ struct MergeArgs {
   std::string output;
   std::string plots;
   double held_out = 0.2;
+  bool json = false;
 };
 
 // "i/n" with 1 <= i <= n.
@@ -121,7 +124,7 @@ scene::ModelQuality Assess(const model::ModelCoefficients& m, const std::vector<
 
 // Fits both forms on the training pours, assesses them on the held-out ones, writes the model.
 int FitAndWrite(const identify::SampleSet& set, double held_out, const std::string& output, const std::string& plots,
-                int runs_requested, double wall_before) {
+                int runs_requested, double wall_before, bool json) {
   const auto start = std::chrono::steady_clock::now();
   const geometry::Container container(set.container);
   const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);
@@ -148,7 +151,7 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, const std::stri
     for (const auto& s : p.samples) m.outflow_samples += model::IsOutflowSample(s);
   }
   m.paper = model::FitModel(training, model::ModelForm::kPaper);
-  m.discharge = model::FitModel(training, model::ModelForm::kDischarge);
+  m.discharge = model::FitModel(training, model::ModelForm::kDischarge, &tables);
   m.paper_quality = Assess(m.paper, training, held, tables);
   m.discharge_quality = Assess(m.discharge, training, held, tables);
   // The planner uses the form that predicts the held-out volumes better (the paper's when
@@ -175,12 +178,42 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, const std::stri
     }
     std::printf("\n");
   };
+  if (json) {
+    // One object (docs/identify.md): what the benchmark records.
+    nlohmann::ordered_json j;
+    j["container"] = m.container_name;
+    j["liquid"] = m.liquid.name;
+    j["dx_m"] = m.dx;
+    j["runs"] = m.runs;
+    j["held_out_runs"] = m.held_out_runs;
+    j["samples"] = m.samples;
+    j["outflow_samples"] = m.outflow_samples;
+    j["simulation_seconds"] = set.wall_seconds;
+    j["seconds_per_pour"] = m.runs > 0 ? set.wall_seconds / m.runs : 0.0;
+    j["wall_seconds"] = m.wall_seconds;
+    j["use"] = model::ToString(m.use);
+    for (const auto& [name, q] : {std::pair{"paper", &m.paper_quality}, std::pair{"discharge", &m.discharge_quality}}) {
+      auto& f = j["forms"][name];
+      f["training_r2"] = q->training.r2;
+      f["training_v_out_relative_rmse"] = q->training.relative_rmse;
+      if (q->held_out) {
+        f["held_out_r2"] = q->held_out->r2;
+        f["held_out_v_out_relative_rmse"] = q->held_out->relative_rmse;
+        f["held_out_max_volume_error"] = *q->held_out_max_volume_error;
+        f["held_out_mean_volume_error"] = *q->held_out_mean_volume_error;
+      }
+    }
+    j["model_file"] = output;
+    std::printf("%s\n", j.dump(2).c_str());
+    return kExitOk;
+  }
   std::printf("%s with %s: %d pours (%d held out), %d samples (%d with outflow), dx %s m -> %s\n",
               m.container_name.c_str(), m.liquid.name.c_str(), m.runs, m.held_out_runs, m.samples, m.outflow_samples,
               FormatNumber(m.dx).c_str(), output.c_str());
   line("paper", m.paper_quality);
   line("discharge", m.discharge_quality);
-  std::printf("  uses: %s (kappa %.3f); %.0f s in all\n", model::ToString(m.use), m.discharge.discharge, m.wall_seconds);
+  std::printf("  uses: %s (discharge kappa = %.3f %+.3f w); %.0f s in all\n", model::ToString(m.use), m.discharge.discharge,
+              m.discharge.discharge_tilt, m.wall_seconds);
   return kExitOk;
 }
 
@@ -273,8 +306,10 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
     return kExitInterrupted;
   }
   set.wall_seconds = elapsed();
-  std::printf("%zu pours simulated in %.0f s (%.1f s per pour, %d at a time)\n", mine.size(), set.wall_seconds,
-              set.wall_seconds / static_cast<double>(mine.size()), a.jobs);
+  if (!a.json) {
+    std::printf("%zu pours simulated in %.0f s (%.1f s per pour, %d at a time)\n", mine.size(), set.wall_seconds,
+                set.wall_seconds / static_cast<double>(mine.size()), a.jobs);
+  }
   if (!a.shard.empty()) {
     identify::SaveSampleSet(set, a.output);
     std::printf("shard %s: samples of %zu pours -> %s (fit them with 'pourplan identify merge')\n", a.shard.c_str(),
@@ -282,7 +317,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
     return kExitOk;
   }
   if (!a.samples.empty()) identify::SaveSampleSet(set, a.samples);
-  return FitAndWrite(set, a.held_out, a.output, a.plots, a.runs, set.wall_seconds);
+  return FitAndWrite(set, a.held_out, a.output, a.plots, a.runs, set.wall_seconds, a.json);
 }
 
 int RunMerge(const MergeArgs& a, const std::string& command) {
@@ -297,7 +332,7 @@ int RunMerge(const MergeArgs& a, const std::string& command) {
     std::fprintf(stderr, "pourplan identify merge: warning: %zu of the run's %d pours are present\n",
                  merged.pours.size(), requested);
   }
-  return FitAndWrite(merged, a.held_out, a.output, a.plots, requested, merged.wall_seconds);
+  return FitAndWrite(merged, a.held_out, a.output, a.plots, requested, merged.wall_seconds, a.json);
 }
 
 }  // namespace
@@ -316,12 +351,14 @@ void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_
   id->add_option("--plots", args->plots, "Folder for the plots of the first held-out pour (SVG)");
   id->add_option("--held-out", args->held_out, "Share of pours held out of the fit")->capture_default_str();
   id->add_option("-o,--output", args->output, "Model file (YAML), or the sample file (JSON) with --shard");
+  id->add_flag("--json", args->json, "Print one JSON object with the fit's numbers");
   auto merge = std::make_shared<MergeArgs>();
   CLI::App* m = id->add_subcommand("merge", "Fit a model from the sample files of shards");
   m->add_option("shards", merge->shards, "Sample files made with --shard")->required();
   m->add_option("-o,--output", merge->output, "Model file (YAML)")->required();
   m->add_option("--plots", merge->plots, "Folder for the plots of the first held-out pour (SVG)");
   m->add_option("--held-out", merge->held_out, "Share of pours held out of the fit")->capture_default_str();
+  m->add_flag("--json", merge->json, "Print one JSON object with the fit's numbers");
   m->callback([action, merge, command_line] { *action = [merge, command_line] { return RunMerge(*merge, *command_line); }; });
   id->callback([action, args, command_line, m] {
     if (m->parsed()) return;

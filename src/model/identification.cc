@@ -12,26 +12,29 @@ bool IsOutflowSample(const PourSample& s) {
 }
 
 FitQuality EvaluateSpeed(const ModelCoefficients& m, const std::vector<PourSample>& samples) {
+  // Weighted by the particles that left: each sample's v_out is the mean over them.
   FitQuality q;
-  double sum = 0, sum_sq = 0, err_sq = 0;
+  double weight = 0, sum = 0, sum_sq = 0, err_sq = 0;
   for (const auto& s : samples) {
     if (!IsOutflowSample(s)) continue;
-    const double g = OutflowSpeed(m, s.theta, s.dh_table);
+    const double g = OutflowSpeed(m, s.theta, s.dh_table), w = s.left;
     ++q.samples;
-    sum += s.v_out;
-    sum_sq += s.v_out * s.v_out;
-    err_sq += (g - s.v_out) * (g - s.v_out);
+    weight += w;
+    sum += w * s.v_out;
+    sum_sq += w * s.v_out * s.v_out;
+    err_sq += w * (g - s.v_out) * (g - s.v_out);
   }
   if (q.samples == 0) return q;
-  const double n = q.samples, mean = sum / n;
-  const double total = sum_sq - n * mean * mean;
-  q.rmse = std::sqrt(err_sq / n);
+  const double mean = sum / weight;
+  const double total = sum_sq - weight * mean * mean;
+  q.rmse = std::sqrt(err_sq / weight);
   q.relative_rmse = mean > 0 ? q.rmse / mean : 0.0;
   q.r2 = total > 0 ? 1.0 - err_sq / total : 0.0;
   return q;
 }
 
-ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form, FitQuality* quality) {
+ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form,
+                           const geometry::ContainerTables* tables, FitQuality* quality) {
   std::vector<const PourSample*> used;
   for (const auto& s : samples) {
     if (IsOutflowSample(s)) used.push_back(&s);
@@ -43,25 +46,78 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
   }
   Eigen::MatrixXd x(static_cast<Eigen::Index>(used.size()), 6);
   Eigen::VectorXd y(static_cast<Eigen::Index>(used.size()));
+  // Weighted least squares: a sample's v_out is the mean of `left` particle speeds, so its
+  // weight is `left` (rows scaled by its square root).
   for (std::size_t i = 0; i < used.size(); ++i) {
     const auto r = Regressors(used[i]->theta, used[i]->dh_table);
-    for (int c = 0; c < 6; ++c) x(static_cast<Eigen::Index>(i), c) = r[static_cast<std::size_t>(c)];
-    y(static_cast<Eigen::Index>(i)) = used[i]->v_out;
+    const double w = std::sqrt(static_cast<double>(used[i]->left));
+    for (int c = 0; c < 6; ++c) x(static_cast<Eigen::Index>(i), c) = w * r[static_cast<std::size_t>(c)];
+    y(static_cast<Eigen::Index>(i)) = w * used[i]->v_out;
   }
   const Eigen::VectorXd c = x.colPivHouseholderQr().solve(y);
   ModelCoefficients m;
   m.form = form;
   for (int k = 0; k < 6; ++k) m.g[static_cast<std::size_t>(k)] = c(k);
   if (form == ModelForm::kDischarge) {
-    // kappa minimises sum (poured - kappa A g dt)^2 over every step with A > 0.
-    double num = 0, den = 0;
-    for (const auto& s : samples) {
+    if (tables == nullptr) throw InputError("identification: the discharge form needs the container's tables");
+    // kappa(theta) = k0 + k1 w by linear least squares of the volume that left B in each
+    // outflow sample against F = A g dt: minimise sum (poured - (k0 + k1 w) F)^2.
+    Eigen::Matrix2d n = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d r = Eigen::Vector2d::Zero();
+    for (const auto* sp : used) {
+      const PourSample& s = *sp;
       if (!(s.area > 0)) continue;
-      const double flow = s.area * std::max(0.0, OutflowSpeed(m, s.theta, s.dh_table)) * s.dt;
-      num += flow * (s.vol_before - s.vol);
-      den += flow * flow;
+      const double f = s.area * std::max(0.0, OutflowSpeed(m, s.theta, s.dh_table)) * s.dt;
+      const Eigen::Vector2d row(f, f * TiltFeature(s.theta));
+      n += row * row.transpose();
+      r += row * (s.vol_before - s.vol);
     }
-    m.discharge = den > 0 ? num / den : 1.0;
+    const Eigen::Vector2d k = n.determinant() > 0 ? Eigen::Vector2d(n.ldlt().solve(r)) : Eigen::Vector2d(1.0, 0.0);
+    // One-step fits under-rate what whole pours need (Eq. Pred's volume feeds back into A),
+    // so the shape k1 / k0 is kept and the scale refitted on whole pours: the scale c that
+    // minimises the squared error of the volume replayed on each training pour's own theta(t),
+    // by golden-section search over log c in [log 0.1, log 10].
+    std::vector<std::vector<PourSample>> pours;
+    for (const auto& s : samples) {
+      if (pours.empty() || pours.back().back().pour != s.pour) pours.emplace_back();
+      pours.back().push_back(s);
+    }
+    auto cost = [&](double log_c) {
+      ModelCoefficients trial = m;
+      trial.discharge = std::exp(log_c) * k(0);
+      trial.discharge_tilt = std::exp(log_c) * k(1);
+      double sum = 0.0;
+      for (const auto& pour : pours) {
+        const VolumeReplay rep = ReplayVolume(*tables, trial, pour);
+        for (std::size_t i = 0; i < rep.simulated.size(); ++i) {
+          const double e = rep.predicted[i] - rep.simulated[i];
+          sum += e * e;
+        }
+      }
+      return sum;
+    };
+    const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+    double lo = std::log(0.1), hi = std::log(10.0);
+    double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+    double f1 = cost(x1), f2 = cost(x2);
+    for (int it = 0; it < 30; ++it) {
+      if (f1 < f2) {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - phi * (hi - lo);
+        f1 = cost(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + phi * (hi - lo);
+        f2 = cost(x2);
+      }
+    }
+    const double scale = std::exp(0.5 * (lo + hi));
+    m.discharge = scale * k(0);
+    m.discharge_tilt = scale * k(1);
   }
   if (quality != nullptr) *quality = EvaluateSpeed(m, samples);
   return m;

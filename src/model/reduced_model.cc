@@ -23,6 +23,11 @@ ModelForm ParseModelForm(const std::string& text, const std::string& field) {
   throw InputError(field + ": expected paper or discharge, found '" + text + "'");
 }
 
+double ModelCoefficients::Kappa(double theta) const {
+  if (form == ModelForm::kPaper) return 1.0;
+  return std::max(0.02, discharge + discharge_tilt * TiltFeature(theta));
+}
+
 double BernoulliSpeed(double dh) {
   return std::sqrt(2.0 * kGravity * std::max(0.0, dh));
 }
@@ -65,7 +70,6 @@ std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const 
     throw InputError("rollout: vol0: expected [0, " + FormatNumber(tables.bounding_volume()) +
                      "] m^3, found " + FormatNumber(vol0));
   }
-  const double kappa = m.form == ModelForm::kDischarge ? m.discharge : 1.0;
   std::vector<RolloutStep> out(theta.size());
   double vol = vol0;
   for (std::size_t i = 0; i < theta.size(); ++i) {
@@ -87,7 +91,7 @@ std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const 
       r.v_out = std::max(0.0, OutflowSpeed(m, theta[i], t.dh_m, &dg_dtheta, &dg_ddh));
       if (r.v_out > 0) r.d_v_out_d_theta = dg_dtheta + dg_ddh * t.d_dh_d_theta;
     }
-    r.poured = std::min(vol, kappa * r.area * r.v_out * dt[i]);
+    r.poured = std::min(vol, m.Kappa(theta[i]) * r.area * r.v_out * dt[i]);
     vol -= r.poured;
     r.vol = vol;
   }

@@ -41,6 +41,7 @@ void WriteForm(std::ostringstream& o, const char* name, const model::ModelCoeffi
     << "    coefficients: {a: " << Num(c.g[0]) << ", b: " << Num(c.g[1]) << ", c: " << Num(c.g[2])
     << ", d: " << Num(c.g[3]) << ", e: " << Num(c.g[4]) << ", f: " << Num(c.g[5]) << "}\n"
     << "    discharge: " << Num(c.discharge) << "\n"
+    << "    discharge_tilt: " << Num(c.discharge_tilt) << "\n"
     << "    training:\n";
   WriteQuality(o, "      ", q.training);
   if (q.held_out) {
@@ -68,7 +69,7 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, const char* name, m
               model::ModelCoefficients* c, ModelQuality* q) {
   const std::string key = std::string("forms.") + name;
   const YAML::Node node = in.Require(forms, "forms", name);
-  in.ExpectMap(node, key, {"coefficients", "discharge", "training", "held_out"});
+  in.ExpectMap(node, key, {"coefficients", "discharge", "discharge_tilt", "training", "held_out"});
   const std::string ck = key + ".coefficients";
   const YAML::Node co = in.Require(node, key, "coefficients");
   in.ExpectMap(co, ck, {"a", "b", "c", "d", "e", "f"});
@@ -79,7 +80,7 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, const char* name, m
         in.Number(in.Require(co, ck, names[i]), YamlReader::Join(ck, names[i]));
   }
   c->discharge = in.Number(in.Require(node, key, "discharge"), key + ".discharge");
-  if (!(c->discharge > 0)) in.Fail(node["discharge"], key + ".discharge", "expected a factor > 0");
+  c->discharge_tilt = in.Number(in.Require(node, key, "discharge_tilt"), key + ".discharge_tilt");
   q->training = ReadQuality(in, in.Require(node, key, "training"), key + ".training");
   if (node["held_out"]) {
     const YAML::Node h = node["held_out"];
@@ -153,6 +154,7 @@ ModelFile LoadModelFile(const fs::path& path) {
   ReadForm(in, forms, "paper", model::ModelForm::kPaper, &m.paper, &m.paper_quality);
   ReadForm(in, forms, "discharge", model::ModelForm::kDischarge, &m.discharge, &m.discharge_quality);
   m.paper.discharge = 1.0;
+  m.paper.discharge_tilt = 0.0;
   m.command = in.String(in.Require(root, "", "command"), "command");
   m.wall_seconds = in.Number(in.Require(root, "", "wall_seconds"), "wall_seconds");
   m.note = root["note"] ? in.String(root["note"], "note") : "";

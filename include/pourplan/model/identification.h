@@ -37,19 +37,22 @@ struct PourSample {
 /// Samples where liquid leaves (left > 0): the ones Eq. LSR fits.
 bool IsOutflowSample(const PourSample& s);
 
+/// Errors over the outflow samples, each weighted by the particles that left in it (a
+/// sample's v_out is their mean speed), so that they weigh what carries the volume.
 struct FitQuality {
   int samples = 0;
-  double r2 = 0.0;             ///< of v_out over the outflow samples
+  double r2 = 0.0;             ///< of v_out
   double rmse = 0.0;           ///< v_out RMSE [m/s]
   double relative_rmse = 0.0;  ///< RMSE over the mean measured v_out
 };
 
-/// Linear least squares (Eigen column-pivoting QR) of the six coefficients of g on the
-/// outflow samples, s from the table dh; with kDischarge, then kappa by least squares of the
-/// measured volume leaving B per step against A g dt. Throws InputError with fewer than 12
-/// outflow samples.
+/// Weighted linear least squares (Eigen column-pivoting QR; weights: the particles that
+/// left) of the six coefficients of g on the outflow samples, s from the table dh. With
+/// kDischarge, kappa is then fitted on whole pours: the value that minimises the squared
+/// error of Eq. Pred's volume replayed on each pour's own theta(t) (samples in time order,
+/// pour by pour; `tables` required). Throws InputError with fewer than 12 outflow samples.
 ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form,
-                           FitQuality* quality = nullptr);
+                           const geometry::ContainerTables* tables = nullptr, FitQuality* quality = nullptr);
 
 /// v_out quality of `m` on the outflow samples of `samples`.
 FitQuality EvaluateSpeed(const ModelCoefficients& m, const std::vector<PourSample>& samples);

@@ -4,13 +4,13 @@
 /// p = (vol, v_out) of the liquid in the held container, stepped along a tilt sequence.
 ///
 ///   v_{i+1}   = g(theta_{i+1}, vol_i)
-///   vol_{i+1} = vol_i - kappa * A(theta_{i+1}, vol_i) * v_{i+1} * dt_i
+///   vol_{i+1} = vol_i - kappa(theta_{i+1}) * A(theta_{i+1}, vol_i) * v_{i+1} * dt_i
 ///   g = a s + b s^2 + c s^3 + d w + e w^2 + f w^3,  s = sqrt(2 |g| dh),  w = sin(max(theta - pi/2, 0))
 ///
 /// A and dh come from the container's tables (geometry module). kappa is 1 in the paper's
-/// model (`ModelForm::kPaper`); `ModelForm::kDischarge` fits it as a discharge factor: g
-/// still predicts the outflow speed (what the planner's stream needs), kappa the volume
-/// that flows through the flooded area A at that speed. This module knows nothing of the
+/// model (`ModelForm::kPaper`); `ModelForm::kDischarge` fits it as a discharge factor
+/// kappa(theta) = k0 + k1 w: g still predicts the outflow speed (what the planner's stream
+/// needs), kappa the share of the flooded area A that the stream really fills. This module knows nothing of the
 /// simulator: the planner uses it with tables and coefficients alone.
 
 #include <Eigen/Core>
@@ -33,7 +33,10 @@ ModelForm ParseModelForm(const std::string& text, const std::string& field);
 struct ModelCoefficients {
   ModelForm form = ModelForm::kPaper;
   std::array<double, 6> g{};  ///< a, b, c, d, e, f
-  double discharge = 1.0;     ///< kappa (1 for kPaper)
+  double discharge = 1.0;     ///< kappa at theta <= 90 deg (1 for kPaper)
+  double discharge_tilt = 0.0;  ///< kappa(theta) = discharge + discharge_tilt * w (0 for kPaper)
+  /// kappa(theta), at least 0.02 (1 for kPaper).
+  double Kappa(double theta) const;
 };
 
 /// The two feature variables of g: s = sqrt(2 |g| dh) [m/s] and w = sin(max(theta - pi/2, 0)).

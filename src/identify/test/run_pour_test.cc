@@ -72,7 +72,7 @@ TEST(RunPourTest, ASmallIdentificationPredictsAHeldOutPour) {
     into.insert(into.end(), r.samples.begin(), r.samples.end());
   }
   model::FitQuality fit;
-  const model::ModelCoefficients m = model::FitModel(train, model::ModelForm::kPaper, &fit);
+  const model::ModelCoefficients m = model::FitModel(train, model::ModelForm::kPaper, nullptr, &fit);
   const model::FitQuality test = model::EvaluateSpeed(m, held);
   EXPECT_GT(fit.r2, 0.0);
   EXPECT_GT(test.samples, 10);

@@ -33,7 +33,7 @@ TEST(IdentificationTest, RecoversKnownCoefficientsFromNoisySamples) {
   ModelCoefficients truth;
   truth.g = {0.8, 0.5, -0.2, 0.6, -0.3, 0.4};
   FitQuality q;
-  const ModelCoefficients fit = FitModel(Synthetic(truth, 0.01, 7, 20000), ModelForm::kPaper, &q);
+  const ModelCoefficients fit = FitModel(Synthetic(truth, 0.01, 7, 20000), ModelForm::kPaper, nullptr, &q);
   for (int k = 0; k < 6; ++k)
     EXPECT_NEAR(fit.g[static_cast<std::size_t>(k)], truth.g[static_cast<std::size_t>(k)], 0.05) << k;
   EXPECT_EQ(q.samples, 20000);
@@ -61,19 +61,41 @@ TEST(IdentificationTest, OnlyOutflowSamplesAreFitted) {
   EXPECT_THROW(FitModel(std::vector<PourSample>(5), ModelForm::kPaper), InputError);
 }
 
-TEST(IdentificationTest, DischargeFactorIsTheRatioOfMeasuredToModelledOutflow) {
+TEST(IdentificationTest, DischargeFactorIsRecoveredFromWholePours) {
+  // Pours "simulated" by a model whose outflow volume is 0.6 A g dt: the fitted g is exact
+  // (v_out unchanged) and the fitted kappa makes the replayed volumes match.
+  const auto tables = geometry::ContainerTables::Build(
+      geometry::Container(geometry::ContainerSpec{"cup", {{0.04, 0.0}, {0.04, 0.12}}, 0.004, 0.005}));
   ModelCoefficients truth;
-  truth.g = {0.9, 0, 0, 0.2, 0, 0};
-  auto samples = Synthetic(truth, 0.0, 5, 300);
-  for (auto& s : samples) {
-    s.area = 1e-4;
-    s.dt = 0.01;
-    s.vol_before = 1e-4;
-    s.vol = s.vol_before - 0.6 * s.area * OutflowSpeed(truth, s.theta, s.dh_table) * s.dt;
+  truth.form = ModelForm::kDischarge;
+  truth.g = {0.9, 0.1, 0, 0.2, 0.1, 0};
+  truth.discharge = 0.6;
+  std::vector<PourSample> samples;
+  for (int pour = 0; pour < 3; ++pour) {
+    std::vector<double> theta;
+    for (int i = 1; i <= 150; ++i) theta.push_back(DegToRad(95.0 + 20 * pour) * std::min(1.0, i / 100.0));
+    const auto steps = Rollout(tables, truth, theta, 1.0 / 60, (0.5 + 0.1 * pour) * tables.bounding_volume());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      PourSample s;
+      s.pour = pour;
+      s.time = (static_cast<double>(i) + 1) / 60;
+      s.dt = 1.0 / 60;
+      s.theta = theta[i];
+      s.vol_before = steps[i].vol_before;
+      s.vol = steps[i].vol;
+      s.area = steps[i].area;
+      s.dh_table = steps[i].dh;
+      s.v_out = steps[i].v_out;
+      s.left = steps[i].v_out > 0 ? 5 : 0;
+      samples.push_back(s);
+    }
   }
-  const ModelCoefficients fit = FitModel(samples, ModelForm::kDischarge);
-  EXPECT_NEAR(fit.discharge, 0.6, 1e-9);
+  const ModelCoefficients fit = FitModel(samples, ModelForm::kDischarge, &tables);
+  EXPECT_NEAR(fit.Kappa(DegToRad(100)), 0.6, 2e-3);
+  EXPECT_NEAR(fit.Kappa(DegToRad(120)), 0.6, 2e-3);
+  EXPECT_NEAR(fit.g[0], 0.9, 1e-6);
   EXPECT_EQ(FitModel(samples, ModelForm::kPaper).discharge, 1.0);
+  EXPECT_THROW(FitModel(samples, ModelForm::kDischarge), InputError);
 }
 
 TEST(IdentificationTest, ReplayComparesPredictedWithSimulatedVolume) {
