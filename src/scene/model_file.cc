@@ -1,6 +1,8 @@
 #include "pourplan/scene/model_file.h"
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
@@ -188,10 +190,13 @@ model::Liquid LoadLiquidArgument(const std::string& argument) {
     const fs::path builtin = DataDir() / "liquids" / (argument + ".yaml");
     if (fs::exists(builtin, ec)) return LoadLiquidFile(builtin);
   }
-  std::string list;
+  std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(DataDir() / "liquids", ec)) {
-    if (e.path().extension() == ".yaml") list += (list.empty() ? "" : ", ") + e.path().stem().string();
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
   }
+  std::sort(names.begin(), names.end());
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
   throw InputError(argument + ": file not found, expected a liquid file or a built-in name (" + list + ")");
 }
 

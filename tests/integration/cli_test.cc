@@ -135,7 +135,7 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 }
 
 TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
-  for (const char* sub : {"identify", "plan", "validate", "bench"}) {
+  for (const char* sub : {"plan", "validate", "bench"}) {
     const CliRun r = Pourplan(sub);
     EXPECT_EQ(r.code, 3) << sub;
     EXPECT_NE(r.err.find("not built yet"), std::string::npos) << sub << ": " << r.err;
@@ -228,6 +228,47 @@ TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {
   EXPECT_NE(r.out.find("scene 'demo'"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder.tables.json"));
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder_area.svg"));
+}
+
+TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
+  // Four coarse pours made as two shards, merged: the same model as the whole run makes.
+  const std::string common = "identify cylinder --runs 4 --dx 0.012 --held-out 0.25";
+  ASSERT_EQ(Pourplan(common + " --shard 1/2 -o a.json").code, 0);
+  ASSERT_EQ(Pourplan(common + " --shard 2/2 -o b.json").code, 0);
+  const CliRun merged = Pourplan("identify merge a.json b.json -o merged.yaml --held-out 0.25 --json --plots plots");
+  ASSERT_EQ(merged.code, 0) << merged.err;
+  const auto j = nlohmann::json::parse(merged.out);
+  EXPECT_EQ(j["runs"].get<int>(), 4);
+  EXPECT_EQ(j["held_out_runs"].get<int>(), 1);
+  EXPECT_TRUE(j["forms"]["paper"].contains("held_out_max_volume_error"));
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "synthesis_volume.svg"));
+  const CliRun whole = Pourplan(common + " -o whole.yaml --json");
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  const auto w = nlohmann::json::parse(whole.out);
+  EXPECT_EQ(w["samples"], j["samples"]);
+  EXPECT_DOUBLE_EQ(w["forms"]["paper"]["training_r2"].get<double>(), j["forms"]["paper"]["training_r2"].get<double>());
+  const std::string model = Slurp(dir_ / "whole.yaml");
+  EXPECT_NE(model.find("command: \"pourplan identify cylinder --runs 4"), std::string::npos) << model;
+  EXPECT_NE(model.find("fewer than the paper's and the default 127"), std::string::npos);
+}
+
+TEST_F(CliTest, IdentifyBadInput) {
+  const CliRun s = Pourplan("identify cylinder --shard 3/2 -o x.json");
+  EXPECT_EQ(s.code, 2);
+  EXPECT_EQ(s.err, "pourplan: error: --shard: expected i/n with 1 <= i <= n (e.g. 3/8), found '3/2'\n");
+  const CliRun l = Pourplan("identify cylinder --liquid lava -o m.yaml");
+  EXPECT_EQ(l.code, 2);
+  EXPECT_NE(l.err.find("lava: file not found, expected a liquid file or a built-in name (viscous, water)"),
+            std::string::npos)
+      << l.err;
+  const CliRun o = Pourplan("identify cylinder");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("-o: expected the model file to write"), std::string::npos) << o.err;
+  Write("bad.json", "{\"schema\": \"other\"}");
+  const CliRun m = Pourplan("identify merge bad.json -o m.yaml");
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.err.find("bad.json: schema: expected pourplan.samples/1"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(dir_ / "m.yaml"));
 }
 
 }  // namespace

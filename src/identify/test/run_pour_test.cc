@@ -60,15 +60,15 @@ TEST(RunPourTest, ACoarsePourRecordsEveryStepAndBalancesItsVolume) {
 }
 
 TEST(RunPourTest, ASmallIdentificationPredictsAHeldOutPour) {
-  // Five coarse pours: fit on four, test on the fifth (the end-to-end check CI can afford).
+  // Six coarse pours: fit on four, test on two (the end-to-end check CI can afford).
   const geometry::Container c = Cup();
   const auto tables = geometry::ContainerTables::Build(c);
   std::vector<model::PourSample> train, held;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < 6; ++i) {
     PourSpec spec = RandomPour(2, i);
     spec.hold_seconds = 0.3;
     const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
-    auto& into = i == 4 ? held : train;
+    auto& into = model::IsHeldOut(i, 1.0 / 3.0) ? held : train;
     into.insert(into.end(), r.samples.begin(), r.samples.end());
   }
   model::FitQuality fit;
