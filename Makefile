@@ -4,12 +4,14 @@
 #   make test-sanitize  the unit tests once more under AddressSanitizer + UBSan
 #   make bench          build and run bench/, saving JSON to bench/results/
 #   make bench-sim      the simulator's pour benchmark (minutes), bench/results/simulator.json
+#   make bench-identify a full 127-pour identification of the cylinder with water (about 40
+#                       minutes here), bench/results/identify.json
 JOBS ?= $(shell nproc)
 BUILD ?= build
 BUILD_ASAN ?= build-asan
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPOURPLAN_WERROR=ON
 
-.PHONY: all deps configure build run test test-sanitize bench bench-sim format clean
+.PHONY: all deps configure build run test test-sanitize bench bench-sim bench-identify format clean
 
 all: build
 
@@ -42,6 +44,12 @@ bench: build
 bench-sim: build
 	@mkdir -p bench/results
 	$(BUILD)/bench/bench_simulator --benchmark_out=bench/results/simulator.json --benchmark_out_format=json
+
+bench-identify: build
+	@mkdir -p bench/results
+	$(BUILD)/apps/pourplan identify cylinder --liquid water --runs 127 --jobs 2 --json \
+	  --samples $(BUILD)/identify_cylinder_water_samples.json -o $(BUILD)/identify_cylinder_water.yaml \
+	  > bench/results/identify.json
 
 format:
 	@find apps bench include src tests -name '*.h' -o -name '*.cc' | xargs clang-format -i
