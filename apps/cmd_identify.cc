@@ -301,8 +301,24 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   if (tty) std::fprintf(stderr, "\n");
   if (!failure.empty()) throw InputError("identify: a pour failed: " + failure);
   if (Interrupted()) {
-    std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; nothing written\n", done.load(),
-                 mine.size());
+    // The finished pours are kept where samples were asked for (the shard's file or
+    // --samples), so a long run's work is not lost; `identify merge` fits from them. No
+    // model is written from an interrupted run.
+    const std::string keep = !a.shard.empty() ? a.output : a.samples;
+    if (!keep.empty() && done.load() > 0) {
+      identify::SampleSet finished = set;
+      finished.pours.clear();
+      for (const auto& p : set.pours) {
+        if (!p.samples.empty() && !p.interrupted) finished.pours.push_back(p);
+      }
+      finished.wall_seconds = elapsed();
+      identify::SaveSampleSet(finished, keep);
+      std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; their samples -> %s, no model\n",
+                   done.load(), mine.size(), keep.c_str());
+    } else {
+      std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; nothing written\n", done.load(),
+                   mine.size());
+    }
     return kExitInterrupted;
   }
   set.wall_seconds = elapsed();
