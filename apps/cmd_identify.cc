@@ -70,8 +70,8 @@ void CheckOutputFolder(const std::string& option, const std::string& path) {
 }
 
 // Plots of one held-out pour (Fig. Error and Fig. Synthesis of the paper).
-void WritePlots(const fs::path& dir, const identify::PourResult& pour, const geometry::ContainerTables& tables,
-                const model::ModelCoefficients& m) {
+void WritePlots(const fs::path& dir, const identify::PourResult& pour,
+                const geometry::ContainerTables& tables, const model::ModelCoefficients& m) {
   EnsureDirectory(dir);
   const std::string which = "held-out pour " + std::to_string(pour.spec.index);
   std::vector<double> t, v_meas, v_model, bern, theta, dh, dh_dyn;
@@ -85,25 +85,34 @@ void WritePlots(const fs::path& dir, const identify::PourResult& pour, const geo
     dh.push_back(1e3 * s.dh_table);
     dh_dyn.push_back(1e3 * s.dh_dynamic);
   }
-  LinePlot speed{"Outflow speed, " + which, "time [s]", "speed [m/s]",
-                 {{"v_out simulated", t, v_meas, true}, {"g(theta, vol)", t, v_model, false},
+  LinePlot speed{"Outflow speed, " + which,
+                 "time [s]",
+                 "speed [m/s]",
+                 {{"v_out simulated", t, v_meas, true},
+                  {"g(theta, vol)", t, v_model, false},
                   {"sqrt(2 g dh)", t, bern, false}}};
   WriteFileAtomically(dir / "error_speed.svg", RenderLinePlotSvg(speed));
-  LinePlot state{"Tilt and head, " + which, "time [s]", "theta [deg] / dh [mm]",
-                 {{"theta [deg]", t, theta, false}, {"dh tables [mm]", t, dh, false},
+  LinePlot state{"Tilt and head, " + which,
+                 "time [s]",
+                 "theta [deg] / dh [mm]",
+                 {{"theta [deg]", t, theta, false},
+                  {"dh tables [mm]", t, dh, false},
                   {"dh dynamic [mm]", t, dh_dyn, false}}};
   WriteFileAtomically(dir / "error_state.svg", RenderLinePlotSvg(state));
   const model::VolumeReplay r = model::ReplayVolume(tables, m, pour.samples);
   std::vector<double> sim_ml, pred_ml;
   for (double v : r.simulated) sim_ml.push_back(1e6 * v);
   for (double v : r.predicted) pred_ml.push_back(1e6 * v);
-  LinePlot volume{"Volume in the cup, " + which, "time [s]", "volume [ml]",
+  LinePlot volume{"Volume in the cup, " + which,
+                  "time [s]",
+                  "volume [ml]",
                   {{"simulated", r.time, sim_ml, false}, {"predicted (Eq. Pred)", r.time, pred_ml, false}}};
   WriteFileAtomically(dir / "synthesis_volume.svg", RenderLinePlotSvg(volume));
 }
 
 scene::ModelQuality Assess(const model::ModelCoefficients& m, const std::vector<model::PourSample>& training,
-                           const std::vector<const identify::PourResult*>& held, const geometry::ContainerTables& tables) {
+                           const std::vector<const identify::PourResult*>& held,
+                           const geometry::ContainerTables& tables) {
   scene::ModelQuality q;
   q.training = model::EvaluateSpeed(m, training);
   if (held.empty()) return q;
@@ -123,8 +132,8 @@ scene::ModelQuality Assess(const model::ModelCoefficients& m, const std::vector<
 }
 
 // Fits both forms on the training pours, assesses them on the held-out ones, writes the model.
-int FitAndWrite(const identify::SampleSet& set, double held_out, const std::string& output, const std::string& plots,
-                int runs_requested, double wall_before, bool json) {
+int FitAndWrite(const identify::SampleSet& set, double held_out, const std::string& output,
+                const std::string& plots, int runs_requested, double wall_before, bool json) {
   const auto start = std::chrono::steady_clock::now();
   const geometry::Container container(set.container);
   const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);
@@ -162,19 +171,23 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, const std::stri
     m.use = model::ModelForm::kDischarge;
   }
   m.command = set.command;
-  m.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (m.runs < 127) m.note = "made from " + std::to_string(m.runs) + " pours, fewer than the paper's and the default 127";
-  if (held.empty()) m.note += std::string(m.note.empty() ? "" : "; ") + "no pour held out: no held-out errors";
+  m.wall_seconds =
+      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (m.runs < 127)
+    m.note = "made from " + std::to_string(m.runs) + " pours, fewer than the paper's and the default 127";
+  if (held.empty())
+    m.note += std::string(m.note.empty() ? "" : "; ") + "no pour held out: no held-out errors";
   scene::SaveModelFile(m, output);
   if (!plots.empty() && !held.empty()) WritePlots(plots, *held.front(), tables, m.Selected());
 
   auto line = [&](const char* name, const scene::ModelQuality& q) {
-    std::printf("  %-9s training R2 %.3f, v_out RMSE %.3f m/s (%.1f %%)", name, q.training.r2, q.training.rmse,
-                100 * q.training.relative_rmse);
+    std::printf("  %-9s training R2 %.3f, v_out RMSE %.3f m/s (%.1f %%)", name, q.training.r2,
+                q.training.rmse, 100 * q.training.relative_rmse);
     if (q.held_out) {
-      std::printf("; held out: v_out RMSE %.1f %%, R2 %.3f, volume error max %.1f %% mean %.1f %% of the fill",
-                  100 * q.held_out->relative_rmse, q.held_out->r2, 100 * *q.held_out_max_volume_error,
-                  100 * *q.held_out_mean_volume_error);
+      std::printf(
+          "; held out: v_out RMSE %.1f %%, R2 %.3f, volume error max %.1f %% mean %.1f %% of the fill",
+          100 * q.held_out->relative_rmse, q.held_out->r2, 100 * *q.held_out_max_volume_error,
+          100 * *q.held_out_mean_volume_error);
     }
     std::printf("\n");
   };
@@ -192,7 +205,8 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, const std::stri
     j["seconds_per_pour"] = m.runs > 0 ? set.wall_seconds / m.runs : 0.0;
     j["wall_seconds"] = m.wall_seconds;
     j["use"] = model::ToString(m.use);
-    for (const auto& [name, q] : {std::pair{"paper", &m.paper_quality}, std::pair{"discharge", &m.discharge_quality}}) {
+    for (const auto& [name, q] :
+         {std::pair{"paper", &m.paper_quality}, std::pair{"discharge", &m.discharge_quality}}) {
       auto& f = j["forms"][name];
       f["training_r2"] = q->training.r2;
       f["training_v_out_relative_rmse"] = q->training.relative_rmse;
@@ -208,21 +222,24 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, const std::stri
     return kExitOk;
   }
   std::printf("%s with %s: %d pours (%d held out), %d samples (%d with outflow), dx %s m -> %s\n",
-              m.container_name.c_str(), m.liquid.name.c_str(), m.runs, m.held_out_runs, m.samples, m.outflow_samples,
-              FormatNumber(m.dx).c_str(), output.c_str());
+              m.container_name.c_str(), m.liquid.name.c_str(), m.runs, m.held_out_runs, m.samples,
+              m.outflow_samples, FormatNumber(m.dx).c_str(), output.c_str());
   line("paper", m.paper_quality);
   line("discharge", m.discharge_quality);
-  std::printf("  uses: %s (discharge kappa = %.3f %+.3f w); %.0f s in all\n", model::ToString(m.use), m.discharge.discharge,
-              m.discharge.discharge_tilt, m.wall_seconds);
+  std::printf("  uses: %s (discharge kappa = %.3f %+.3f w); %.0f s in all\n", model::ToString(m.use),
+              m.discharge.discharge, m.discharge.discharge_tilt, m.wall_seconds);
   return kExitOk;
 }
 
 int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   const geometry::Container container = scene::LoadContainerArgument(a.container);
   const model::Liquid liquid = scene::LoadLiquidArgument(a.liquid);
-  if (a.runs < 1 || a.runs > 100000) throw InputError("--runs: expected 1 to 100000 pours, found " + std::to_string(a.runs));
-  if (a.jobs < 1 || a.jobs > 256) throw InputError("--jobs: expected 1 to 256, found " + std::to_string(a.jobs));
-  if (!(a.held_out >= 0 && a.held_out < 1)) throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
+  if (a.runs < 1 || a.runs > 100000)
+    throw InputError("--runs: expected 1 to 100000 pours, found " + std::to_string(a.runs));
+  if (a.jobs < 1 || a.jobs > 256)
+    throw InputError("--jobs: expected 1 to 256, found " + std::to_string(a.jobs));
+  if (!(a.held_out >= 0 && a.held_out < 1))
+    throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
   fluid::SimulatorOptions check;
   check.dx = a.dx;
   check.density = liquid.density;
@@ -256,7 +273,9 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   std::mutex print;
   std::vector<double> fraction(static_cast<std::size_t>(a.jobs), 0.0);
   std::string failure;
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   auto report = [&] {
     if (!tty) return;
     double running = 0;
@@ -264,8 +283,9 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
     const double progress = (done.load() + running) / static_cast<double>(mine.size());
     const double t = elapsed();
     const int bars = static_cast<int>(30 * progress);
-    std::fprintf(stderr, "\r[%-30s] %3.0f%%  pours %d/%zu  %.0f s, about %.0f s left   ", std::string(bars, '=').c_str(),
-                 100 * progress, done.load(), mine.size(), t, progress > 0.01 ? t * (1 - progress) / progress : 0.0);
+    std::fprintf(stderr, "\r[%-30s] %3.0f%%  pours %d/%zu  %.0f s, about %.0f s left   ",
+                 std::string(bars, '=').c_str(), 100 * progress, done.load(), mine.size(), t,
+                 progress > 0.01 ? t * (1 - progress) / progress : 0.0);
   };
   auto worker = [&](int slot) {
     while (!Interrupted()) {
@@ -274,7 +294,8 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
       try {
         identify::PourSpec spec = identify::RandomPour(a.seed, mine[static_cast<std::size_t>(k)]);
         set.pours[static_cast<std::size_t>(k)] = identify::SimulatePour(
-            container, tables, liquid, spec, a.dx, identify::kDefaultSampleSeconds, [] { return Interrupted(); },
+            container, tables, liquid, spec, a.dx, identify::kDefaultSampleSeconds,
+            [] { return Interrupted(); },
             [&](double f) {
               std::lock_guard<std::mutex> lock(print);
               fraction[static_cast<std::size_t>(slot)] = f;
@@ -313,23 +334,24 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
       }
       finished.wall_seconds = elapsed();
       identify::SaveSampleSet(finished, keep);
-      std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; their samples -> %s, no model\n",
+      std::fprintf(stderr,
+                   "pourplan identify: interrupted after %d of %zu pours; their samples -> %s, no model\n",
                    done.load(), mine.size(), keep.c_str());
     } else {
-      std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; nothing written\n", done.load(),
-                   mine.size());
+      std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; nothing written\n",
+                   done.load(), mine.size());
     }
     return kExitInterrupted;
   }
   set.wall_seconds = elapsed();
   if (!a.json) {
-    std::printf("%zu pours simulated in %.0f s (%.1f s per pour, %d at a time)\n", mine.size(), set.wall_seconds,
-                set.wall_seconds / static_cast<double>(mine.size()), a.jobs);
+    std::printf("%zu pours simulated in %.0f s (%.1f s per pour, %d at a time)\n", mine.size(),
+                set.wall_seconds, set.wall_seconds / static_cast<double>(mine.size()), a.jobs);
   }
   if (!a.shard.empty()) {
     identify::SaveSampleSet(set, a.output);
-    std::printf("shard %s: samples of %zu pours -> %s (fit them with 'pourplan identify merge')\n", a.shard.c_str(),
-                mine.size(), a.output.c_str());
+    std::printf("shard %s: samples of %zu pours -> %s (fit them with 'pourplan identify merge')\n",
+                a.shard.c_str(), mine.size(), a.output.c_str());
     return kExitOk;
   }
   if (!a.samples.empty()) identify::SaveSampleSet(set, a.samples);
@@ -337,7 +359,8 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
 }
 
 int RunMerge(const MergeArgs& a, const std::string& command) {
-  if (!(a.held_out >= 0 && a.held_out < 1)) throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
+  if (!(a.held_out >= 0 && a.held_out < 1))
+    throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
   CheckOutputFolder("-o", a.output);
   std::vector<identify::SampleSet> shards;
   for (const auto& s : a.shards) shards.push_back(identify::LoadSampleSet(s));
@@ -354,15 +377,18 @@ int RunMerge(const MergeArgs& a, const std::string& command) {
 }  // namespace
 
 void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_line) {
-  CLI::App* id = app.add_subcommand("identify", "Fit the reduced outflow model g(theta, vol) from simulated pours");
+  CLI::App* id =
+      app.add_subcommand("identify", "Fit the reduced outflow model g(theta, vol) from simulated pours");
   auto args = std::make_shared<IdentifyArgs>();
   id->add_option("container", args->container, "Container file (YAML) or built-in name");
-  id->add_option("--liquid", args->liquid, "Liquid file (YAML) or built-in name (water, viscous)")->capture_default_str();
+  id->add_option("--liquid", args->liquid, "Liquid file (YAML) or built-in name (water, viscous)")
+      ->capture_default_str();
   id->add_option("--runs", args->runs, "Training pours in the whole run")->capture_default_str();
   id->add_option("--seed", args->seed, "Seed of the random pours")->capture_default_str();
   id->add_option("--dx", args->dx, "Simulator cell size [m]")->capture_default_str();
   id->add_option("--jobs", args->jobs, "Pours simulated at a time")->capture_default_str();
-  id->add_option("--shard", args->shard, "Make only pours i, i+n, ... of the run (1-based i/n) and write their samples");
+  id->add_option("--shard", args->shard,
+                 "Make only pours i, i+n, ... of the run (1-based i/n) and write their samples");
   id->add_option("--samples", args->samples, "Also write the samples of the whole run (JSON) here");
   id->add_option("--plots", args->plots, "Folder for the plots of the first held-out pour (SVG)");
   id->add_option("--held-out", args->held_out, "Share of pours held out of the fit")->capture_default_str();
@@ -375,7 +401,9 @@ void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_
   m->add_option("--plots", merge->plots, "Folder for the plots of the first held-out pour (SVG)");
   m->add_option("--held-out", merge->held_out, "Share of pours held out of the fit")->capture_default_str();
   m->add_flag("--json", merge->json, "Print one JSON object with the fit's numbers");
-  m->callback([action, merge, command_line] { *action = [merge, command_line] { return RunMerge(*merge, *command_line); }; });
+  m->callback([action, merge, command_line] {
+    *action = [merge, command_line] { return RunMerge(*merge, *command_line); };
+  });
   id->callback([action, args, command_line, m] {
     if (m->parsed()) return;
     *action = [args, command_line] {

@@ -45,9 +45,8 @@ void BM_CylinderPour(benchmark::State& state) {
     state.counters["in_solid"] = r.counts.in_solid;
   }
 }
-// dx in units of 0.1 mm: 5 mm and 4 mm (2.5 mm takes far longer; run it by hand with
-// --benchmark_filter=BM_CylinderPour/25).
-BENCHMARK(BM_CylinderPour)->Arg(50)->Arg(40)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+// dx in units of 0.1 mm: 5, 4 and 2.5 mm (the last takes minutes).
+BENCHMARK(BM_CylinderPour)->Arg(50)->Arg(40)->Arg(25)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

@@ -164,7 +164,8 @@ std::string RenderHeatMapSvg(const HeatMap& map) {
 std::string RenderLinePlotSvg(const LinePlot& plot) {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const auto& s : plot.series) {
-    if (s.x.size() != s.y.size()) throw InputError("line plot: series '" + s.label + "': x and y differ in size");
+    if (s.x.size() != s.y.size())
+      throw InputError("line plot: series '" + s.label + "': x and y differ in size");
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       x0 = std::min(x0, s.x[i]);
@@ -184,21 +185,23 @@ std::string RenderLinePlotSvg(const LinePlot& plot) {
   auto px = [&](double x) { return kLeft + pw * (x - x0) / (x1 - x0); };
   auto py = [&](double y) { return kTop + ph * (1 - (y - y0) / (y1 - y0)); };
   static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Num(kW) + "\" height=\"" + Num(kH) +
-                    "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Num(kW) + "\" height=\"" +
+                    Num(kH) +
+                    "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
+                    "fill=\"white\"/>\n";
   svg += "<text x=\"" + Num(kLeft + pw / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" +
          Escape(plot.title) + "</text>\n";
-  svg += "<rect x=\"" + Num(kLeft) + "\" y=\"" + Num(kTop) + "\" width=\"" + Num(pw) + "\" height=\"" + Num(ph) +
-         "\" fill=\"none\" stroke=\"black\"/>\n";
+  svg += "<rect x=\"" + Num(kLeft) + "\" y=\"" + Num(kTop) + "\" width=\"" + Num(pw) + "\" height=\"" +
+         Num(ph) + "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double t : Ticks(x0, x1)) {
-    svg += "<line x1=\"" + Fixed(px(t)) + "\" x2=\"" + Fixed(px(t)) + "\" y1=\"" + Num(kTop + ph) + "\" y2=\"" +
-           Num(kTop + ph + 5) + "\" stroke=\"black\"/><text x=\"" + Fixed(px(t)) + "\" y=\"" + Num(kTop + ph + 18) +
-           "\" text-anchor=\"middle\">" + Num(t) + "</text>\n";
+    svg += "<line x1=\"" + Fixed(px(t)) + "\" x2=\"" + Fixed(px(t)) + "\" y1=\"" + Num(kTop + ph) +
+           "\" y2=\"" + Num(kTop + ph + 5) + "\" stroke=\"black\"/><text x=\"" + Fixed(px(t)) + "\" y=\"" +
+           Num(kTop + ph + 18) + "\" text-anchor=\"middle\">" + Num(t) + "</text>\n";
   }
   for (double t : Ticks(y0, y1)) {
-    svg += "<line x1=\"" + Num(kLeft - 5) + "\" x2=\"" + Num(kLeft + pw) + "\" y1=\"" + Fixed(py(t)) + "\" y2=\"" +
-           Fixed(py(t)) + "\" stroke=\"#dddddd\"/><text x=\"" + Num(kLeft - 8) + "\" y=\"" + Fixed(py(t) + 4) +
-           "\" text-anchor=\"end\">" + Num(t) + "</text>\n";
+    svg += "<line x1=\"" + Num(kLeft - 5) + "\" x2=\"" + Num(kLeft + pw) + "\" y1=\"" + Fixed(py(t)) +
+           "\" y2=\"" + Fixed(py(t)) + "\" stroke=\"#dddddd\"/><text x=\"" + Num(kLeft - 8) + "\" y=\"" +
+           Fixed(py(t) + 4) + "\" text-anchor=\"end\">" + Num(t) + "</text>\n";
   }
   svg += "<text x=\"" + Num(kLeft + pw / 2) + "\" y=\"" + Num(kH - 15) + "\" text-anchor=\"middle\">" +
          Escape(plot.x_label) + "</text>\n";
@@ -210,8 +213,8 @@ std::string RenderLinePlotSvg(const LinePlot& plot) {
     if (s.markers) {
       for (std::size_t i = 0; i < s.x.size(); ++i) {
         if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-        svg += "<circle cx=\"" + Fixed(px(s.x[i])) + "\" cy=\"" + Fixed(py(s.y[i])) + "\" r=\"1.8\" fill=\"" + colour +
-               "\"/>";
+        svg += "<circle cx=\"" + Fixed(px(s.x[i])) + "\" cy=\"" + Fixed(py(s.y[i])) + "\" r=\"1.8\" fill=\"" +
+               colour + "\"/>";
       }
       svg += "\n";
     } else {
@@ -228,8 +231,9 @@ std::string RenderLinePlotSvg(const LinePlot& plot) {
       svg += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"1.6\"/>\n";
     }
     const double ly = kTop + 14 + 20 * static_cast<double>(k);
-    svg += "<rect x=\"" + Num(kLeft + pw + 12) + "\" y=\"" + Num(ly - 8) + "\" width=\"14\" height=\"8\" fill=\"" + colour +
-           "\"/><text x=\"" + Num(kLeft + pw + 32) + "\" y=\"" + Num(ly) + "\">" + Escape(s.label) + "</text>\n";
+    svg += "<rect x=\"" + Num(kLeft + pw + 12) + "\" y=\"" + Num(ly - 8) +
+           "\" width=\"14\" height=\"8\" fill=\"" + colour + "\"/><text x=\"" + Num(kLeft + pw + 32) +
+           "\" y=\"" + Num(ly) + "\">" + Escape(s.label) + "</text>\n";
   }
   return svg + "</svg>\n";
 }

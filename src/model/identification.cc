@@ -59,7 +59,8 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
   m.form = form;
   for (int k = 0; k < 6; ++k) m.g[static_cast<std::size_t>(k)] = c(k);
   if (form == ModelForm::kDischarge) {
-    if (tables == nullptr) throw InputError("identification: the discharge form needs the container's tables");
+    if (tables == nullptr)
+      throw InputError("identification: the discharge form needs the container's tables");
     // kappa(theta) = k0 + k1 w by linear least squares of the volume that left B in each
     // outflow sample against F = A g dt: minimise sum (poured - (k0 + k1 w) F)^2.
     Eigen::Matrix2d n = Eigen::Matrix2d::Zero();
@@ -72,7 +73,8 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       n += row * row.transpose();
       r += row * (s.vol_before - s.vol);
     }
-    const Eigen::Vector2d k = n.determinant() > 0 ? Eigen::Vector2d(n.ldlt().solve(r)) : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d k =
+        n.determinant() > 0 ? Eigen::Vector2d(n.ldlt().solve(r)) : Eigen::Vector2d(1.0, 0.0);
     // One-step fits under-rate what whole pours need (Eq. Pred's volume feeds back into A),
     // so the shape k1 / k0 is kept and the scale refitted on whole pours: the scale c that
     // minimises the squared error of the volume replayed on each training pour's own theta(t),

@@ -235,7 +235,8 @@ TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
   const std::string common = "identify cylinder --runs 4 --dx 0.012 --held-out 0.25";
   ASSERT_EQ(Pourplan(common + " --shard 1/2 -o a.json").code, 0);
   ASSERT_EQ(Pourplan(common + " --shard 2/2 -o b.json").code, 0);
-  const CliRun merged = Pourplan("identify merge a.json b.json -o merged.yaml --held-out 0.25 --json --plots plots");
+  const CliRun merged =
+      Pourplan("identify merge a.json b.json -o merged.yaml --held-out 0.25 --json --plots plots");
   ASSERT_EQ(merged.code, 0) << merged.err;
   const auto j = nlohmann::json::parse(merged.out);
   EXPECT_EQ(j["runs"].get<int>(), 4);
@@ -246,7 +247,8 @@ TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
   ASSERT_EQ(whole.code, 0) << whole.err;
   const auto w = nlohmann::json::parse(whole.out);
   EXPECT_EQ(w["samples"], j["samples"]);
-  EXPECT_DOUBLE_EQ(w["forms"]["paper"]["training_r2"].get<double>(), j["forms"]["paper"]["training_r2"].get<double>());
+  EXPECT_DOUBLE_EQ(w["forms"]["paper"]["training_r2"].get<double>(),
+                   j["forms"]["paper"]["training_r2"].get<double>());
   const std::string model = Slurp(dir_ / "whole.yaml");
   EXPECT_NE(model.find("command: \"pourplan identify cylinder --runs 4"), std::string::npos) << model;
   EXPECT_NE(model.find("fewer than the paper's and the default 127"), std::string::npos);

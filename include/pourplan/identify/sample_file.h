@@ -14,7 +14,7 @@ namespace pourplan::identify {
 
 struct SampleSet {
   geometry::ContainerSpec container;  ///< the geometry, so that a merge can rebuild the tables
-  std::string container_hash;        ///< geometry::Container::content_hash()
+  std::string container_hash;         ///< geometry::Container::content_hash()
   Liquid liquid;
   double dx = 0.0;
   unsigned seed = 1;

@@ -10,8 +10,8 @@
 /// A and dh come from the container's tables (geometry module). kappa is 1 in the paper's
 /// model (`ModelForm::kPaper`); `ModelForm::kDischarge` fits it as a discharge factor
 /// kappa(theta) = k0 + k1 w: g still predicts the outflow speed (what the planner's stream
-/// needs), kappa the share of the flooded area A that the stream really fills. This module knows nothing of the
-/// simulator: the planner uses it with tables and coefficients alone.
+/// needs), kappa the share of the flooded area A that the stream really fills. This module knows nothing of
+/// the simulator: the planner uses it with tables and coefficients alone.
 
 #include <Eigen/Core>
 #include <array>
@@ -32,8 +32,8 @@ ModelForm ParseModelForm(const std::string& text, const std::string& field);
 
 struct ModelCoefficients {
   ModelForm form = ModelForm::kPaper;
-  std::array<double, 6> g{};  ///< a, b, c, d, e, f
-  double discharge = 1.0;     ///< kappa at theta <= 90 deg (1 for kPaper)
+  std::array<double, 6> g{};    ///< a, b, c, d, e, f
+  double discharge = 1.0;       ///< kappa at theta <= 90 deg (1 for kPaper)
   double discharge_tilt = 0.0;  ///< kappa(theta) = discharge + discharge_tilt * w (0 for kPaper)
   /// kappa(theta), at least 0.02 (1 for kPaper).
   double Kappa(double theta) const;

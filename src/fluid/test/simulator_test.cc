@@ -215,7 +215,8 @@ TEST(SimulatorTest, ImplicitViscosityMatchesAnExplicitStepWhereBothAreStable) {
   const double between = MeanDistance(implicit.x, explicit_.x);
   const double effect = MeanDistance(implicit.x, inviscid.x);
   EXPECT_GT(effect, 1e-4);
-  EXPECT_LT(between, 0.25 * effect) << "implicit vs explicit " << between << " m, viscosity's effect " << effect << " m";
+  EXPECT_LT(between, 0.25 * effect) << "implicit vs explicit " << between << " m, viscosity's effect "
+                                    << effect << " m";
 }
 
 }  // namespace

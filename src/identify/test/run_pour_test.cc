@@ -37,7 +37,8 @@ TEST(RunPourTest, ACoarsePourRecordsEveryStepAndBalancesItsVolume) {
   spec.hold_seconds = 0.3;
   const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
   // One sample per 1/60 s frame, each frame one or more simulator steps.
-  ASSERT_EQ(static_cast<int>(r.samples.size()), static_cast<int>(std::ceil(spec.total_seconds() * 60 - 1e-6)));
+  ASSERT_EQ(static_cast<int>(r.samples.size()),
+            static_cast<int>(std::ceil(spec.total_seconds() * 60 - 1e-6)));
   EXPECT_GE(r.steps, static_cast<int>(r.samples.size()));
   for (const auto& s : r.samples) EXPECT_LE(s.dt, 1.0 / 60 + 1e-9);
   EXPECT_FALSE(r.interrupted);
