@@ -50,6 +50,11 @@ struct MergeArgs {
   bool json = false;
 };
 
+void CheckHeldOut(double share) {
+  if (!(share >= 0 && share < 1))
+    throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(share));
+}
+
 // "i/n" with 1 <= i <= n.
 std::pair<int, int> ParseShard(const std::string& text) {
   int i = 0, n = 0;
@@ -238,8 +243,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
     throw InputError("--runs: expected 1 to 100000 pours, found " + std::to_string(a.runs));
   if (a.jobs < 1 || a.jobs > 256)
     throw InputError("--jobs: expected 1 to 256, found " + std::to_string(a.jobs));
-  if (!(a.held_out >= 0 && a.held_out < 1))
-    throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
+  CheckHeldOut(a.held_out);
   fluid::SimulatorOptions check;
   check.dx = a.dx;
   check.density = liquid.density;
@@ -359,8 +363,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
 }
 
 int RunMerge(const MergeArgs& a, const std::string& command) {
-  if (!(a.held_out >= 0 && a.held_out < 1))
-    throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(a.held_out));
+  CheckHeldOut(a.held_out);
   CheckOutputFolder("-o", a.output);
   std::vector<identify::SampleSet> shards;
   for (const auto& s : a.shards) shards.push_back(identify::LoadSampleSet(s));

@@ -3,6 +3,7 @@
 // its MIC(0)-preconditioned conjugate gradient solve (Bridson 2015, ch. 5).
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace pourplan::fluid {
@@ -15,6 +16,13 @@ struct PoissonSystem {
   std::vector<std::array<int, 6>> nbr;
   std::vector<double> rhs;
   int size() const { return static_cast<int>(diag.size()); }
+  /// n rows with diagonal `d`, no couplings, zero right-hand side.
+  void Reset(std::size_t n, double d) {
+    diag.assign(n, d);
+    off.assign(n, {0, 0, 0, 0, 0, 0});
+    nbr.assign(n, {-1, -1, -1, -1, -1, -1});
+    rhs.assign(n, 0.0);
+  }
 };
 
 struct PcgResult {

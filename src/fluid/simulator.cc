@@ -432,10 +432,7 @@ struct Simulator::Impl {
       if (faces.empty()) continue;
       PoissonSystem sys;
       const std::size_t n = faces.size();
-      sys.diag.assign(n, 1.0);
-      sys.off.assign(n, {0, 0, 0, 0, 0, 0});
-      sys.nbr.assign(n, {-1, -1, -1, -1, -1, -1});
-      sys.rhs.assign(n, 0.0);
+      sys.Reset(n, 1.0);
       const std::size_t strides[3] = {1, static_cast<std::size_t>(fx), static_cast<std::size_t>(fx) * fy};
       const int dims[3] = {fx, fy, fz};
       std::vector<double> explicit_update(options.viscosity_implicit ? 0 : n, 0.0);
@@ -527,10 +524,7 @@ struct Simulator::Impl {
     }
     PoissonSystem sys;
     const std::size_t n = unknown.size();
-    sys.diag.assign(n, 0.0);
-    sys.off.assign(n, {0, 0, 0, 0, 0, 0});
-    sys.nbr.assign(n, {-1, -1, -1, -1, -1, -1});
-    sys.rhs.assign(n, 0.0);
+    sys.Reset(n, 0.0);
     *liquid_cells = static_cast<int>(n);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t r) {
       const std::size_t c = unknown[r];
