@@ -37,15 +37,15 @@ void WriteParticlesVtk(const Simulator& sim, const std::filesystem::path& path) 
 std::string StepCsvHeader() {
   return "time_s,dt_s,volume_in_source_m3,v_out_m_s,left_source,in_source,in_target,in_flight,spilled,in_"
          "solid,"
-         "max_speed_m_s,pressure_iterations,pressure_residual,liquid_cells\n";
+         "max_speed_m_s,pressure_iterations,pressure_residual,liquid_cells,volume_drift\n";
 }
 
 std::string StepCsvRow(const StepReport& r, double) {
   char buf[320];
-  std::snprintf(buf, sizeof(buf), "%.6f,%.6g,%.6g,%.5g,%d,%d,%d,%d,%d,%d,%.5g,%d,%.3g,%d\n", r.time, r.dt,
+  std::snprintf(buf, sizeof(buf), "%.6f,%.6g,%.6g,%.5g,%d,%d,%d,%d,%d,%d,%.5g,%d,%.3g,%d,%.5f\n", r.time, r.dt,
                 r.volume_in_source, r.v_out, r.left_source, r.counts.in_source, r.counts.in_target,
                 r.counts.in_flight, r.counts.spilled, r.counts.in_solid, r.max_speed, r.pressure_iterations,
-                r.pressure_residual, r.liquid_cells);
+                r.pressure_residual, r.liquid_cells, 1.0 / r.density_ratio - 1.0);
   return buf;
 }
 

@@ -22,6 +22,8 @@ namespace pourplan::fluid {
 namespace {
 
 constexpr double kFar = 1e9;
+// The density ratio is reported only when its standard error is below this (relative).
+constexpr double kDensityRatioError = 0.004;
 
 // Share of a triangle where a linear function with vertex values a, b, c is negative.
 double TriangleInside(double a, double b, double c) {
@@ -97,6 +99,8 @@ void SimulatorOptions::Validate() const {
     fail("viscosity", "a dynamic viscosity in [0, 1e4] Pa s", viscosity);
   if (!(pcg_tolerance > 0 && pcg_tolerance < 1)) fail("pcg_tolerance", "a number in (0, 1)", pcg_tolerance);
   if (pcg_max_iterations < 1) fail("pcg_max_iterations", "at least 1", pcg_max_iterations);
+  if (!(density_correction >= 0 && density_correction <= 1))
+    fail("density_correction", "a share in [0, 1]", density_correction);
 }
 
 struct Simulator::Impl {
@@ -119,6 +123,12 @@ struct Simulator::Impl {
   std::vector<std::pair<std::size_t, double>> constrained[3];  // scratch of ConstrainClosedFaces
   std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
   std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
+  std::vector<int> cell_count;           // particles per cell after advection
+  PoissonSystem project_sys;             // the last pressure system (CorrectDensity reuses it)
+  double project_factor = 0.0;           // its gradient factor
+  std::vector<double> project_solution, correction_solution;
+  std::vector<double> correction[3];  // scratch of CorrectDensity: displacement on the faces
+  int seeded_per_cell = 8;
 
   // ---- helpers ---------------------------------------------------------------------------
   // True when x is deeper than `depth` (< 0) inside some solid; skips far solids by their
@@ -181,6 +191,7 @@ struct Simulator::Impl {
   double Seed(const std::function<bool(const Eigen::Vector3d&)>& inside) {
     const int per_axis = static_cast<int>(std::lround(std::cbrt(options.particles_per_cell)));
     const int per_cell = per_axis * per_axis * per_axis;
+    seeded_per_cell = per_cell;
     particle_volume = std::pow(grid.dx, 3) / per_cell;
     std::uniform_real_distribution<double> jitter(0.0, 1.0);
     int added = 0;
@@ -194,9 +205,9 @@ struct Simulator::Impl {
             const Eigen::Vector3d p = grid.origin + grid.dx * (Eigen::Vector3d(i, j, k) + local);
             if (!inside(p) || SolidDistance(p, time) <= 0.0) continue;
             x.push_back(p);
-            v.push_back(solids.empty() ? Eigen::Vector3d::Zero() : source->Velocity(p, time));
+            v.push_back(source ? source->Velocity(p, time) : Eigen::Vector3d::Zero());
             alive.push_back(1);
-            in_source.push_back(source->InsideBoundingVolume(p, time) ? 1 : 0);
+            in_source.push_back(source && source->InsideBoundingVolume(p, time) ? 1 : 0);
             in_solid.push_back(0);
             ++added;
           }
@@ -477,11 +488,16 @@ struct Simulator::Impl {
   void ComputeLiquidPhi() {
     const double r = 1.01 * grid.dx * std::sqrt(3.0) / 2.0;
     std::fill(grid.liquid_phi.begin(), grid.liquid_phi.end(), 3 * grid.dx);
+    cell_count.assign(grid.liquid_phi.size(), 0);
     for (std::size_t p = 0; p < x.size(); ++p) {
       if (!alive[p]) continue;
       const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx - Eigen::Vector3d(0.5, 0.5, 0.5);
       const int ci = static_cast<int>(std::floor(g.x())), cj = static_cast<int>(std::floor(g.y())),
                 ck = static_cast<int>(std::floor(g.z()));
+      const int hi = static_cast<int>(std::floor(g.x() + 0.5)), hj = static_cast<int>(std::floor(g.y() + 0.5)),
+                hk = static_cast<int>(std::floor(g.z() + 0.5));
+      if (hi >= 0 && hj >= 0 && hk >= 0 && hi < grid.nx && hj < grid.ny && hk < grid.nz)
+        ++cell_count[grid.CellIndex(hi, hj, hk)];
       for (int k = std::max(0, ck - 1); k <= std::min(grid.nz - 1, ck + 2); ++k)
         for (int j = std::max(0, cj - 1); j <= std::min(grid.ny - 1, cj + 2); ++j)
           for (int i = std::max(0, ci - 1); i <= std::min(grid.nx - 1, ci + 2); ++i) {
@@ -489,6 +505,44 @@ struct Simulator::Impl {
             phi = std::min(phi, (x[p] - grid.CellCentre(i, j, k)).norm() - r);
           }
     }
+  }
+
+  // How densely the particles fill the liquid's interior, relative to the seeding density: the
+  // mean particle count of the interior cells (the cell and its six neighbours hold particles,
+  // and its six faces are fully open) over the count seeded per cell. A mean, so the random
+  // counts of single cells average out; 1 at the start; above 1 the particles have crowded
+  // together and the liquid they stand for takes up less room (1 / ratio of its volume).
+  // NaN when the mean is not known to within kDensityRatioError (its standard error, from the
+  // spread of the counts), as when only a few cells are interior.
+  double DensityRatio() const {
+    long long sum = 0, sum_sq = 0, cells = 0;
+    for (int k = 1; k + 1 < grid.nz; ++k)
+      for (int j = 1; j + 1 < grid.ny; ++j)
+        for (int i = 1; i + 1 < grid.nx; ++i) {
+          const std::size_t c = grid.CellIndex(i, j, k);
+          if (cell_count[c] == 0) continue;
+          if (cell_count[c - 1] == 0 || cell_count[c + 1] == 0) continue;
+          const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
+          if (cell_count[c - sy] == 0 || cell_count[c + sy] == 0 || cell_count[c - sz] == 0 ||
+              cell_count[c + sz] == 0)
+            continue;
+          if (grid.face_weight[0][grid.FaceIndex(0, i, j, k)] < 1 ||
+              grid.face_weight[0][grid.FaceIndex(0, i + 1, j, k)] < 1 ||
+              grid.face_weight[1][grid.FaceIndex(1, i, j, k)] < 1 ||
+              grid.face_weight[1][grid.FaceIndex(1, i, j + 1, k)] < 1 ||
+              grid.face_weight[2][grid.FaceIndex(2, i, j, k)] < 1 ||
+              grid.face_weight[2][grid.FaceIndex(2, i, j, k + 1)] < 1)
+            continue;
+          sum += cell_count[c];
+          sum_sq += static_cast<long long>(cell_count[c]) * cell_count[c];
+          ++cells;
+        }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (cells < 2) return nan;
+    const double n = static_cast<double>(cells), mean = static_cast<double>(sum) / n;
+    const double variance = std::max(0.0, (static_cast<double>(sum_sq) - n * mean * mean) / (n - 1));
+    if (std::sqrt(variance / n) / mean > kDensityRatioError) return nan;
+    return mean / seeded_per_cell;
   }
 
   // Pressure projection: the divergence of (w u + (1 - w) u_solid) vanishes in every liquid
@@ -560,23 +614,34 @@ struct Simulator::Impl {
       sys.diag[r] = diag;
       sys.rhs[r] = rhs;
     });
-    std::vector<double> pressure;
+    std::vector<double>& pressure = project_solution;
     const PcgResult result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
-    // Subtract the pressure gradient on every open face next to liquid: each liquid cell
-    // takes its lower faces, and its upper faces where the cell above is not liquid, so every
-    // such face is visited once.
     for (int a = 0; a < 3; ++a) std::fill(grid.face_valid[a].begin(), grid.face_valid[a].end(), 0);
+    project_factor = scale * dx;
+    SubtractGradient(pressure, project_factor, grid.face, true);
+    project_sys = std::move(sys);
+    return result;
+  }
+
+  // field -= factor * (ghost-fluid gradient of q) on every open face next to liquid, q given
+  // on Project's unknowns (zero in air, outside the grid and in closed cells). Each liquid cell
+  // takes its lower faces, and its upper faces where the cell above is not liquid, so every
+  // such face is visited once.
+  void SubtractGradient(const std::vector<double>& q, double factor, std::vector<double> (&field)[3],
+                        bool mark_valid) {
+    const double dx = grid.dx;
+    const std::vector<int>& row = project_row;
+    const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     auto phi_at = [&](int i, int j, int k, std::size_t* c) {
       if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return 3 * dx;
       *c = grid.CellIndex(i, j, k);
       return grid.liquid_phi[*c];
     };
-    // Pressure of the cell at (i, j, k): zero in air, outside the grid and in closed cells.
-    auto pressure_at = [&](int i, int j, int k) {
+    auto q_at = [&](int i, int j, int k) {
       std::size_t c = 0;
       if (phi_at(i, j, k, &c) >= 0) return 0.0;
       const int r = row[c];
-      return r >= 0 ? pressure[static_cast<std::size_t>(r)] : 0.0;
+      return r >= 0 ? q[static_cast<std::size_t>(r)] : 0.0;
     };
     // The face of component a at (i, j, k), between the cell one below along a and this cell.
     auto update = [&](int a, int i, int j, int k) {
@@ -589,12 +654,12 @@ struct Simulator::Impl {
       const double phi_hi = phi_at(i, j, k, &unused);
       double theta = 1.0;
       if (phi_lo >= 0 || phi_hi >= 0) theta = std::max(0.01, FractionInside(phi_lo, phi_hi));
-      grid.face[a][fi] -= scale * dx * (pressure_at(i, j, k) - pressure_at(lo[0], lo[1], lo[2])) / theta;
-      grid.face_valid[a][fi] = 1;
+      field[a][fi] -= factor * (q_at(i, j, k) - q_at(lo[0], lo[1], lo[2])) / theta;
+      if (mark_valid) grid.face_valid[a][fi] = 1;
     };
-    for (std::size_t c : wet) {
-      int i, j, k;
-      cell_ijk(c, &i, &j, &k);
+    for (std::size_t c : project_wet) {
+      const int i = static_cast<int>(c % sy), j = static_cast<int>((c / sy) % static_cast<std::size_t>(grid.ny)),
+                k = static_cast<int>(c / sz);
       for (int a = 0; a < 3; ++a) {
         update(a, i, j, k);
         int up[3] = {i, j, k};
@@ -603,7 +668,48 @@ struct Simulator::Impl {
         if (phi_at(up[0], up[1], up[2], &unused) >= 0) update(a, up[0], up[1], up[2]);
       }
     }
-    return result;
+  }
+
+  // FLIP particles drift together where the interpolated velocity is not exactly divergence-
+  // free, so the liquid they stand for would slowly shrink. Moves them apart (positions only,
+  // velocities untouched): a displacement d = -grad q with div d = k (rho - 1) in each liquid
+  // cell of density rho (particles over the seeded count), through the pressure's own system
+  // (the same walls and free surface). Cells at the surface are only spread, never pulled in.
+  // Returns the CG iterations.
+  int CorrectDensity() {
+    const double k = options.density_correction;
+    if (!(k > 0) || project_sys.size() == 0) return 0;
+    PoissonSystem& sys = project_sys;
+    const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
+    for (std::size_t c : project_wet) {
+      const int row = project_row[c];
+      if (row < 0) continue;
+      const double rho = static_cast<double>(cell_count[c]) / seeded_per_cell;
+      const int i = static_cast<int>(c % sy), j = static_cast<int>((c / sy) % static_cast<std::size_t>(grid.ny)),
+                kk = static_cast<int>(c / sz);
+      bool surface = i == 0 || j == 0 || kk == 0 || i + 1 == grid.nx || j + 1 == grid.ny || kk + 1 == grid.nz;
+      if (!surface) {
+        surface = grid.liquid_phi[c - 1] >= 0 || grid.liquid_phi[c + 1] >= 0 || grid.liquid_phi[c - sy] >= 0 ||
+                  grid.liquid_phi[c + sy] >= 0 || grid.liquid_phi[c - sz] >= 0 || grid.liquid_phi[c + sz] >= 0;
+      }
+      const double excess = std::min(0.5, rho - 1.0);
+      sys.rhs[static_cast<std::size_t>(row)] = k * (surface ? std::max(0.0, excess) : std::max(-0.5, excess));
+    }
+    const PcgResult result = SolvePcg(sys, 1e-3, 200, &correction_solution);
+    for (int a = 0; a < 3; ++a) correction[a].assign(grid.FaceCount(a), 0.0);
+    SubtractGradient(correction_solution, project_factor, correction, false);
+    const double limit = 0.5 * grid.dx;
+    tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
+      if (!alive[p]) return;
+      Eigen::Vector3d d(grid.Interpolate(correction[0], 0, x[p]), grid.Interpolate(correction[1], 1, x[p]),
+                        grid.Interpolate(correction[2], 2, x[p]));
+      const double n = d.norm();
+      if (n == 0.0) return;
+      if (n > limit) d *= limit / n;
+      const Eigen::Vector3d moved = x[p] + d;
+      if (domain.contains(moved) && !InsideASolid(moved, time, 0.0)) x[p] = moved;
+    });
+    return result.iterations;
   }
 
   // Carries valid face velocities outwards by `layers` faces (averaging valid neighbours),
@@ -757,7 +863,6 @@ Simulator::Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d&
                      std::vector<std::shared_ptr<const Solid>> obstacles)
     : impl_(std::make_unique<Impl>()) {
   options.Validate();
-  if (!source) throw InputError("simulator: a source container is required");
   if (domain.isEmpty() || domain.volume() <= 0) throw InputError("simulator: the domain box is empty");
   Impl& m = *impl_;
   m.options = options;
@@ -777,10 +882,10 @@ Simulator::Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d&
   m.domain = Eigen::AlignedBox3d(m.grid.origin, m.grid.origin + options.dx * Eigen::Vector3d(nx, ny, nz));
   m.source = std::move(source);
   m.target = std::move(target);
-  m.solids.push_back(m.source);
+  if (m.source) m.solids.push_back(m.source);
   if (m.target) m.solids.push_back(m.target);
   for (auto& o : obstacles) m.solids.push_back(std::move(o));
-  m.time = m.source->motion().start_time();
+  m.time = m.source ? m.source->motion().start_time() : 0.0;
   m.UpdateSolids(m.time);
 }
 
@@ -788,6 +893,7 @@ Simulator::~Simulator() = default;
 
 double Simulator::FillSource(double volume) {
   Impl& m = *impl_;
+  if (!m.source) throw InputError("simulator: FillSource: this simulation has no source container");
   const auto& c = m.source->container();
   if (!(volume > 0 && volume <= c.bounding_volume())) {
     throw InputError("simulator: fill volume: expected (0, " + FormatNumber(c.bounding_volume()) +
@@ -843,9 +949,11 @@ StepReport Simulator::Step(double max_dt) {
   m.ApplyBodyForces(dt);
   t0 = Clock::now();
   m.ComputeLiquidPhi();
+  report.density_ratio = m.DensityRatio();
   report.viscosity_iterations = m.ApplyViscosity(dt);
   const PcgResult pcg = m.Project(dt, &report.liquid_cells);
   report.seconds_pressure = since(t0);
+  report.density_iterations = m.CorrectDensity();
   m.Extrapolate(3);
   t0 = Clock::now();
   m.TransferToParticles();
@@ -858,7 +966,7 @@ StepReport Simulator::Step(double max_dt) {
   report.pressure_converged = pcg.converged;
   m.now_in_source.resize(m.x.size());
   tbb::parallel_for(std::size_t{0}, m.x.size(), [&](std::size_t p) {
-    m.now_in_source[p] = m.alive[p] && m.source->InsideBoundingVolume(m.x[p], m.time);
+    m.now_in_source[p] = m.alive[p] && m.source && m.source->InsideBoundingVolume(m.x[p], m.time);
   });
   const OutflowMeasure out = MeasureOutflow(m.in_source, m.now_in_source, m.v);
   m.in_source.swap(m.now_in_source);
@@ -906,7 +1014,7 @@ ParticleCounts Simulator::Count() const {
             continue;
           }
           if (m.InsideASolid(m.x[p], m.time, -0.1 * m.grid.dx)) ++part.in_solid;
-          if (m.source->InsideBoundingVolume(m.x[p], m.time)) {
+          if (m.source && m.source->InsideBoundingVolume(m.x[p], m.time)) {
             ++part.in_source;
           } else if (m.target && m.target->InsideBoundingVolume(m.x[p], m.time)) {
             ++part.in_target;

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
 
 namespace pourplan::fluid {
 namespace {
@@ -79,6 +83,89 @@ double BoxSolid::Distance(const Eigen::Vector3d& x, double) const {
   const double outside = q.cwiseMax(0.0).norm();
   const double inside = std::min(q.maxCoeff(), 0.0);
   return outside + inside;
+}
+
+FixedSolid::FixedSolid(std::string name, LocalDistance distance, const Eigen::Isometry3d& pose, double radius,
+                       double thinnest)
+    : name_(std::move(name)),
+      distance_(std::move(distance)),
+      pose_(pose),
+      inverse_(pose.inverse()),
+      radius_(radius),
+      thinnest_(thinnest) {}
+
+namespace {
+void RequirePositive(const std::string& name, const char* field, double value) {
+  if (!(value > 0)) {
+    throw InputError("obstacle '" + name + "': " + field + ": expected a size > 0 m, found " + FormatNumber(value));
+  }
+}
+}  // namespace
+
+std::shared_ptr<FixedSolid> MakeSphereSolid(const std::string& name, double radius, const Eigen::Isometry3d& pose) {
+  RequirePositive(name, "radius", radius);
+  return std::make_shared<FixedSolid>(
+      name, [radius](const Eigen::Vector3d& q) { return q.norm() - radius; }, pose, radius, 2 * radius);
+}
+
+std::shared_ptr<FixedSolid> MakeCylinderSolid(const std::string& name, double radius, double length,
+                                              const Eigen::Isometry3d& pose) {
+  RequirePositive(name, "radius", radius);
+  RequirePositive(name, "length", length);
+  const double half = 0.5 * length;
+  return std::make_shared<FixedSolid>(
+      name,
+      [radius, half](const Eigen::Vector3d& q) {
+        const double a = std::hypot(q.x(), q.y()) - radius, b = std::abs(q.z()) - half;
+        return std::hypot(std::max(a, 0.0), std::max(b, 0.0)) + std::min(std::max(a, b), 0.0);
+      },
+      pose, std::hypot(radius, half), std::min(2 * radius, length));
+}
+
+std::shared_ptr<FixedSolid> MakeCapsuleSolid(const std::string& name, double radius, double length,
+                                             const Eigen::Isometry3d& pose) {
+  RequirePositive(name, "radius", radius);
+  RequirePositive(name, "length", length);
+  const double half = 0.5 * length;
+  return std::make_shared<FixedSolid>(
+      name,
+      [radius, half](const Eigen::Vector3d& q) {
+        const double z = std::clamp(q.z(), -half, half);
+        return (q - Eigen::Vector3d(0, 0, z)).norm() - radius;
+      },
+      pose, radius + half, 2 * radius);
+}
+
+std::shared_ptr<FixedSolid> MakeConvexSolid(const std::string& name, std::vector<Eigen::Vector3d> normals,
+                                            std::vector<double> offsets,
+                                            const std::vector<Eigen::Vector3d>& vertices,
+                                            const Eigen::Isometry3d& pose) {
+  if (normals.size() < 4 || normals.size() != offsets.size() || vertices.size() < 4) {
+    throw InputError("obstacle '" + name + "': convex: expected at least 4 faces and 4 vertices, found " +
+                     std::to_string(normals.size()) + " faces and " + std::to_string(vertices.size()) +
+                     " vertices");
+  }
+  double radius = 0.0;
+  for (const auto& v : vertices) radius = std::max(radius, v.norm());
+  // The thinnest part: the smallest width over the face normals.
+  double thinnest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& v : vertices) {
+      lo = std::min(lo, normals[i].dot(v));
+      hi = std::max(hi, normals[i].dot(v));
+    }
+    thinnest = std::min(thinnest, hi - lo);
+  }
+  RequirePositive(name, "convex width", thinnest);
+  return std::make_shared<FixedSolid>(
+      name,
+      [normals = std::move(normals), offsets = std::move(offsets)](const Eigen::Vector3d& q) {
+        double d = -std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < normals.size(); ++i) d = std::max(d, normals[i].dot(q) - offsets[i]);
+        return d;
+      },
+      pose, radius, thinnest);
 }
 
 }  // namespace pourplan::fluid

@@ -40,6 +40,11 @@ struct SimulatorOptions {
   /// each velocity component with the Laplacian form of the viscous term: no-slip at walls,
   /// zero normal gradient at the free surface. Stable for any viscosity and step.
   double viscosity = 0.0;
+  /// Share of the particles' crowding undone per step [0, 1] (0: off). FLIP particles drift
+  /// together where the interpolated velocity is not exactly divergence-free, and the liquid
+  /// they stand for shrinks; each step moves them apart (positions only) by a displacement
+  /// with divergence density_correction (rho - 1) per cell, solved with the pressure's system.
+  double density_correction = 0.3;
   bool viscosity_implicit =
       true;  ///< false: one explicit step (only for tests; unstable when dt nu / dx^2 > 1/6)
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)
@@ -75,6 +80,13 @@ struct StepReport {
   double pressure_residual = 0.0;  ///< relative, max norm
   bool pressure_converged = true;
   int liquid_cells = 0;
+  /// Mean particles per interior liquid cell over the number seeded per cell (1 at the start).
+  /// The particles' volume is fixed; the room they take up is their volume / density_ratio,
+  /// so volume drift = 1 / density_ratio - 1 (negative when they crowd together). NaN when
+  /// the mean is not known to 0.4 % (its standard error from the spread of the counts), as
+  /// when few cells are interior.
+  double density_ratio = 1.0;
+  int density_iterations = 0;    ///< CG iterations of the density correction
   int viscosity_iterations = 0;  ///< CG iterations of the viscous solve, summed over components
   /// Wall time of the stages [s]: advection, solids, both transfers, pressure (build + solve).
   double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0;
@@ -82,8 +94,10 @@ struct StepReport {
 
 class Simulator {
  public:
-  /// The domain box (world frame) is padded to whole cells; `source` is required, `target`
-  /// may be null. Throws InputError for invalid options or an empty domain.
+  /// The domain box (world frame) is padded to whole cells. `source` and `target` may be null
+  /// (a tank of fixed solids: then nothing is "in the source" and the clock starts at 0;
+  /// otherwise it starts at the source motion's first time). Throws InputError for invalid
+  /// options or an empty domain.
   Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d& domain,
             std::shared_ptr<const ContainerSolid> source, std::shared_ptr<const ContainerSolid> target,
             std::vector<std::shared_ptr<const Solid>> obstacles);

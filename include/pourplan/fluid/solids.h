@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -83,5 +84,48 @@ class BoxSolid : public Solid {
   Eigen::Isometry3d pose_;
   Eigen::Isometry3d inverse_;
 };
+
+/// A fixed solid of any shape, given by its signed distance in its own frame (negative inside;
+/// a lower bound of the true distance outside is enough). The shapes of a scene's obstacles
+/// are made by the factories below; tests build tanks and walls from it.
+class FixedSolid : public Solid {
+ public:
+  using LocalDistance = std::function<double(const Eigen::Vector3d& local)>;
+  /// `radius`: a sphere about the frame origin that encloses the solid [m]; `thinnest`: its
+  /// thinnest part [m] (the swept test steps at a quarter of it).
+  FixedSolid(std::string name, LocalDistance distance, const Eigen::Isometry3d& pose, double radius,
+             double thinnest);
+  double Distance(const Eigen::Vector3d& x, double) const override { return distance_(inverse_ * x); }
+  Eigen::Vector3d Velocity(const Eigen::Vector3d&, double) const override { return Eigen::Vector3d::Zero(); }
+  double Thinnest() const override { return thinnest_; }
+  Eigen::Vector3d Carry(const Eigen::Vector3d& x, double, double) const override { return x; }
+  const std::string& name() const override { return name_; }
+  void Bounds(double, Eigen::Vector3d* centre, double* radius) const override {
+    *centre = pose_.translation();
+    *radius = radius_;
+  }
+
+ private:
+  std::string name_;
+  LocalDistance distance_;
+  Eigen::Isometry3d pose_, inverse_;
+  double radius_, thinnest_;
+};
+
+/// Fixed obstacles, centred on `pose`; cylinders and capsules along the local z axis. Sizes
+/// must be > 0 (InputError otherwise). Sphere, cylinder and capsule distances are exact.
+std::shared_ptr<FixedSolid> MakeSphereSolid(const std::string& name, double radius, const Eigen::Isometry3d& pose);
+std::shared_ptr<FixedSolid> MakeCylinderSolid(const std::string& name, double radius, double length,
+                                              const Eigen::Isometry3d& pose);
+std::shared_ptr<FixedSolid> MakeCapsuleSolid(const std::string& name, double radius, double length,
+                                             const Eigen::Isometry3d& pose);
+/// A convex polytope {x : n_i . x <= d_i} in the obstacle frame (unit outward normals n_i,
+/// offsets d_i [m]), with its vertices (for the bounds). The distance is exact inside and on
+/// the faces' sides; near edges and corners outside it is the largest plane distance, a lower
+/// bound of the true one (enough for the face fractions and the swept test).
+std::shared_ptr<FixedSolid> MakeConvexSolid(const std::string& name, std::vector<Eigen::Vector3d> normals,
+                                            std::vector<double> offsets,
+                                            const std::vector<Eigen::Vector3d>& vertices,
+                                            const Eigen::Isometry3d& pose);
 
 }  // namespace pourplan::fluid
