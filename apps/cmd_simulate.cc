@@ -1,4 +1,4 @@
-// pourplan simulate tilt
+// pourplan simulate tilt | scene: the full 3D liquid simulator on a tilt test or a scene.
 
 #include <unistd.h>
 
@@ -18,11 +18,128 @@
 #include "pourplan/fluid/simulator.h"
 #include "pourplan/fluid/tilt_motion.h"
 #include "pourplan/scene/container_file.h"
+#include "pourplan/scene/fluid_world.h"
+#include "pourplan/scene/pose_file.h"
+#include "pourplan/scene/scene.h"
 
 namespace pourplan::apps {
 namespace {
 namespace fs = std::filesystem;
 
+[[noreturn]] void Bad(const std::string& option, const std::string& expected, double found) {
+  throw InputError(option + ": expected " + expected + ", found " + FormatNumber(found));
+}
+
+// What the two subcommands share: outputs, the step loop, progress and the summary.
+struct Outputs {
+  std::string out_dir;
+  double fps = 30.0;
+  bool json = false;
+};
+
+struct RunSummary {
+  int steps = 0, frames = 0, unconverged = 0;
+  double wall_seconds = 0.0;
+  double max_volume_drift = 0.0;  // largest |1 / density ratio - 1| over the measurable steps
+  fluid::ParticleCounts counts;
+};
+
+RunSummary Run(fluid::Simulator& sim, double end_time, const Outputs& o) {
+  std::ofstream csv;
+  if (!o.out_dir.empty()) {
+    EnsureDirectory(o.out_dir);
+    csv.open(fs::path(o.out_dir) / "steps.csv");
+    if (!csv) throw InputError(o.out_dir + ": cannot write steps.csv");
+    csv << fluid::StepCsvHeader();
+  }
+  InstallInterruptHandler();
+  const bool tty = isatty(2) && !o.json;
+  const auto start = std::chrono::steady_clock::now();
+  const double t0 = sim.time(), duration = end_time - t0;
+  RunSummary s;
+  double next_frame = t0;
+  auto write_frame = [&] {
+    if (o.out_dir.empty()) return;
+    char name[32];
+    std::snprintf(name, sizeof(name), "particles_%05d.vtk", s.frames++);
+    fluid::WriteParticlesVtk(sim, fs::path(o.out_dir) / name);
+  };
+  write_frame();
+  next_frame += 1.0 / o.fps;
+  fluid::StepReport last;
+  while (sim.time() < end_time - 1e-9 && !Interrupted()) {
+    last = sim.Step(end_time - sim.time());
+    ++s.steps;
+    if (!last.pressure_converged) ++s.unconverged;
+    if (!std::isnan(last.density_ratio)) {
+      s.max_volume_drift = std::max(s.max_volume_drift, std::abs(1.0 / last.density_ratio - 1.0));
+    }
+    if (csv) {
+      csv << fluid::StepCsvRow(last, sim.particle_volume());
+      csv.flush();
+    }
+    if (sim.time() >= next_frame - 1e-9) {
+      write_frame();
+      next_frame += 1.0 / o.fps;
+    }
+    if (tty) {
+      const double f = (sim.time() - t0) / duration;
+      const int bars = static_cast<int>(30 * f);
+      const int total = std::max(1, last.counts.total);
+      std::fprintf(stderr, "\r[%-30s] %3.0f%%  t %.2f/%.2f s  step %d  in the source %4.1f%%  in the target %4.1f%%",
+                   std::string(static_cast<std::size_t>(bars), '=').c_str(), 100 * f, sim.time() - t0, duration,
+                   s.steps, 100.0 * last.counts.in_source / total, 100.0 * last.counts.in_target / total);
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.counts = sim.Count();
+  return s;
+}
+
+nlohmann::ordered_json SummaryJson(const fluid::Simulator& sim, const RunSummary& s) {
+  const fluid::ParticleCounts& c = s.counts;
+  const double total = std::max(1, c.total);
+  nlohmann::ordered_json j;
+  j["particles_total"] = c.total;
+  j["particles_in_source"] = c.in_source;
+  j["particles_in_target"] = c.in_target;
+  j["particles_spilled"] = c.spilled;
+  j["particles_in_solid"] = c.in_solid;
+  j["volume_in_source_m3"] = c.in_source * sim.particle_volume();
+  j["steps"] = s.steps;
+  j["wall_seconds"] = s.wall_seconds;
+  j["particles_in_flight"] = c.in_flight;
+  j["fraction_in_source"] = c.in_source / total;
+  j["fraction_in_target"] = c.in_target / total;
+  j["fraction_spilled"] = c.spilled / total;
+  j["simulated_seconds"] = sim.time();
+  j["max_volume_drift"] = s.max_volume_drift;
+  j["interrupted"] = Interrupted();
+  j["pressure_unconverged_steps"] = s.unconverged;
+  return j;
+}
+
+void PrintCounts(const RunSummary& s, const Outputs& o) {
+  const fluid::ParticleCounts& c = s.counts;
+  const double total = std::max(1, c.total);
+  std::printf(
+      "  particles %d: in the source %d (%.1f%%), in the target %d (%.1f%%), in flight or elsewhere %d, "
+      "spilled (left the domain) %d, inside solids %d\n",
+      c.total, c.in_source, 100.0 * c.in_source / total, c.in_target, 100.0 * c.in_target / total, c.in_flight,
+      c.spilled, c.in_solid);
+  std::printf("  largest volume drift %.2f%%\n", 100 * s.max_volume_drift);
+  if (s.unconverged > 0) std::printf("  pressure solve did not converge in %d steps\n", s.unconverged);
+  if (!o.out_dir.empty()) std::printf("  wrote %s/steps.csv and %d VTK frames\n", o.out_dir.c_str(), s.frames);
+}
+
+int ExitCode() { return Interrupted() ? static_cast<int>(kExitInterrupted) : static_cast<int>(kExitOk); }
+
+void ValidateOutputs(const Outputs& o) {
+  if (!(o.fps > 0)) Bad("--fps", "a frame rate > 0", o.fps);
+}
+
+// ---- simulate tilt ---------------------------------------------------------------------------
 struct TiltArgs {
   std::string container;
   double fill_fraction = 0.5;
@@ -30,111 +147,93 @@ struct TiltArgs {
   double tilt_seconds = 3.0;
   double hold_seconds = 1.0;
   double dx = 0.005;
+  double viscosity = 0.0;
   std::string pivot = "lip";
-  std::string out_dir;
-  double fps = 30.0;
-  bool json = false;
+  Outputs out;
 };
 
 int RunTilt(const TiltArgs& a) {
   const geometry::Container container = scene::LoadContainerArgument(a.container);
-  auto bad = [](const std::string& option, const std::string& expected, double found) {
-    throw InputError(option + ": expected " + expected + ", found " + FormatNumber(found));
-  };
-  if (!(a.fill_fraction > 0 && a.fill_fraction <= 1))
-    bad("--fill-fraction", "a fraction in (0, 1]", a.fill_fraction);
-  if (!(a.to_deg >= 0 && a.to_deg <= 180)) bad("--to-deg", "a tilt in [0, 180] degrees", a.to_deg);
-  if (!(a.tilt_seconds > 0)) bad("--tilt-seconds", "a time > 0 s", a.tilt_seconds);
-  if (!(a.hold_seconds >= 0)) bad("--hold-seconds", "a time >= 0 s", a.hold_seconds);
-  if (!(a.fps > 0)) bad("--fps", "a frame rate > 0", a.fps);
+  if (!(a.fill_fraction > 0 && a.fill_fraction <= 1)) Bad("--fill-fraction", "a fraction in (0, 1]", a.fill_fraction);
+  if (!(a.to_deg >= 0 && a.to_deg <= 180)) Bad("--to-deg", "a tilt in [0, 180] degrees", a.to_deg);
+  if (!(a.tilt_seconds > 0)) Bad("--tilt-seconds", "a time > 0 s", a.tilt_seconds);
+  if (!(a.hold_seconds >= 0)) Bad("--hold-seconds", "a time >= 0 s", a.hold_seconds);
+  if (!(a.viscosity >= 0 && a.viscosity <= 1e4)) Bad("--viscosity", "a dynamic viscosity in [0, 1e4] Pa s", a.viscosity);
+  ValidateOutputs(a.out);
   if (a.pivot != "lip" && a.pivot != "center") {
     throw InputError("--pivot: expected lip or center, found '" + a.pivot + "'");
   }
   fluid::SimulatorOptions options;
   options.dx = a.dx;
+  options.viscosity = a.viscosity;
   options.Validate();
 
-  const double duration = a.tilt_seconds + a.hold_seconds;
   const fluid::TiltMotion motion =
       fluid::MakeTiltMotion(container, DegToRad(a.to_deg), a.tilt_seconds,
                             a.pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter, a.dx);
-  const Eigen::AlignedBox3d& domain = motion.domain;
   auto source = std::make_shared<fluid::ContainerSolid>("source", container, motion.trajectory);
-
-  std::ofstream csv;
-  if (!a.out_dir.empty()) {
-    EnsureDirectory(a.out_dir);
-    csv.open(fs::path(a.out_dir) / "steps.csv");
-    if (!csv) throw InputError(a.out_dir + ": cannot write steps.csv");
-    csv << fluid::StepCsvHeader();
-  }
-  fluid::Simulator sim(options, domain, source, nullptr, {});
+  fluid::Simulator sim(options, motion.domain, source, nullptr, {});
   sim.FillSource(a.fill_fraction * container.bounding_volume());
-
-  InstallInterruptHandler();
-  const bool tty = isatty(2) && !a.json;
-  const auto start = std::chrono::steady_clock::now();
-  int steps = 0, frame = 0, unconverged = 0;
-  double next_frame = 0.0;
-  fluid::StepReport last;
-  auto write_frame = [&] {
-    if (a.out_dir.empty()) return;
-    char name[32];
-    std::snprintf(name, sizeof(name), "particles_%05d.vtk", frame++);
-    fluid::WriteParticlesVtk(sim, fs::path(a.out_dir) / name);
-  };
-  write_frame();
-  next_frame += 1.0 / a.fps;
-  while (sim.time() < duration - 1e-9 && !Interrupted()) {
-    last = sim.Step(duration - sim.time());
-    ++steps;
-    if (!last.pressure_converged) ++unconverged;
-    if (csv) {
-      csv << fluid::StepCsvRow(last, sim.particle_volume());
-      csv.flush();
-    }
-    if (sim.time() >= next_frame - 1e-9) {
-      write_frame();
-      next_frame += 1.0 / a.fps;
-    }
-    if (tty) {
-      const double f = sim.time() / duration;
-      const int bars = static_cast<int>(30 * f);
-      std::fprintf(stderr, "\r[%-30s] %3.0f%%  t %.2f/%.2f s  step %d  in the cup %4.1f%%",
-                   std::string(bars, '=').c_str(), 100 * f, sim.time(), duration, steps,
-                   100.0 * last.counts.in_source / std::max(1, last.counts.total));
-    }
-  }
-  if (tty) std::fprintf(stderr, "\n");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const fluid::ParticleCounts c = sim.Count();
-  if (a.json) {
-    nlohmann::ordered_json j;
-    j["particles_total"] = c.total;
-    j["particles_in_source"] = c.in_source;
-    j["particles_in_target"] = c.in_target;
-    j["particles_spilled"] = c.spilled;
-    j["particles_in_solid"] = c.in_solid;
-    j["volume_in_source_m3"] = c.in_source * sim.particle_volume();
-    j["steps"] = steps;
-    j["wall_seconds"] = wall;
-    j["particles_in_flight"] = c.in_flight;
-    j["simulated_seconds"] = sim.time();
-    j["interrupted"] = Interrupted();
-    j["pressure_unconverged_steps"] = unconverged;
-    std::printf("%s\n", j.dump().c_str());
+  const RunSummary s = Run(sim, a.tilt_seconds + a.hold_seconds, a.out);
+  if (a.out.json) {
+    std::printf("%s\n", SummaryJson(sim, s).dump().c_str());
   } else {
     std::printf("%s: tilted to %.0f deg over %.2f s, held %.2f s, dx %.4g m: %d steps in %.1f s%s\n",
-                container.name().c_str(), a.to_deg, a.tilt_seconds, a.hold_seconds, a.dx, steps, wall,
+                container.name().c_str(), a.to_deg, a.tilt_seconds, a.hold_seconds, a.dx, s.steps, s.wall_seconds,
                 Interrupted() ? " (interrupted)" : "");
-    std::printf(
-        "  particles %d: in the cup %d (%.1f%%), poured and in flight %d, spilled (left the domain) %d, "
-        "inside solids %d\n",
-        c.total, c.in_source, 100.0 * c.in_source / std::max(1, c.total), c.in_flight, c.spilled, c.in_solid);
-    if (unconverged > 0) std::printf("  pressure solve did not converge in %d steps\n", unconverged);
-    if (!a.out_dir.empty()) std::printf("  wrote %s/steps.csv and %d VTK frames\n", a.out_dir.c_str(), frame);
+    PrintCounts(s, a.out);
   }
-  return Interrupted() ? static_cast<int>(kExitInterrupted) : static_cast<int>(kExitOk);
+  return ExitCode();
+}
+
+// ---- simulate scene --------------------------------------------------------------------------
+struct SceneArgs {
+  std::string scene;
+  std::string poses;
+  double dx = std::nan("");              // NaN: the scene's validation.dx_m
+  double settle_seconds = std::nan("");  // NaN: the scene's validation.settle_s
+  Outputs out;
+};
+
+int RunScene(const SceneArgs& a) {
+  const scene::Scene sc = scene::LoadSceneFile(a.scene);
+  const scene::PoseSamples poses = scene::LoadPoseFile(a.poses);
+  const double dx = std::isnan(a.dx) ? sc.validation.dx_m : a.dx;
+  const double settle = std::isnan(a.settle_seconds) ? sc.validation.settle_s : a.settle_seconds;
+  if (!(settle >= 0)) Bad("--settle-seconds", "a time >= 0 s", settle);
+  ValidateOutputs(a.out);
+  // The fill is level in the container's frame: the container must start upright.
+  const double tilt = RadToDeg(std::acos(std::clamp(poses.poses.front().rotation().col(2).z(), -1.0, 1.0)));
+  if (tilt > 2.0) {
+    throw InputError(a.poses + ": first pose: expected the container upright (its axis within 2 deg of world z), "
+                     "found it tilted " + FormatNumber(tilt) + " deg");
+  }
+  fluid::SimulatorOptions options;
+  options.dx = dx;
+  options.density = sc.liquid.density;
+  options.viscosity = sc.liquid.viscosity;
+  options.Validate();
+  const scene::FluidWorld world = scene::BuildFluidWorld(sc, poses.Trajectory(), dx);
+  fluid::Simulator sim(options, world.domain, world.source, world.target, world.obstacles);
+  sim.FillSource(sc.source.fill_volume_m3);
+  const double end_time = poses.times.back() + settle;
+  const RunSummary s = Run(sim, end_time, a.out);
+  if (a.out.json) {
+    std::printf("%s\n", SummaryJson(sim, s).dump().c_str());
+  } else {
+    const Eigen::Vector3d size = sim.domain().sizes();
+    std::printf("%s: %zu poses over %.2f s, settled %.2f s, dx %.4g m, domain %.2f x %.2f x %.2f m: %d steps in %.1f s%s\n",
+                sc.name.c_str(), poses.times.size(), poses.times.back() - poses.times.front(), settle, dx, size.x(),
+                size.y(), size.z(), s.steps, s.wall_seconds, Interrupted() ? " (interrupted)" : "");
+    PrintCounts(s, a.out);
+  }
+  return ExitCode();
+}
+
+void AddOutputs(CLI::App* cmd, Outputs* o) {
+  cmd->add_option("--out", o->out_dir, "Folder for steps.csv and VTK particle frames");
+  cmd->add_option("--fps", o->fps, "VTK frames per simulated second")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
 }
 
 }  // namespace
@@ -154,21 +253,21 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   tilt->add_option("--hold-seconds", args->hold_seconds, "Time held at the final tilt [s]")
       ->capture_default_str();
   tilt->add_option("--dx", args->dx, "Cell size [m]")->capture_default_str();
+  tilt->add_option("--viscosity", args->viscosity, "Dynamic viscosity [Pa s] (0: inviscid)")->capture_default_str();
   tilt->add_option("--pivot", args->pivot, "Tilt about the lip or the center")->capture_default_str();
-  tilt->add_option("--out", args->out_dir, "Folder for steps.csv and VTK particle frames");
-  tilt->add_option("--fps", args->fps, "VTK frames per simulated second")->capture_default_str();
-  tilt->add_flag("--json", args->json, "Print one JSON object instead of text");
+  AddOutputs(tilt, &args->out);
   tilt->callback([action, args] { *action = [args] { return RunTilt(*args); }; });
-  CLI::App* scene =
-      sim->add_subcommand("scene", "Simulate a scene with the source following a pose file [not built yet]");
-  scene->allow_extras();
-  scene->callback([action] {
-    *action = [] {
-      std::fprintf(stderr,
-                   "pourplan simulate scene: not built yet: pose-file replay of a whole scene comes next\n");
-      return static_cast<int>(kExitNotBuilt);
-    };
-  });
+
+  auto sargs = std::make_shared<SceneArgs>();
+  CLI::App* scene = sim->add_subcommand(
+      "scene", "Simulate a scene: the source container follows a pose file, then the liquid settles");
+  scene->add_option("scene", sargs->scene, "Scene file (YAML)")->required();
+  scene->add_option("--poses", sargs->poses, "Pose file (CSV: t,x,y,z,qw,qx,qy,qz; docs/scene.md)")->required();
+  scene->add_option("--dx", sargs->dx, "Cell size [m] (default: the scene's validation.dx_m)");
+  scene->add_option("--settle-seconds", sargs->settle_seconds,
+                    "Simulated time after the last pose [s] (default: the scene's validation.settle_s)");
+  AddOutputs(scene, &sargs->out);
+  scene->callback([action, sargs] { *action = [sargs] { return RunScene(*sargs); }; });
 }
 
 }  // namespace pourplan::apps

@@ -239,6 +239,7 @@ struct Simulator::Impl {
         const bool hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, from, end,
                                    step, &last);
         if (hit) {
+          const Eigen::Vector3d intended = end;
           // Slide: keep the part of the rest of the path along the wall, if that stays out.
           const Eigen::Vector3d n = SurfaceNormal(solid, last, t1);
           Eigen::Vector3d rest = end - last;
@@ -246,8 +247,16 @@ struct Simulator::Impl {
           end = solid.Distance(last + rest, t1) >= 0.0 ? Eigen::Vector3d(last + rest) : last;
           // The particle's own (FLIP) velocity could keep gathering what the wall stops;
           // restart it from the grid velocity that moved it, without its part into the wall.
-          v[p] = grid.Velocity(mid);
-          RemoveInflow(solid, end, t1, &v[p]);
+          // One that barely moved is caught (in a corner, where sliding along one wall runs
+          // into another): it takes the wall's velocity, or gravity alone would keep
+          // speeding it up, step after step, where it stands.
+          const double meant = (intended - from).norm();
+          if ((end - from).norm() < 0.1 * meant) {
+            v[p] = solid.Velocity(end, t1);
+          } else {
+            v[p] = grid.Velocity(mid);
+            RemoveInflow(solid, end, t1, &v[p]);
+          }
         }
       }
       // A particle still inside (it started inside, or two solids overlap): push it out.

@@ -1,5 +1,7 @@
 #include "pourplan/scene/scene_world.h"
 
+#include "pourplan/robot/kinematics.h"
+
 namespace pourplan::scene {
 
 robot::RobotCollision BuildRobotCollision(const Scene& scene) {
@@ -28,6 +30,14 @@ robot::CollisionWorld BuildCollisionWorld(const Scene& scene) {
   world.Add("target", robot::ShapeSpec::RevolvedHull(scene.target.container->solid_section()),
             scene.target.pose.ToIsometry());
   return world;
+}
+
+Eigen::Isometry3d SourceContainerPose(const Scene& scene, const Eigen::VectorXd& q) {
+  const robot::RobotModel& model = *scene.robot.model;
+  robot::KinematicsData d;
+  robot::ForwardKinematics(model, q, d, RobotBasePose(scene));
+  return d.link_poses[static_cast<std::size_t>(model.LinkIndex(scene.robot.end_effector_link))] *
+         scene.source.grasp.ToIsometry();
 }
 
 }  // namespace pourplan::scene

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -220,6 +221,63 @@ TEST_F(CliTest, SimulateBadInput) {
   const CliRun p = Pourplan("simulate tilt cylinder --pivot top");
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "pourplan: error: --pivot: expected lip or center, found 'top'\n");
+}
+
+// A pose file that tilts the demo scene's cup to `to_deg` about its lip over the bowl.
+std::string TiltOverTheBowl(double to_deg, double seconds, double first_tilt_deg = 0.0) {
+  std::string csv = "# the cylinder tipped about its lip over the demo's bowl\nt,x,y,z,qw,qx,qy,qz\n";
+  const double ox = 0.49, oz = 0.09, px = 0.53, pz = 0.21;  // origin and lip pivot (y = 0.25)
+  for (int i = 0; i <= 100; ++i) {
+    const double t = seconds * i / 100.0, s = t / seconds;
+    const double theta = (first_tilt_deg + (to_deg - first_tilt_deg) * s * s * (3 - 2 * s)) * M_PI / 180.0;
+    const double x = px + (ox - px) * std::cos(theta) + (oz - pz) * std::sin(theta);
+    const double z = pz - (ox - px) * std::sin(theta) + (oz - pz) * std::cos(theta);
+    char row[200];
+    std::snprintf(row, sizeof(row), "%.4f,%.6f,0.25,%.6f,%.9f,0,%.9f,0\n", t, x, z, std::cos(theta / 2),
+                  std::sin(theta / 2));
+    csv += row;
+  }
+  return csv;
+}
+
+TEST_F(CliTest, SimulateSceneReplaysAPoseFileIntoTheTarget) {
+  Write("poses.csv", TiltOverTheBowl(115, 1.5));
+  const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
+  const CliRun r = Pourplan("simulate scene " + scene + " --poses poses.csv --dx 0.008 --settle-seconds 0.6 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const int total = j["particles_total"].get<int>();
+  EXPECT_EQ(j["particles_in_source"].get<int>() + j["particles_in_target"].get<int>() +
+                j["particles_spilled"].get<int>() + j["particles_in_flight"].get<int>(),
+            total);
+  EXPECT_EQ(j["particles_in_solid"].get<int>(), 0);
+  // Most of the liquid is poured, and most of what is poured lands in the bowl (82 % today at
+  // this coarse dx; the rest overshoots it).
+  EXPECT_LT(j["fraction_in_source"].get<double>(), 0.1);
+  EXPECT_GT(j["fraction_in_target"].get<double>(), 0.7) << r.out;
+  EXPECT_NEAR(j["simulated_seconds"].get<double>(), 2.1, 1e-6);
+}
+
+TEST_F(CliTest, SimulateSceneBadInput) {
+  const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
+  Write("tilted.csv", TiltOverTheBowl(115, 0.6, 30.0));
+  const CliRun t = Pourplan("simulate scene " + scene + " --poses tilted.csv");
+  EXPECT_EQ(t.code, 2);
+  EXPECT_EQ(t.err,
+            "pourplan: error: tilted.csv: first pose: expected the container upright (its axis within 2 deg of world "
+            "z), found it tilted 30 deg\n");
+  Write("bad.csv", "t,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n0.1,0,0,0,1,0,0\n");
+  const CliRun b = Pourplan("simulate scene " + scene + " --poses bad.csv");
+  EXPECT_EQ(b.code, 2);
+  EXPECT_EQ(b.err, "pourplan: error: bad.csv:3: expected 8 values (t,x,y,z,qw,qx,qy,qz), found 7\n");
+  const CliRun m = Pourplan("simulate scene " + scene);
+  EXPECT_EQ(m.code, 2);
+  EXPECT_EQ(Lines(m.err), 1) << m.err;
+  EXPECT_NE(m.err.find("--poses"), std::string::npos) << m.err;
+  Write("poses.csv", TiltOverTheBowl(115, 0.6));
+  const CliRun s = Pourplan("simulate scene " + scene + " --poses poses.csv --settle-seconds -2");
+  EXPECT_EQ(s.code, 2);
+  EXPECT_EQ(s.err, "pourplan: error: --settle-seconds: expected a time >= 0 s, found -2\n");
 }
 
 TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {

@@ -17,6 +17,10 @@ robot::RobotCollision BuildRobotCollision(const Scene& scene);
 /// The table (when the scene has one), every obstacle, and the target container's outer hull.
 robot::CollisionWorld BuildCollisionWorld(const Scene& scene);
 
+/// The source container's frame in the world with the arm at joint positions q [rad]
+/// (size num_dofs): the end effector's pose times the grasp.
+Eigen::Isometry3d SourceContainerPose(const Scene& scene, const Eigen::VectorXd& q);
+
 /// The scene's robot base pose in the world.
 inline Eigen::Isometry3d RobotBasePose(const Scene& scene) {
   return scene.robot.base_pose.ToIsometry();
