@@ -1,4 +1,4 @@
-add_library(pourplan_fluid pose_trajectory.cc solids.cc pressure_solver.cc simulator.cc output.cc tilt_motion.cc outflow.cc)
+add_library(pourplan_fluid pose_trajectory.cc solids.cc pressure_solver.cc viscosity_solver.cc simulator.cc output.cc tilt_motion.cc outflow.cc)
 add_library(pourplan::fluid ALIAS pourplan_fluid)
 target_link_libraries(pourplan_fluid PUBLIC pourplan_geometry PRIVATE TBB::tbb)
 pourplan_set_warnings(pourplan_fluid)

@@ -17,6 +17,7 @@
 #include "pourplan/common/math.h"
 #include "pourplan/fluid/outflow.h"
 #include "pressure_solver.h"
+#include "viscosity_solver.h"
 
 namespace pourplan::fluid {
 namespace {
@@ -124,6 +125,7 @@ struct Simulator::Impl {
   std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
   std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
   std::vector<int> cell_count;           // particles per cell after advection
+  ViscositySolver viscosity;
   PoissonSystem project_sys;             // the last pressure system (CorrectDensity reuses it)
   double project_factor = 0.0;           // its gradient factor
   std::vector<double> project_solution, correction_solution;
@@ -418,77 +420,11 @@ struct Simulator::Impl {
     for (double& w : grid.face[2]) w -= kGravity * dt;
   }
 
-  // Viscous diffusion of each component over the faces next to liquid: backward Euler,
-  // (1 - dt nu L) u = u*, with L the 7-point Laplacian between faces of one component.
-  // Closed (solid) neighbours hold the solid's velocity (no slip); air neighbours are left
-  // out (zero normal gradient at the free surface). The matrix is symmetric, diagonally
-  // dominant, and in lexicographic face order, so the pressure's MIC(0)-PCG solves it too.
+  // Viscous stress, implicitly (backward Euler), in the stress form: viscosity_solver.h.
   int ApplyViscosity(double dt) {
-    const double nu = options.viscosity / options.density;
-    if (!(nu > 0)) return 0;
-    const double k = dt * nu / (grid.dx * grid.dx);
-    int iterations = 0;
-    for (int a = 0; a < 3; ++a) {
-      const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1), fz = grid.FaceDim(a, 2);
-      const std::vector<double>& weight = grid.face_weight[a];
-      std::vector<double>& face = grid.face[a];
-      auto wet_cell = [&](int i, int j, int k2) {
-        return i >= 0 && j >= 0 && k2 >= 0 && i < grid.nx && j < grid.ny && k2 < grid.nz &&
-               grid.liquid_phi[grid.CellIndex(i, j, k2)] < 0;
-      };
-      std::vector<int> row(face.size(), -1);
-      std::vector<std::size_t> faces;
-      for (int k2 = 0; k2 < fz; ++k2)
-        for (int j = 0; j < fy; ++j)
-          for (int i = 0; i < fx; ++i) {
-            const std::size_t f = grid.FaceIndex(a, i, j, k2);
-            if (weight[f] <= 0) continue;
-            int lo[3] = {i, j, k2};
-            lo[a] -= 1;
-            if (!wet_cell(i, j, k2) && !wet_cell(lo[0], lo[1], lo[2])) continue;
-            row[f] = static_cast<int>(faces.size());
-            faces.push_back(f);
-          }
-      if (faces.empty()) continue;
-      PoissonSystem sys;
-      const std::size_t n = faces.size();
-      sys.Reset(n, 1.0);
-      const std::size_t strides[3] = {1, static_cast<std::size_t>(fx), static_cast<std::size_t>(fx) * fy};
-      const int dims[3] = {fx, fy, fz};
-      std::vector<double> explicit_update(options.viscosity_implicit ? 0 : n, 0.0);
-      for (std::size_t r = 0; r < n; ++r) {
-        const std::size_t f = faces[r];
-        const int ijk[3] = {static_cast<int>(f % strides[1]), static_cast<int>((f / strides[1]) % fy),
-                            static_cast<int>(f / strides[2])};
-        double rhs = face[f];
-        for (int d = 0; d < 6; ++d) {
-          const int axis = d / 2, dir = d % 2 == 0 ? -1 : 1;
-          const int m = ijk[axis] + dir;
-          if (m < 0 || m >= dims[axis]) continue;
-          const std::size_t g = dir < 0 ? f - strides[axis] : f + strides[axis];
-          if (row[g] >= 0) {
-            sys.diag[r] += k;
-            sys.off[r][static_cast<std::size_t>(d)] = -k;
-            sys.nbr[r][static_cast<std::size_t>(d)] = row[g];
-            if (!options.viscosity_implicit) explicit_update[r] += k * (face[g] - face[f]);
-          } else if (weight[g] <= 0) {
-            sys.diag[r] += k;
-            rhs += k * grid.face_solid[a][g];
-            if (!options.viscosity_implicit) explicit_update[r] += k * (grid.face_solid[a][g] - face[f]);
-          }
-        }
-        sys.rhs[r] = rhs;
-      }
-      if (!options.viscosity_implicit) {
-        for (std::size_t r = 0; r < n; ++r) face[faces[r]] += explicit_update[r];
-        continue;
-      }
-      std::vector<double> solution;
-      const PcgResult result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &solution);
-      iterations += result.iterations;
-      for (std::size_t r = 0; r < n; ++r) face[faces[r]] = solution[r];
-    }
-    return iterations;
+    const ViscosityResult r = viscosity.Apply(grid, dt, options.viscosity / options.density,
+                                              options.viscosity_implicit, 1e-6, 500);
+    return r.iterations;
   }
 
   // Liquid signed distance at cell centres from the particles (each a ball of radius ~0.87 dx).

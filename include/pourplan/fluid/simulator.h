@@ -11,14 +11,16 @@
 ///   UpdateSolids      solid distances at grid nodes and open-face fractions at t + dt;
 ///   TransferToGrid    particle velocities to the MAC faces (trilinear weights);
 ///   ApplyBodyForces   gravity;
-///   ApplyViscosity    implicit viscous diffusion of each velocity component;
+///   ApplyViscosity    implicit viscous stress (the stress form, all components at once);
 ///   Project           make the velocity divergence-free against moving walls;
 ///   Extrapolate       carry velocities into air and solid faces (no normal flow into walls);
 ///   TransferToParticles  FLIP/PIC blend back to the particles.
 ///
 /// References: Y. Zhu, R. Bridson, "Animating sand as a fluid", SIGGRAPH 2005;
 /// C. Batty, F. Bertails, R. Bridson, "A fast variational framework for accurate solid-fluid
-/// coupling", SIGGRAPH 2007; R. Bridson, "Fluid Simulation for Computer Graphics", 2nd ed.
+/// coupling", SIGGRAPH 2007; C. Batty, R. Bridson, "Accurate viscous free surfaces for
+/// buckling, coiling, and rotating liquids", SCA 2008; R. Bridson, "Fluid Simulation for
+/// Computer Graphics", 2nd ed.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -36,9 +38,10 @@ struct SimulatorOptions {
   double flip_ratio = 0.95;     ///< 0 = PIC, 1 = pure FLIP
   int particles_per_cell = 8;   ///< seeding density, jittered
   double density = 1000.0;      ///< [kg/m^3]
-  /// Dynamic viscosity [Pa s], >= 0 (0: inviscid). Applied implicitly (backward Euler) to
-  /// each velocity component with the Laplacian form of the viscous term: no-slip at walls,
-  /// zero normal gradient at the free surface. Stable for any viscosity and step.
+  /// Dynamic viscosity [Pa s], >= 0 (0: inviscid). Applied implicitly (backward Euler) in the
+  /// stress form div(mu (grad u + grad u^T)), as a variational problem coupling the three
+  /// components (Batty & Bridson 2008): no slip at walls, traction-free at the free surface.
+  /// Stable for any viscosity and step (tested from water to 1000 Pa s).
   double viscosity = 0.0;
   /// Share of the particles' crowding undone per step [0, 1] (0: off). FLIP particles drift
   /// together where the interpolated velocity is not exactly divergence-free, and the liquid
@@ -87,7 +90,7 @@ struct StepReport {
   /// when few cells are interior.
   double density_ratio = 1.0;
   int density_iterations = 0;    ///< CG iterations of the density correction
-  int viscosity_iterations = 0;  ///< CG iterations of the viscous solve, summed over components
+  int viscosity_iterations = 0;  ///< CG iterations of the viscous solve
   /// Wall time of the stages [s]: advection, solids, both transfers, pressure (build + solve).
   double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0;
 };

@@ -167,6 +167,7 @@ TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsO
 // A column of liquid standing in the middle of a wide dish, released at t = 0.
 struct Slump {
   double spread = 0.0;             // farthest particle from the axis after `seconds`
+  double top = 0.0;                // the highest particle after `seconds`
   std::vector<Eigen::Vector3d> x;  // final positions
 };
 Slump RunSlump(double viscosity, bool implicit, double seconds) {
@@ -183,7 +184,10 @@ Slump RunSlump(double viscosity, bool implicit, double seconds) {
   while (sim.time() < seconds - 1e-9) sim.Step(seconds - sim.time());
   Slump r;
   r.x = sim.positions();
-  for (const auto& p : r.x) r.spread = std::max(r.spread, std::hypot(p.x(), p.y()));
+  for (const auto& p : r.x) {
+    r.spread = std::max(r.spread, std::hypot(p.x(), p.y()));
+    r.top = std::max(r.top, p.z());
+  }
   EXPECT_EQ(sim.Count().in_solid, 0);
   return r;
 }
@@ -196,14 +200,26 @@ double MeanDistance(const std::vector<Eigen::Vector3d>& a, const std::vector<Eig
 
 TEST(SimulatorTest, AViscousColumnSlumpsSlowerThanWater) {
   // A 4 cm wide, 6 cm tall column released in a dish: after 0.1 s water has spread furthest,
-  // a thick liquid (0.2 Pa s) less, syrup (1 Pa s) least. (The Laplacian form of the viscous
-  // term resists the spreading along the floor; it cannot resist the column's uniform
-  // vertical squeeze, which only the stress form would: docs/fluid.md.)
+  // a thick liquid (0.2 Pa s) less, syrup (1 Pa s) least.
   const double water = RunSlump(0.001, true, 0.1).spread;
   const double thick = RunSlump(0.2, true, 0.1).spread;
   const double syrup = RunSlump(1.0, true, 0.1).spread;
   EXPECT_GT(water, thick + 0.005) << "water " << water << ", 0.2 Pa s " << thick;
   EXPECT_GT(thick, syrup + 0.002) << "0.2 Pa s " << thick << ", 1 Pa s " << syrup;
+}
+
+TEST(SimulatorTest, AViscousColumnResistsItsOwnSqueeze) {
+  // The stress form's test: the column's top comes down because the liquid below it is
+  // squeezed (shortened vertically, stretched sideways), a strain the Laplacian form of the
+  // viscous term leaves unresisted (a linear velocity field has no Laplacian). Its rate is
+  // about rho g H / (3 mu) (Trouton's extensional viscosity 3 mu): 0.2 /s for a 6 cm column of
+  // 1000 Pa s paste, so its top sinks about 2 mm in 0.15 s, while water's falls centimetres.
+  // (1 Pa s is not enough to tell: rho g H / 3 mu = 200 /s, faster than the column can fall.)
+  const Slump water = RunSlump(0.001, true, 0.15);
+  const Slump paste = RunSlump(1000.0, true, 0.15);
+  EXPECT_LT(water.top, 0.045) << "water's top " << water.top << " m";
+  EXPECT_GT(paste.top, 0.0565) << "paste's top " << paste.top << " m";
+  EXPECT_LT(paste.top, 0.0595) << "paste's top " << paste.top << " m: it should still creep";
 }
 
 TEST(SimulatorTest, ImplicitViscosityMatchesAnExplicitStepWhereBothAreStable) {
