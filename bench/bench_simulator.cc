@@ -1,7 +1,8 @@
 // The simulator's convergence benchmark (issue: full simulator): a 300 ml cylinder pour,
-// tilted 0 -> 120 deg about the lip over 3 s and held 1 s, at several cell sizes. Reports
-// steps, ms per step, the share of pressure and transfers, wall time, and the final
-// fractions. Run: make bench-sim (writes bench/results/simulator.json). Slow: minutes.
+// tilted 0 -> 120 deg about the lip over 3 s and held 1 s, into the built-in bowl below the
+// lip, at several cell sizes. Reports steps, ms per step, the share of pressure and
+// transfers, wall time, and the final fractions (left in the cup, in the bowl, elsewhere).
+// Run: make bench-sim (writes bench/results/simulator.json). Slow: minutes.
 
 #include <benchmark/benchmark.h>
 
@@ -16,12 +17,20 @@ using namespace pourplan;
 void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
+  const geometry::Container bowl = scene::LoadContainerArgument("bowl");
   for (auto _ : state) {
     const fluid::TiltMotion motion = fluid::MakeTiltMotion(c, DegToRad(120), 3.0, fluid::TiltPivot::kLip, dx);
+    // The bowl's rim 2 cm below the cup's base, its axis 2 cm beyond the lip (x = 0.04 m).
+    const Eigen::Isometry3d bowl_pose(Eigen::Translation3d(0.06, 0.0, -0.02 - bowl.height()));
+    auto target = std::make_shared<fluid::ContainerSolid>("bowl", bowl, fluid::PoseTrajectory::Constant(bowl_pose));
+    Eigen::AlignedBox3d domain = motion.domain;
+    const double rb = bowl.max_outer_radius() + 3 * dx;
+    domain.extend(bowl_pose * Eigen::Vector3d(-rb, -rb, -bowl.spec().base_thickness - 3 * dx));
+    domain.extend(bowl_pose * Eigen::Vector3d(rb, rb, bowl.height()));
     fluid::SimulatorOptions o;
     o.dx = dx;
-    fluid::Simulator sim(o, motion.domain,
-                         std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory), nullptr, {});
+    fluid::Simulator sim(o, domain, std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory), target,
+                         {});
     const double seeded = sim.FillSource(300e-6);
     int steps = 0;
     double pressure = 0, transfer = 0, total = 0;
@@ -40,6 +49,7 @@ void BM_CylinderPour(benchmark::State& state) {
     state.counters["pressure_share"] = pressure / total;
     state.counters["transfer_share"] = transfer / total;
     state.counters["left_in_source"] = static_cast<double>(r.counts.in_source) / r.counts.total;
+    state.counters["in_target"] = static_cast<double>(r.counts.in_target) / r.counts.total;
     state.counters["spilled_or_in_flight"] =
         static_cast<double>(r.counts.spilled + r.counts.in_flight) / r.counts.total;
     state.counters["in_solid"] = r.counts.in_solid;

@@ -14,6 +14,13 @@ PoseTrajectory PoseTrajectory::Constant(const Eigen::Isometry3d& pose) {
   return t;
 }
 
+bool PoseTrajectory::IsConstant() const {
+  for (std::size_t i = 1; i < times_.size(); ++i) {
+    if (positions_[i] != positions_[0] || !(rotations_[i].coeffs() == rotations_[0].coeffs())) return false;
+  }
+  return true;
+}
+
 PoseTrajectory::PoseTrajectory(std::vector<double> times, std::vector<Eigen::Isometry3d> poses)
     : times_(std::move(times)) {
   if (times_.empty() || times_.size() != poses.size()) {

@@ -125,6 +125,14 @@ struct Simulator::Impl {
   std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
   std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
   std::vector<int> cell_count;           // particles per cell after advection
+  // UpdateSolids: the fixed solids' node distances and face fractions, made once.
+  bool static_done = false;
+  double solids_time = -1e300;  // the time grid.node_solid_phi is for
+  std::vector<char> static_normal_ready[3];  // ConstrainClosedFaces: fixed walls' normals, kept
+  std::vector<Eigen::Vector3d> static_normal[3];
+  std::vector<const Solid*> static_solids, moving_solids, all_solid_list;
+  std::vector<double> static_node_phi, moving_node_phi;
+  std::vector<double> static_face_weight[3];
   ViscositySolver viscosity;
   PoissonSystem project_sys;             // the last pressure system (CorrectDensity reuses it)
   double project_factor = 0.0;           // its gradient factor
@@ -133,9 +141,32 @@ struct Simulator::Impl {
   int seeded_per_cell = 8;
 
   // ---- helpers ---------------------------------------------------------------------------
+  // Trilinear interpolation of a node field (clamped to the grid). For a distance field f with
+  // exact values near surfaces and lower bounds of |f| elsewhere, f(p) >= value - 0.87 dx.
+  double InterpolateNodes(const std::vector<double>& phi, const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d g = (p - grid.origin) / grid.dx;
+    const int n[3] = {grid.nx, grid.ny, grid.nz};
+    int i0[3];
+    double fr[3];
+    for (int d = 0; d < 3; ++d) {
+      const double c = std::clamp(g[d], 0.0, n[d] - 1e-9);
+      i0[d] = std::min(static_cast<int>(c), n[d] - 1);
+      fr[d] = c - i0[d];
+    }
+    double sum = 0.0;
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const double w = (di ? fr[0] : 1 - fr[0]) * (dj ? fr[1] : 1 - fr[1]) * (dk ? fr[2] : 1 - fr[2]);
+          sum += w * phi[grid.NodeIndex(i0[0] + di, i0[1] + dj, i0[2] + dk)];
+        }
+    return sum;
+  }
   // True when x is deeper than `depth` (< 0) inside some solid; skips far solids by their
-  // bounding spheres.
+  // bounding spheres, and everything when the node distances (at this time) put the point
+  // more than a cell from every solid.
   bool InsideASolid(const Eigen::Vector3d& p, double t, double depth) const {
+    if (static_done && t == solids_time && InterpolateNodes(grid.node_solid_phi, p) > grid.dx) return false;
     for (const auto& solid : solids) {
       Eigen::Vector3d c;
       double r;
@@ -145,9 +176,15 @@ struct Simulator::Impl {
     }
     return false;
   }
+  // Distance to the nearest solid; solids whose bounding sphere is farther than the best so
+  // far are skipped (the sphere's distance bounds theirs from below).
   double SolidDistance(const Eigen::Vector3d& p, double t, int* which = nullptr) const {
     double best = kFar;
     for (std::size_t s = 0; s < solids.size(); ++s) {
+      Eigen::Vector3d c;
+      double r;
+      solids[s]->Bounds(t, &c, &r);
+      if ((p - c).norm() - r > best) continue;
       const double d = solids[s]->Distance(p, t);
       if (d < best) {
         best = d;
@@ -229,10 +266,14 @@ struct Simulator::Impl {
       const Eigen::Vector3d start = x[p];
       const Eigen::Vector3d mid = start + 0.5 * dt * grid.Velocity(start);
       Eigen::Vector3d end = start + dt * grid.Velocity(mid);
+      // The fixed solids' node distances bound how near the path comes to any of them.
+      const bool far_from_fixed =
+          static_done && InterpolateNodes(static_node_phi, start) - grid.dx > (end - start).norm() + grid.dx;
       for (std::size_t s = 0; s < solids.size(); ++s) {
         const Solid& solid = *solids[s];
         const double reach = (end - centres[s]).norm() - radii[s];
         if (reach > 2 * grid.dx) continue;
+        if (far_from_fixed && solid.IsStatic()) continue;
         // Where the particle's start point is carried by the solid's motion: in the solid's
         // frame the particle moves from there to `end`.
         const Eigen::Vector3d from = solid.Carry(start, t0, t1);
@@ -275,15 +316,58 @@ struct Simulator::Impl {
   }
 
   // Solid distance at the nodes, open fractions and solid velocities on the faces, at time t.
+  // Fixed solids (the target, obstacles, the table) are done once, at the start: their node
+  // distances and the faces they alone decide are kept; each step recomputes only the moving
+  // solids' node distances and the faces within 2 dx of a moving solid.
   void UpdateSolids(double t) {
-    std::vector<Eigen::Vector3d> centres(solids.size());
-    std::vector<double> radii(solids.size());
-    for (std::size_t s = 0; s < solids.size(); ++s) solids[s]->Bounds(t, &centres[s], &radii[s]);
-    // Exact distances are needed only near the surfaces. Nodes are visited in blocks of
-    // 4 x 4 x 4: when the distance at a block's centre exceeds its half-diagonal by 2 dx,
-    // every node of the block lies more than 2 dx from the surface on the same side, and
-    // gets that bound (the distance is 1-Lipschitz) instead of an exact value. Consumers only
-    // use exact values within a cell of the surface.
+    if (!static_done) {
+      for (const auto& s : solids) (s->IsStatic() ? static_solids : moving_solids).push_back(s.get());
+      NodeDistances(static_solids, t, &static_node_phi);
+      // The faces as the fixed solids alone make them.
+      grid.node_solid_phi = static_node_phi;
+      for (int a = 0; a < 3; ++a) {
+        static_face_weight[a].assign(grid.FaceCount(a), 1.0);
+        ComputeFaces(a, static_solids, t, nullptr, &static_face_weight[a], nullptr);
+      }
+      static_done = true;
+    }
+    NodeDistances(moving_solids, t, &moving_node_phi);
+    tbb::parallel_for(std::size_t{0}, grid.node_solid_phi.size(), [&](std::size_t n) {
+      grid.node_solid_phi[n] = std::min(static_node_phi[n], moving_node_phi[n]);
+    });
+    for (int a = 0; a < 3; ++a) ComputeFaces(a, all_solids(), t, &moving_node_phi, &grid.face_weight[a], &grid.face_solid[a]);
+    solids_time = t;
+  }
+  // True when a moving solid comes within 2 dx of a corner of face (a; i, j, k).
+  bool NearMovingSolid(int a, int i, int j, int k) const {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    for (int db = 0; db < 2; ++db)
+      for (int dc = 0; dc < 2; ++dc) {
+        int m[3] = {i, j, k};
+        m[b] += db;
+        m[c] += dc;
+        if (moving_node_phi[grid.NodeIndex(m[0], m[1], m[2])] < 2 * grid.dx) return true;
+      }
+    return false;
+  }
+  const std::vector<const Solid*>& all_solids() {
+    if (all_solid_list.size() != solids.size()) {
+      all_solid_list.clear();
+      for (const auto& s : solids) all_solid_list.push_back(s.get());
+    }
+    return all_solid_list;
+  }
+
+  // Distance to the nearest of `list` at every node. Exact distances are needed only near the
+  // surfaces. Nodes are visited in blocks of 4 x 4 x 4: when the distance at a block's centre
+  // exceeds its half-diagonal by 2 dx, every node of the block lies more than 2 dx from the
+  // surface on the same side, and gets that bound (the distance is 1-Lipschitz) instead of
+  // an exact value. Consumers only use exact values within a cell of the surface.
+  void NodeDistances(const std::vector<const Solid*>& list, double t, std::vector<double>* out) {
+    out->resize(grid.node_solid_phi.size());
+    std::vector<Eigen::Vector3d> centres(list.size());
+    std::vector<double> radii(list.size());
+    for (std::size_t s = 0; s < list.size(); ++s) list[s]->Bounds(t, &centres[s], &radii[s]);
     constexpr int kB = 4;
     const double half_diagonal = std::sqrt(3.0) * 0.5 * (kB - 1) * grid.dx;
     const int bx = (grid.nx + kB) / kB, by = (grid.ny + kB) / kB, bz = (grid.nz + kB) / kB;
@@ -295,13 +379,13 @@ struct Simulator::Impl {
       // Which solids can come near this block, and the far bound for the others.
       double far = kFar;
       thread_local std::vector<char> near;
-      const std::size_t ns = solids.size();
+      const std::size_t ns = list.size();
       near.assign(ns, 0);
       bool any_near = false;
       for (std::size_t s = 0; s < ns; ++s) {
         const double bound = (mid - centres[s]).norm() - radii[s];
         double d = bound;
-        if (bound <= half_diagonal + 2 * grid.dx) d = solids[s]->Distance(mid, t);
+        if (bound <= half_diagonal + 2 * grid.dx) d = list[s]->Distance(mid, t);
         near[s] = std::abs(d) <= half_diagonal + 2 * grid.dx;
         any_near = any_near || near[s];
         if (!near[s]) far = std::min(far, d > 0 ? d - half_diagonal : d + half_diagonal);
@@ -313,57 +397,89 @@ struct Simulator::Impl {
             if (any_near) {
               const Eigen::Vector3d p = grid.NodePosition(i, j, k);
               for (std::size_t s = 0; s < ns; ++s) {
-                if (near[s]) best = std::min(best, solids[s]->Distance(p, t));
+                if (near[s]) best = std::min(best, list[s]->Distance(p, t));
               }
             }
-            grid.node_solid_phi[grid.NodeIndex(i, j, k)] = best;
+            (*out)[grid.NodeIndex(i, j, k)] = best;
           }
     });
+  }
+
+  // Open fraction (and, when `velocity` is given, the solid's velocity) of every face of
+  // component a, from grid.node_solid_phi and the solids in `list`. With `moving_phi`, faces
+  // whose four corners all lie 2 dx or more from every moving solid take the fixed solids'
+  // kept result instead (no moving solid can reach their cell-centre segment).
+  void ComputeFaces(int a, const std::vector<const Solid*>& list, double t, const std::vector<double>* moving_phi,
+                    std::vector<double>* weight, std::vector<double>* velocity) {
     double thinnest = grid.dx;
-    for (const auto& solid : solids) thinnest = std::min(thinnest, solid->Thinnest());
+    for (const Solid* solid : list) thinnest = std::min(thinnest, solid->Thinnest());
     const double thin_step = 0.25 * thinnest;
-    for (int a = 0; a < 3; ++a) {
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      tbb::parallel_for(0, grid.FaceDim(a, 2), [&](int k) {
-        for (int j = 0; j < grid.FaceDim(a, 1); ++j)
-          for (int i = 0; i < grid.FaceDim(a, 0); ++i) {
-            int n[3] = {i, j, k};
-            auto node = [&](int db, int dc) {
-              int m[3] = {n[0], n[1], n[2]};
-              m[b] += db;
-              m[c] += dc;
-              return grid.node_solid_phi[grid.NodeIndex(m[0], m[1], m[2])];
-            };
-            const double c0 = node(0, 0), c1 = node(1, 0), c2 = node(1, 1), c3 = node(0, 1);
-            double open = 1.0 - SquareInside(c0, c1, c2, c3);
-            // Walls thinner than a cell can slip between the nodes: close a face whenever the
-            // segment between the two cell centres it joins passes through a solid. Only faces
-            // near a solid need the test (the distance is 1-Lipschitz).
-            if (open > 0.0 && std::min(std::min(c0, c1), std::min(c2, c3)) < grid.dx) {
-              const Eigen::Vector3d centre = grid.FacePosition(a, i, j, k);
-              Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-              axis[a] = 0.5 * grid.dx;
-              Eigen::Vector3d last;
-              if (MarchHits([&](const Eigen::Vector3d& q) { return SolidDistance(q, t); }, centre - axis,
-                            centre + axis, thin_step, &last)) {
-                open = 0.0;
-              }
+    std::vector<Eigen::Vector3d> centres(list.size());
+    std::vector<double> radii(list.size());
+    for (std::size_t s = 0; s < list.size(); ++s) list[s]->Bounds(t, &centres[s], &radii[s]);
+    auto distance = [&](const Eigen::Vector3d& q, int* which) {
+      double best = kFar;
+      for (std::size_t s = 0; s < list.size(); ++s) {
+        if ((q - centres[s]).norm() - radii[s] > best) continue;
+        const double d = list[s]->Distance(q, t);
+        if (d < best) {
+          best = d;
+          if (which != nullptr) *which = static_cast<int>(s);
+        }
+      }
+      return best;
+    };
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    tbb::parallel_for(0, grid.FaceDim(a, 2), [&](int k) {
+      for (int j = 0; j < grid.FaceDim(a, 1); ++j)
+        for (int i = 0; i < grid.FaceDim(a, 0); ++i) {
+          const int n[3] = {i, j, k};
+          auto corner = [&](const std::vector<double>& phi, int db, int dc) {
+            int m[3] = {n[0], n[1], n[2]};
+            m[b] += db;
+            m[c] += dc;
+            return phi[grid.NodeIndex(m[0], m[1], m[2])];
+          };
+          const std::size_t f = grid.FaceIndex(a, i, j, k);
+          if (moving_phi != nullptr) {
+            const double m0 = corner(*moving_phi, 0, 0), m1 = corner(*moving_phi, 1, 0),
+                         m2 = corner(*moving_phi, 1, 1), m3 = corner(*moving_phi, 0, 1);
+            if (std::min(std::min(m0, m1), std::min(m2, m3)) >= 2 * grid.dx) {
+              (*weight)[f] = static_face_weight[a][f];
+              if (velocity != nullptr) (*velocity)[f] = 0.0;  // fixed solids do not move
+              continue;
             }
-            if (open < 1e-3) open = 0.0;
-            const std::size_t f = grid.FaceIndex(a, i, j, k);
-            grid.face_weight[a][f] = open;
-            grid.face_solid[a][f] = 0.0;
-            if (open < 1.0) {
-              const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
-              int which = -1;
-              SolidDistance(p, t, &which);
-              if (which >= 0)
-                grid.face_solid[a][f] = solids[static_cast<std::size_t>(which)]->Velocity(p, t)[a];
-            }
-            // The domain's walls are open: liquid leaving it is counted as spilled.
           }
-      });
-    }
+          const std::vector<double>& phi = grid.node_solid_phi;
+          const double c0 = corner(phi, 0, 0), c1 = corner(phi, 1, 0), c2 = corner(phi, 1, 1),
+                       c3 = corner(phi, 0, 1);
+          double open = 1.0 - SquareInside(c0, c1, c2, c3);
+          // Walls thinner than a cell can slip between the nodes: close a face whenever the
+          // segment between the two cell centres it joins passes through a solid. Only faces
+          // near a solid need the test (the distance is 1-Lipschitz).
+          if (open > 0.0 && std::min(std::min(c0, c1), std::min(c2, c3)) < grid.dx) {
+            const Eigen::Vector3d centre = grid.FacePosition(a, i, j, k);
+            Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+            axis[a] = 0.5 * grid.dx;
+            Eigen::Vector3d last;
+            if (MarchHits([&](const Eigen::Vector3d& q) { return distance(q, nullptr); }, centre - axis,
+                          centre + axis, thin_step, &last)) {
+              open = 0.0;
+            }
+          }
+          if (open < 1e-3) open = 0.0;
+          (*weight)[f] = open;
+          if (velocity == nullptr) continue;
+          (*velocity)[f] = 0.0;
+          if (open < 1.0) {
+            const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
+            int which = -1;
+            distance(p, &which);
+            if (which >= 0) (*velocity)[f] = list[static_cast<std::size_t>(which)]->Velocity(p, t)[a];
+          }
+          // The domain's walls are open: liquid leaving it is counted as spilled.
+        }
+    });
   }
 
   // Particle velocities to the faces (trilinear weights); faces no particle reaches are
@@ -726,6 +842,12 @@ struct Simulator::Impl {
   // slides along it instead of sticking to it.
   void ConstrainClosedFaces() {
     for (int a = 0; a < 3; ++a) {
+      if (static_normal_ready[a].size() != grid.FaceCount(a)) {
+        static_normal_ready[a].assign(grid.FaceCount(a), 0);
+        static_normal[a].resize(grid.FaceCount(a));
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
       std::vector<std::pair<std::size_t, double>>& out = constrained[a];
       out.clear();
       const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1);
@@ -744,12 +866,21 @@ struct Simulator::Impl {
         const int j = static_cast<int>((f / static_cast<std::size_t>(fx)) % static_cast<std::size_t>(fy));
         const int k = static_cast<int>(f / (static_cast<std::size_t>(fx) * static_cast<std::size_t>(fy)));
         const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
-        int which = -1;
-        SolidDistance(p, time, &which);
-        const Solid& solid = *solids[static_cast<std::size_t>(std::max(0, which))];
-        const Eigen::Vector3d wall = solid.Velocity(p, time);
+        Eigen::Vector3d wall = Eigen::Vector3d::Zero(), n;
+        if (!NearMovingSolid(a, i, j, k)) {
+          // Only fixed solids here: their wall does not move and its normal is kept.
+          if (!static_normal_ready[a][f]) {
+            static_normal[a][f] = SolidGradient(p, time);
+            static_normal_ready[a][f] = 1;
+          }
+          n = static_normal[a][f];
+        } else {
+          int which = -1;
+          SolidDistance(p, time, &which);
+          wall = solids[static_cast<std::size_t>(std::max(0, which))]->Velocity(p, time);
+          n = SolidGradient(p, time);  // out of the solid
+        }
         Eigen::Vector3d rel = grid.Velocity(p) - wall;
-        const Eigen::Vector3d n = SolidGradient(p, time);  // out of the solid
         const double into = rel.dot(n);
         if (into < 0) rel -= into * n;
         out[q].second = wall[a] + rel[a];

@@ -24,6 +24,8 @@ class PoseTrajectory {
   /// Velocity [m/s] at time t of the world point x moving with the body.
   Eigen::Vector3d PointVelocity(double t, const Eigen::Vector3d& x) const;
 
+  /// True when every sample is the same pose (the body never moves).
+  bool IsConstant() const;
   double start_time() const { return times_.front(); }
   double end_time() const { return times_.back(); }
 

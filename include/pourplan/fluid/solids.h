@@ -30,6 +30,8 @@ class Solid {
   virtual const std::string& name() const = 0;
   /// A sphere enclosing the solid at time t (to skip distance queries far from it).
   virtual void Bounds(double t, Eigen::Vector3d* centre, double* radius) const = 0;
+  /// True when the solid never moves (the simulator then computes its cells once).
+  virtual bool IsStatic() const { return false; }
 };
 
 /// A container (wall + base) whose local frame follows `motion`.
@@ -42,6 +44,7 @@ class ContainerSolid : public Solid {
   Eigen::Vector3d Carry(const Eigen::Vector3d& x, double t0, double t1) const override;
   const std::string& name() const override { return name_; }
   void Bounds(double t, Eigen::Vector3d* centre, double* radius) const override;
+  bool IsStatic() const override { return motion_.IsConstant(); }
 
   const geometry::Container& container() const { return container_; }
   const PoseTrajectory& motion() const { return motion_; }
@@ -77,6 +80,7 @@ class BoxSolid : public Solid {
     *centre = pose_.translation();
     *radius = half_.norm();
   }
+  bool IsStatic() const override { return true; }
 
  private:
   std::string name_;
@@ -104,6 +108,7 @@ class FixedSolid : public Solid {
     *centre = pose_.translation();
     *radius = radius_;
   }
+  bool IsStatic() const override { return true; }
 
  private:
   std::string name_;
