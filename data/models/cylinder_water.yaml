@@ -8,41 +8,41 @@ runs_requested: 10
 held_out_runs: 2
 seed: 1
 samples: 1845
-outflow_samples: 1029
+outflow_samples: 1007
 use: discharge   # the form the planner uses: paper | discharge
 forms:
   paper:
-    coefficients: {a: -0.1627812499, b: 2.662963773, c: -1.87924618, d: 1.356339355, e: -3.60365352, f: 4.046791463}
+    coefficients: {a: -0.287006301, b: 3.007709626, c: -2.106597529, d: 1.470043269, e: -3.867438957, f: 4.224761149}
     discharge: 1
     discharge_tilt: 0
     training:
-      samples: 706
-      r2: 0.859944553
-      v_out_rmse_m_s: 0.09036710523
-      v_out_relative_rmse: 0.1197250456
+      samples: 688
+      r2: 0.8796127196
+      v_out_rmse_m_s: 0.08183233556
+      v_out_relative_rmse: 0.1093107607
     held_out:
-      samples: 323
-      r2: -0.717901702
-      v_out_rmse_m_s: 0.09658607735
-      v_out_relative_rmse: 0.1850314347
-      max_volume_error: 0.1680570601
-      mean_volume_error: 0.1474947106
+      samples: 319
+      r2: -0.4655807617
+      v_out_rmse_m_s: 0.09114556248
+      v_out_relative_rmse: 0.1745384505
+      max_volume_error: 0.1608672375
+      mean_volume_error: 0.1408590218
   discharge:
-    coefficients: {a: -0.1627812499, b: 2.662963773, c: -1.87924618, d: 1.356339355, e: -3.60365352, f: 4.046791463}
-    discharge: 0.3560887004
-    discharge_tilt: -0.1753184728
+    coefficients: {a: -0.287006301, b: 3.007709626, c: -2.106597529, d: 1.470043269, e: -3.867438957, f: 4.224761149}
+    discharge: 0.3759622458
+    discharge_tilt: -0.09274652824
     training:
-      samples: 706
-      r2: 0.859944553
-      v_out_rmse_m_s: 0.09036710523
-      v_out_relative_rmse: 0.1197250456
+      samples: 688
+      r2: 0.8796127196
+      v_out_rmse_m_s: 0.08183233556
+      v_out_relative_rmse: 0.1093107607
     held_out:
-      samples: 323
-      r2: -0.717901702
-      v_out_rmse_m_s: 0.09658607735
-      v_out_relative_rmse: 0.1850314347
-      max_volume_error: 0.1156906575
-      mean_volume_error: 0.09796603859
-command: "pourplan identify cylinder --runs 10 --dx 0.005 --jobs 2 --plots id2/plots --samples id2/samples.json -o id2/model.yaml (shards merged by: pourplan identify merge /tmp/scratch/id2/samples.json -o data/models/cylinder_water.yaml --plots /tmp/models/cylinder_plots)"
-wall_seconds: 181.5090956
+      samples: 319
+      r2: -0.4655807617
+      v_out_rmse_m_s: 0.09114556248
+      v_out_relative_rmse: 0.1745384505
+      max_volume_error: 0.1163071521
+      mean_volume_error: 0.1033107714
+command: "pourplan identify cylinder --liquid water --runs 10 --dx 0.005 --jobs 2 --json --samples /tmp/cyl10_samples.json -o /tmp/cyl10.yaml (shards merged by: pourplan identify merge /tmp/cyl10_samples.json -o data/models/cylinder_water.yaml --plots /tmp/models/cylinder_plots)"
+wall_seconds: 170.0604607
 note: "made from 10 pours, fewer than the paper's and the default 127"

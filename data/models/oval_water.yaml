@@ -8,41 +8,41 @@ runs_requested: 10
 held_out_runs: 2
 seed: 1
 samples: 1845
-outflow_samples: 1027
+outflow_samples: 1008
 use: discharge   # the form the planner uses: paper | discharge
 forms:
   paper:
-    coefficients: {a: 0.1022841272, b: 1.847851893, c: -1.379739037, d: 0.4544496318, e: -0.4406943587, f: 0.6524543789}
+    coefficients: {a: 0.391296582, b: 1.19023659, c: -1.041262088, d: 0.7971122046, e: -1.798190728, f: 2.063700671}
     discharge: 1
     discharge_tilt: 0
     training:
-      samples: 705
-      r2: 0.8154278675
-      v_out_rmse_m_s: 0.07245519883
-      v_out_relative_rmse: 0.1144923621
+      samples: 680
+      r2: 0.8968561424
+      v_out_rmse_m_s: 0.05476631957
+      v_out_relative_rmse: 0.08744168437
     held_out:
-      samples: 322
-      r2: -0.8363682407
-      v_out_rmse_m_s: 0.06789410314
-      v_out_relative_rmse: 0.150379975
-      max_volume_error: 0.09480887115
-      mean_volume_error: 0.09478799647
+      samples: 328
+      r2: -0.2842010983
+      v_out_rmse_m_s: 0.05179012268
+      v_out_relative_rmse: 0.1148114882
+      max_volume_error: 0.07776757097
+      mean_volume_error: 0.07547892873
   discharge:
-    coefficients: {a: 0.1022841272, b: 1.847851893, c: -1.379739037, d: 0.4544496318, e: -0.4406943587, f: 0.6524543789}
-    discharge: 0.609247296
-    discharge_tilt: -0.48225097
+    coefficients: {a: 0.391296582, b: 1.19023659, c: -1.041262088, d: 0.7971122046, e: -1.798190728, f: 2.063700671}
+    discharge: 0.5388322132
+    discharge_tilt: -0.02786236371
     training:
-      samples: 705
-      r2: 0.8154278675
-      v_out_rmse_m_s: 0.07245519883
-      v_out_relative_rmse: 0.1144923621
+      samples: 680
+      r2: 0.8968561424
+      v_out_rmse_m_s: 0.05476631957
+      v_out_relative_rmse: 0.08744168437
     held_out:
-      samples: 322
-      r2: -0.8363682407
-      v_out_rmse_m_s: 0.06789410314
-      v_out_relative_rmse: 0.150379975
-      max_volume_error: 0.06646006557
-      mean_volume_error: 0.06257131208
-command: "pourplan identify oval --liquid water --runs 10 --jobs 2 --samples /tmp/models/oval_water_samples.json --plots /tmp/models/oval_plots -o data/models/oval_water.yaml"
-wall_seconds: 235.2743342
+      samples: 328
+      r2: -0.2842010983
+      v_out_rmse_m_s: 0.05179012268
+      v_out_relative_rmse: 0.1148114882
+      max_volume_error: 0.0638688963
+      mean_volume_error: 0.05625448542
+command: "pourplan identify oval --liquid water --runs 10 --jobs 2 --json --samples /tmp/models/oval_water_samples.json --plots /tmp/models/oval_plots -o data/models/oval_water.yaml"
+wall_seconds: 202.4996962
 note: "made from 10 pours, fewer than the paper's and the default 127"
