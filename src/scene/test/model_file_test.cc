@@ -1,9 +1,12 @@
 #include "pourplan/scene/model_file.h"
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
+#include "pourplan/scene/container_file.h"
 #include "temp_files.h"
 
 namespace pourplan::scene {
@@ -85,6 +88,31 @@ TEST_F(ModelFileTest, LiquidFiles) {
     EXPECT_NE(std::string(e.what()).find("bad.yaml:2: density: expected a density > 0"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(ShippedModelsTest, EachMatchesItsBuiltInContainerAndLiquid) {
+  // data/models/CONTAINER_LIQUID.yaml: made from the built-in container it names (same
+  // content hash) and the built-in liquid, and a model from fewer pours than asked-for 127
+  // says so in its note.
+  int models = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(DataDir() / "models")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++models;
+    const ModelFile m = LoadModelFile(entry.path());
+    const std::string stem = entry.path().stem().string();
+    const std::string container = stem.substr(0, stem.find('_')), liquid = stem.substr(stem.find('_') + 1);
+    EXPECT_EQ(m.container_name, container) << stem;
+    EXPECT_EQ(m.container_hash, LoadContainerArgument(container).content_hash()) << stem;
+    const model::Liquid l = LoadLiquidArgument(liquid);
+    EXPECT_EQ(m.liquid.viscosity, l.viscosity) << stem;
+    EXPECT_EQ(m.liquid.density, l.density) << stem;
+    EXPECT_FALSE(m.command.empty()) << stem;
+    EXPECT_GT(m.wall_seconds, 0.0) << stem;
+    if (m.runs < 127) {
+      EXPECT_NE(m.note.find("fewer"), std::string::npos) << stem;
+    }
+  }
+  EXPECT_GE(models, 2);
 }
 
 }  // namespace
