@@ -321,7 +321,10 @@ struct Simulator::Impl {
   // solids' node distances and the faces within 2 dx of a moving solid.
   void UpdateSolids(double t) {
     if (!static_done) {
-      for (const auto& s : solids) (s->IsStatic() ? static_solids : moving_solids).push_back(s.get());
+      for (const auto& s : solids) {
+        (s->IsStatic() ? static_solids : moving_solids).push_back(s.get());
+        all_solid_list.push_back(s.get());
+      }
       NodeDistances(static_solids, t, &static_node_phi);
       // The faces as the fixed solids alone make them.
       grid.node_solid_phi = static_node_phi;
@@ -335,7 +338,7 @@ struct Simulator::Impl {
     tbb::parallel_for(std::size_t{0}, grid.node_solid_phi.size(), [&](std::size_t n) {
       grid.node_solid_phi[n] = std::min(static_node_phi[n], moving_node_phi[n]);
     });
-    for (int a = 0; a < 3; ++a) ComputeFaces(a, all_solids(), t, &moving_node_phi, &grid.face_weight[a], &grid.face_solid[a]);
+    for (int a = 0; a < 3; ++a) ComputeFaces(a, all_solid_list, t, &moving_node_phi, &grid.face_weight[a], &grid.face_solid[a]);
     solids_time = t;
   }
   // True when a moving solid comes within 2 dx of a corner of face (a; i, j, k).
@@ -349,13 +352,6 @@ struct Simulator::Impl {
         if (moving_node_phi[grid.NodeIndex(m[0], m[1], m[2])] < 2 * grid.dx) return true;
       }
     return false;
-  }
-  const std::vector<const Solid*>& all_solids() {
-    if (all_solid_list.size() != solids.size()) {
-      all_solid_list.clear();
-      for (const auto& s : solids) all_solid_list.push_back(s.get());
-    }
-    return all_solid_list;
   }
 
   // Distance to the nearest of `list` at every node. Exact distances are needed only near the

@@ -75,16 +75,6 @@ bool ContainerSolid::InsideBoundingVolume(const Eigen::Vector3d& x, double t) co
   return container_.InsideBoundingVolume(StateAt(t).inverse * x);
 }
 
-BoxSolid::BoxSolid(std::string name, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose)
-    : name_(std::move(name)), half_(0.5 * size), pose_(pose), inverse_(pose.inverse()) {}
-
-double BoxSolid::Distance(const Eigen::Vector3d& x, double) const {
-  const Eigen::Vector3d q = (inverse_ * x).cwiseAbs() - half_;
-  const double outside = q.cwiseMax(0.0).norm();
-  const double inside = std::min(q.maxCoeff(), 0.0);
-  return outside + inside;
-}
-
 FixedSolid::FixedSolid(std::string name, LocalDistance distance, const Eigen::Isometry3d& pose, double radius,
                        double thinnest)
     : name_(std::move(name)),
@@ -167,5 +157,14 @@ std::shared_ptr<FixedSolid> MakeConvexSolid(const std::string& name, std::vector
       },
       pose, radius, thinnest);
 }
+
+BoxSolid::BoxSolid(std::string name, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose)
+    : FixedSolid(
+          std::move(name),
+          [half = Eigen::Vector3d(0.5 * size)](const Eigen::Vector3d& local) {
+            const Eigen::Vector3d q = local.cwiseAbs() - half;
+            return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+          },
+          pose, 0.5 * size.norm(), size.minCoeff()) {}
 
 }  // namespace pourplan::fluid

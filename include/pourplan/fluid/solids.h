@@ -67,28 +67,6 @@ class ContainerSolid : public Solid {
   std::uint64_t id_;
 };
 
-/// A fixed box of full extents `size` at `pose`.
-class BoxSolid : public Solid {
- public:
-  BoxSolid(std::string name, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose);
-  double Distance(const Eigen::Vector3d& x, double t) const override;
-  Eigen::Vector3d Velocity(const Eigen::Vector3d&, double) const override { return Eigen::Vector3d::Zero(); }
-  double Thinnest() const override { return half_.minCoeff() * 2; }
-  Eigen::Vector3d Carry(const Eigen::Vector3d& x, double, double) const override { return x; }
-  const std::string& name() const override { return name_; }
-  void Bounds(double, Eigen::Vector3d* centre, double* radius) const override {
-    *centre = pose_.translation();
-    *radius = half_.norm();
-  }
-  bool IsStatic() const override { return true; }
-
- private:
-  std::string name_;
-  Eigen::Vector3d half_;
-  Eigen::Isometry3d pose_;
-  Eigen::Isometry3d inverse_;
-};
-
 /// A fixed solid of any shape, given by its signed distance in its own frame (negative inside;
 /// a lower bound of the true distance outside is enough). The shapes of a scene's obstacles
 /// are made by the factories below; tests build tanks and walls from it.
@@ -115,6 +93,12 @@ class FixedSolid : public Solid {
   LocalDistance distance_;
   Eigen::Isometry3d pose_, inverse_;
   double radius_, thinnest_;
+};
+
+/// A fixed box of full extents `size` [m] at `pose` (exact distance).
+class BoxSolid : public FixedSolid {
+ public:
+  BoxSolid(std::string name, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose);
 };
 
 /// Fixed obstacles, centred on `pose`; cylinders and capsules along the local z axis. Sizes
