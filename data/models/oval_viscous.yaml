@@ -3,69 +3,69 @@ version: 3
 container: {name: "oval", hash: "2ae7e61def2db88e"}
 liquid: {name: "viscous", density: 1000, viscosity: 0.01}
 dx_m: 0.005
-runs: 20
-runs_requested: 20
-held_out_runs: 4
+runs: 127
+runs_requested: 127
+held_out_runs: 25
 seed: 1
-samples: 3797
-outflow_samples: 2346
+samples: 22704
+outflow_samples: 13665
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 0.04694579172, b: 2.33632521, c: -1.965961121, d: 0.7567254831, e: -1.749707386, f: 1.512738139}
+    coefficients: {a: 0.1861808015, b: 1.772473838, c: -1.445234162, d: 0.607347929, e: -1.122666294, f: 0.9924458996}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 1788
-      r2: 0.8049229523
-      v_out_rmse_m_s: 0.04234018557
-      v_out_relative_rmse: 0.08197854912
+      samples: 10708
+      r2: 0.820306203
+      v_out_rmse_m_s: 0.04377522401
+      v_out_relative_rmse: 0.08167403108
     held_out:
-      samples: 558
-      r2: 0.6820959494
-      v_out_rmse_m_s: 0.04008317485
-      v_out_relative_rmse: 0.08234214327
-      max_volume_error: 0.178240767
-      mean_volume_error: 0.1372261883
-    cross_validation: {folds: 4, max_volume_error: 0.3111954316, mean_volume_error: 0.1555377964}
+      samples: 2957
+      r2: 0.8115256808
+      v_out_rmse_m_s: 0.04458191274
+      v_out_relative_rmse: 0.0845509856
+      max_volume_error: 0.2415383462
+      mean_volume_error: 0.1512033099
+    cross_validation: {folds: 4, max_volume_error: 0.3206060089, mean_volume_error: 0.1673174585}
   discharge:
-    coefficients: {a: 0.04694579172, b: 2.33632521, c: -1.965961121, d: 0.7567254831, e: -1.749707386, f: 1.512738139}
-    discharge: 0.6240439537
-    discharge_tilt: -0.3368472799
+    coefficients: {a: 0.1861808015, b: 1.772473838, c: -1.445234162, d: 0.607347929, e: -1.122666294, f: 0.9924458996}
+    discharge: 0.6165552144
+    discharge_tilt: -0.3150199723
     lag_seconds: 0
     training:
-      samples: 1788
-      r2: 0.8049229523
-      v_out_rmse_m_s: 0.04234018557
-      v_out_relative_rmse: 0.08197854912
+      samples: 10708
+      r2: 0.820306203
+      v_out_rmse_m_s: 0.04377522401
+      v_out_relative_rmse: 0.08167403108
     held_out:
-      samples: 558
-      r2: 0.6820959494
-      v_out_rmse_m_s: 0.04008317485
-      v_out_relative_rmse: 0.08234214327
-      max_volume_error: 0.0312480987
-      mean_volume_error: 0.02209567557
-    cross_validation: {folds: 4, max_volume_error: 0.08073859615, mean_volume_error: 0.03034218633}
+      samples: 2957
+      r2: 0.8115256808
+      v_out_rmse_m_s: 0.04458191274
+      v_out_relative_rmse: 0.0845509856
+      max_volume_error: 0.05218493753
+      mean_volume_error: 0.0246684598
+    cross_validation: {folds: 4, max_volume_error: 0.05836902156, mean_volume_error: 0.02794749756}
   lagged:
-    coefficients: {a: 0.244491178, b: 1.866157999, c: -1.592201938, d: 1.31220299, e: -4.59185889, f: 2.675456856, sw: -0.4118027859, sw2: 3.595740339, s2w: -0.7100065421}
-    discharge: 0.6983229269
-    discharge_tilt: -0.5541571263
-    discharge_lead: 0.8160247798
-    lag_seconds: 0.06355396842
+    coefficients: {a: 0.5697518015, b: 0.7629611035, c: -0.6916146998, d: 0.6037716508, e: -3.383443338, f: 2.082350195, sw: 0.9710571369, sw2: 2.518718842, s2w: -1.362027128}
+    discharge: 0.6989341215
+    discharge_tilt: -0.4924572807
+    discharge_lead: 0.4830279183
+    lag_seconds: 0.05626417899
     training:
-      samples: 1788
-      r2: 0.8785600424
-      v_out_rmse_m_s: 0.03340646126
-      v_out_relative_rmse: 0.06468118145
+      samples: 10708
+      r2: 0.8795990729
+      v_out_rmse_m_s: 0.03583247032
+      v_out_relative_rmse: 0.06685476456
     held_out:
-      samples: 558
-      r2: 0.7464110444
-      v_out_rmse_m_s: 0.03579968868
-      v_out_relative_rmse: 0.07354265487
-      max_volume_error: 0.02936755364
-      mean_volume_error: 0.01874842817
-    cross_validation: {folds: 4, max_volume_error: 0.03536632597, mean_volume_error: 0.02174746592}
-command: "pourplan identify oval --liquid viscous --runs 20 --dx 0.005 --jobs 2 --samples /tmp/m127b/oval_viscous_samples.json -o /tmp/m127b/oval_viscous.yaml --plots /tmp/m127b/oval_viscous_plots --json (shards merged by: pourplan identify merge /tmp/m127b/oval_viscous_samples.json -o /tmp/refit/oval_viscous_final.yaml)"
-wall_seconds: 268.9741423
-note: "made from 20 pours, fewer than the paper's and the default 127"
+      samples: 2957
+      r2: 0.8740784983
+      v_out_rmse_m_s: 0.03644035114
+      v_out_relative_rmse: 0.06911026053
+      max_volume_error: 0.03936874124
+      mean_volume_error: 0.01935452075
+    cross_validation: {folds: 4, max_volume_error: 0.07207176222, mean_volume_error: 0.02205222881}
+command: "pourplan identify oval --liquid viscous --runs 127 --dx 0.005 --jobs 2 --samples /tmp/vo127/oval_viscous_samples.json -o /tmp/vo127/oval_viscous.yaml --plots /tmp/vo127/plots --json"
+wall_seconds: 3088.821707
+note: ""

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "pourplan/common/math.h"
 #include "pourplan/geometry/container_tables.h"
@@ -73,11 +74,12 @@ TEST(SimulatorTest, RestInACupMovingAtConstantVelocity) {
 }
 
 TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
-  // Two modules, one answer: tilted slowly to 50 deg and held, the simulated cup keeps what
-  // the watershed tables say it holds at 50 deg. It never keeps less (the liquid does not
-  // drain below the lip). It keeps more, today about 10 % more, and that excess does not
-  // shrink with dx (406 ml at dx 5 mm, 400 ml at 3.5 mm, against 364 ml: docs/fluid.md): a
-  // known gap of the simulator issue, still open. The upper bound guards against it growing.
+  // Two modules, one answer: tilted slowly to 50 deg and held until nearly still, the
+  // simulated cup keeps what the watershed tables say it holds at 50 deg, within a few
+  // percent. The last of the excess runs off over the lip as a thin weir for seconds, so the
+  // hold is 7 s: this cup then holds 382 ml against the tables' 364 ml (+5.1 %, still
+  // falling), the built-in cylinder through `pourplan simulate tilt` 369 ml (+1.4 %;
+  // docs/fluid.md). It never keeps less (the liquid does not drain below the lip).
   const geometry::Container c = Cup();
   const double theta = DegToRad(50.0);
   std::vector<double> times;
@@ -103,11 +105,12 @@ TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   const double fill = 0.95 * c.bounding_volume();
   sim.FillSource(fill);
   StepReport r;
-  while (sim.time() < 2.5) r = sim.Step(1.0 / 60);
+  while (sim.time() < 8.0) r = sim.Step(1.0 / 60);
   const double capacity = geometry::ContainerTables::Build(c).Capacity(theta);
   ASSERT_LT(capacity, fill);
+  std::printf("held %.1f ml after 7 s, the tables say %.1f ml\n", r.volume_in_source * 1e6, capacity * 1e6);
   EXPECT_GT(r.volume_in_source, 0.99 * capacity) << "held " << r.volume_in_source * 1e6 << " ml";
-  EXPECT_LT(r.volume_in_source, 1.18 * capacity)
+  EXPECT_LT(r.volume_in_source, 1.06 * capacity)
       << "held " << r.volume_in_source * 1e6 << " ml, tables say " << capacity * 1e6 << " ml";
   EXPECT_EQ(r.counts.in_solid, 0);
 }
