@@ -86,9 +86,10 @@ RunSummary Run(fluid::Simulator& sim, double end_time, const Outputs& o) {
       const double f = (sim.time() - t0) / duration;
       const int bars = static_cast<int>(30 * f);
       const int total = std::max(1, last.counts.total);
-      std::fprintf(stderr, "\r[%-30s] %3.0f%%  t %.2f/%.2f s  step %d  in the source %4.1f%%  in the target %4.1f%%",
-                   std::string(static_cast<std::size_t>(bars), '=').c_str(), 100 * f, sim.time() - t0, duration,
-                   s.steps, 100.0 * last.counts.in_source / total, 100.0 * last.counts.in_target / total);
+      std::fprintf(
+          stderr, "\r[%-30s] %3.0f%%  t %.2f/%.2f s  step %d  in the source %4.1f%%  in the target %4.1f%%",
+          std::string(static_cast<std::size_t>(bars), '=').c_str(), 100 * f, sim.time() - t0, duration,
+          s.steps, 100.0 * last.counts.in_source / total, 100.0 * last.counts.in_target / total);
     }
   }
   if (tty) std::fprintf(stderr, "\n");
@@ -126,14 +127,17 @@ void PrintCounts(const RunSummary& s, const Outputs& o) {
   std::printf(
       "  particles %d: in the source %d (%.1f%%), in the target %d (%.1f%%), in flight or elsewhere %d, "
       "spilled (left the domain) %d, inside solids %d\n",
-      c.total, c.in_source, 100.0 * c.in_source / total, c.in_target, 100.0 * c.in_target / total, c.in_flight,
-      c.spilled, c.in_solid);
+      c.total, c.in_source, 100.0 * c.in_source / total, c.in_target, 100.0 * c.in_target / total,
+      c.in_flight, c.spilled, c.in_solid);
   std::printf("  largest volume drift %.2f%%\n", 100 * s.max_volume_drift);
   if (s.unconverged > 0) std::printf("  pressure solve did not converge in %d steps\n", s.unconverged);
-  if (!o.out_dir.empty()) std::printf("  wrote %s/steps.csv and %d VTK frames\n", o.out_dir.c_str(), s.frames);
+  if (!o.out_dir.empty())
+    std::printf("  wrote %s/steps.csv and %d VTK frames\n", o.out_dir.c_str(), s.frames);
 }
 
-int ExitCode() { return Interrupted() ? static_cast<int>(kExitInterrupted) : static_cast<int>(kExitOk); }
+int ExitCode() {
+  return Interrupted() ? static_cast<int>(kExitInterrupted) : static_cast<int>(kExitOk);
+}
 
 void ValidateOutputs(const Outputs& o) {
   if (!(o.fps > 0)) Bad("--fps", "a frame rate > 0", o.fps);
@@ -149,16 +153,25 @@ struct TiltArgs {
   double dx = 0.005;
   double viscosity = 0.0;
   std::string pivot = "lip";
+  std::string transfer = "flip";
   Outputs out;
 };
 
+fluid::SimulatorOptions::Transfer ParseTransfer(const std::string& text) {
+  if (text == "flip") return fluid::SimulatorOptions::Transfer::kFlip;
+  if (text == "apic") return fluid::SimulatorOptions::Transfer::kApic;
+  throw InputError("--transfer: expected flip or apic, found '" + text + "'");
+}
+
 int RunTilt(const TiltArgs& a) {
   const geometry::Container container = scene::LoadContainerArgument(a.container);
-  if (!(a.fill_fraction > 0 && a.fill_fraction <= 1)) Bad("--fill-fraction", "a fraction in (0, 1]", a.fill_fraction);
+  if (!(a.fill_fraction > 0 && a.fill_fraction <= 1))
+    Bad("--fill-fraction", "a fraction in (0, 1]", a.fill_fraction);
   if (!(a.to_deg >= 0 && a.to_deg <= 180)) Bad("--to-deg", "a tilt in [0, 180] degrees", a.to_deg);
   if (!(a.tilt_seconds > 0)) Bad("--tilt-seconds", "a time > 0 s", a.tilt_seconds);
   if (!(a.hold_seconds >= 0)) Bad("--hold-seconds", "a time >= 0 s", a.hold_seconds);
-  if (!(a.viscosity >= 0 && a.viscosity <= 1e4)) Bad("--viscosity", "a dynamic viscosity in [0, 1e4] Pa s", a.viscosity);
+  if (!(a.viscosity >= 0 && a.viscosity <= 1e4))
+    Bad("--viscosity", "a dynamic viscosity in [0, 1e4] Pa s", a.viscosity);
   ValidateOutputs(a.out);
   if (a.pivot != "lip" && a.pivot != "center") {
     throw InputError("--pivot: expected lip or center, found '" + a.pivot + "'");
@@ -166,6 +179,7 @@ int RunTilt(const TiltArgs& a) {
   fluid::SimulatorOptions options;
   options.dx = a.dx;
   options.viscosity = a.viscosity;
+  options.transfer = ParseTransfer(a.transfer);
   options.Validate();
 
   const fluid::TiltMotion motion =
@@ -179,8 +193,8 @@ int RunTilt(const TiltArgs& a) {
     std::printf("%s\n", SummaryJson(sim, s).dump().c_str());
   } else {
     std::printf("%s: tilted to %.0f deg over %.2f s, held %.2f s, dx %.4g m: %d steps in %.1f s%s\n",
-                container.name().c_str(), a.to_deg, a.tilt_seconds, a.hold_seconds, a.dx, s.steps, s.wall_seconds,
-                Interrupted() ? " (interrupted)" : "");
+                container.name().c_str(), a.to_deg, a.tilt_seconds, a.hold_seconds, a.dx, s.steps,
+                s.wall_seconds, Interrupted() ? " (interrupted)" : "");
     PrintCounts(s, a.out);
   }
   return ExitCode();
@@ -192,6 +206,7 @@ struct SceneArgs {
   std::string poses;
   double dx = std::nan("");              // NaN: the scene's validation.dx_m
   double settle_seconds = std::nan("");  // NaN: the scene's validation.settle_s
+  std::string transfer = "flip";
   Outputs out;
 };
 
@@ -205,13 +220,16 @@ int RunScene(const SceneArgs& a) {
   // The fill is level in the container's frame: the container must start upright.
   const double tilt = RadToDeg(std::acos(std::clamp(poses.poses.front().rotation().col(2).z(), -1.0, 1.0)));
   if (tilt > 2.0) {
-    throw InputError(a.poses + ": first pose: expected the container upright (its axis within 2 deg of world z), "
-                     "found it tilted " + FormatNumber(tilt) + " deg");
+    throw InputError(a.poses +
+                     ": first pose: expected the container upright (its axis within 2 deg of world z), "
+                     "found it tilted " +
+                     FormatNumber(tilt) + " deg");
   }
   fluid::SimulatorOptions options;
   options.dx = dx;
   options.density = sc.liquid.density;
   options.viscosity = sc.liquid.viscosity;
+  options.transfer = ParseTransfer(a.transfer);
   options.Validate();
   const scene::FluidWorld world = scene::BuildFluidWorld(sc, poses.Trajectory(), dx);
   fluid::Simulator sim(options, world.domain, world.source, world.target, world.obstacles);
@@ -222,9 +240,11 @@ int RunScene(const SceneArgs& a) {
     std::printf("%s\n", SummaryJson(sim, s).dump().c_str());
   } else {
     const Eigen::Vector3d size = sim.domain().sizes();
-    std::printf("%s: %zu poses over %.2f s, settled %.2f s, dx %.4g m, domain %.2f x %.2f x %.2f m: %d steps in %.1f s%s\n",
-                sc.name.c_str(), poses.times.size(), poses.times.back() - poses.times.front(), settle, dx, size.x(),
-                size.y(), size.z(), s.steps, s.wall_seconds, Interrupted() ? " (interrupted)" : "");
+    std::printf(
+        "%s: %zu poses over %.2f s, settled %.2f s, dx %.4g m, domain %.2f x %.2f x %.2f m: %d steps in %.1f "
+        "s%s\n",
+        sc.name.c_str(), poses.times.size(), poses.times.back() - poses.times.front(), settle, dx, size.x(),
+        size.y(), size.z(), s.steps, s.wall_seconds, Interrupted() ? " (interrupted)" : "");
     PrintCounts(s, a.out);
   }
   return ExitCode();
@@ -253,8 +273,11 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   tilt->add_option("--hold-seconds", args->hold_seconds, "Time held at the final tilt [s]")
       ->capture_default_str();
   tilt->add_option("--dx", args->dx, "Cell size [m]")->capture_default_str();
-  tilt->add_option("--viscosity", args->viscosity, "Dynamic viscosity [Pa s] (0: inviscid)")->capture_default_str();
+  tilt->add_option("--viscosity", args->viscosity, "Dynamic viscosity [Pa s] (0: inviscid)")
+      ->capture_default_str();
   tilt->add_option("--pivot", args->pivot, "Tilt about the lip or the center")->capture_default_str();
+  tilt->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")
+      ->capture_default_str();
   AddOutputs(tilt, &args->out);
   tilt->callback([action, args] { *action = [args] { return RunTilt(*args); }; });
 
@@ -262,10 +285,13 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   CLI::App* scene = sim->add_subcommand(
       "scene", "Simulate a scene: the source container follows a pose file, then the liquid settles");
   scene->add_option("scene", sargs->scene, "Scene file (YAML)")->required();
-  scene->add_option("--poses", sargs->poses, "Pose file (CSV: t,x,y,z,qw,qx,qy,qz; docs/scene.md)")->required();
+  scene->add_option("--poses", sargs->poses, "Pose file (CSV: t,x,y,z,qw,qx,qy,qz; docs/scene.md)")
+      ->required();
   scene->add_option("--dx", sargs->dx, "Cell size [m] (default: the scene's validation.dx_m)");
   scene->add_option("--settle-seconds", sargs->settle_seconds,
                     "Simulated time after the last pose [s] (default: the scene's validation.settle_s)");
+  scene->add_option("--transfer", sargs->transfer, "Particle-grid transfers: flip or apic")
+      ->capture_default_str();
   AddOutputs(scene, &sargs->out);
   scene->callback([action, sargs] { *action = [sargs] { return RunScene(*sargs); }; });
 }

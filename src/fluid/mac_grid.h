@@ -96,6 +96,37 @@ struct MacGrid {
         }
     return v;
   }
+  // The gradient [1/m] of that interpolant of component a at x (what APIC carries per particle).
+  Eigen::Vector3d InterpolateGradient(const std::vector<double>& f, int a, const Eigen::Vector3d& x) const {
+    Eigen::Vector3d g = (x - origin) / dx - Eigen::Vector3d(0.5, 0.5, 0.5);
+    g[a] += 0.5;
+    int i0[3];
+    double fr[3];
+    bool flat[3];
+    for (int d = 0; d < 3; ++d) {
+      const int n = FaceDim(a, d);
+      const double c = std::clamp(g[d], 0.0, static_cast<double>(n - 1) - 1e-9);
+      i0[d] = std::min(static_cast<int>(c), n - 2 < 0 ? 0 : n - 2);
+      fr[d] = c - i0[d];
+      flat[d] = n == 1;
+      if (flat[d]) {
+        i0[d] = 0;
+        fr[d] = 0.0;
+      }
+    }
+    Eigen::Vector3d grad = Eigen::Vector3d::Zero();
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          if ((di && flat[0]) || (dj && flat[1]) || (dk && flat[2])) continue;
+          const double wx = di ? fr[0] : 1 - fr[0], wy = dj ? fr[1] : 1 - fr[1], wz = dk ? fr[2] : 1 - fr[2];
+          const double sx = di ? 1.0 : -1.0, sy = dj ? 1.0 : -1.0, sz = dk ? 1.0 : -1.0;
+          const double value = f[FaceIndex(a, i0[0] + di, i0[1] + dj, i0[2] + dk)];
+          grad += value * Eigen::Vector3d(flat[0] ? 0.0 : sx * wy * wz, flat[1] ? 0.0 : wx * sy * wz,
+                                          flat[2] ? 0.0 : wx * wy * sz);
+        }
+    return grad / dx;
+  }
   Eigen::Vector3d Velocity(const Eigen::Vector3d& x) const {
     return {Interpolate(face[0], 0, x), Interpolate(face[1], 1, x), Interpolate(face[2], 2, x)};
   }

@@ -116,8 +116,9 @@ struct Simulator::Impl {
   double time = 0.0;
   double particle_volume = 0.0;
   std::vector<Eigen::Vector3d> x, v;
-  std::vector<char> alive;      // false once out of the domain
-  std::vector<char> in_source;  // at the end of the last step
+  std::vector<Eigen::Matrix3d> affine;  // APIC: row a = the gradient of velocity component a [1/s]
+  std::vector<char> alive;              // false once out of the domain
+  std::vector<char> in_source;          // at the end of the last step
   std::vector<char> in_solid;
   std::vector<char> now_in_source;  // scratch of Step
   std::mt19937 rng;
@@ -248,6 +249,7 @@ struct Simulator::Impl {
             if (!inside(p) || SolidDistance(p, time) <= 0.0) continue;
             x.push_back(p);
             v.push_back(source ? source->Velocity(p, time) : Eigen::Vector3d::Zero());
+            affine.push_back(Eigen::Matrix3d::Zero());
             alive.push_back(1);
             in_source.push_back(source && source->InsideBoundingVolume(p, time) ? 1 : 0);
             in_solid.push_back(0);
@@ -492,6 +494,7 @@ struct Simulator::Impl {
   // left invalid for extrapolation. The three components run in parallel, each summing its
   // particles in index order, so the result does not depend on the thread count.
   void TransferToGrid() {
+    const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
     tbb::parallel_for(0, 3, [&](int a) {
       std::vector<double>& sum = grid.face[a];
       std::vector<double>& weight = transfer_weight[a];
@@ -509,6 +512,9 @@ struct Simulator::Impl {
           fr[d] = g[d] - i0[d];
         }
         const double va = v[p][a];
+        // APIC: the particle's velocity at the face, v + c (x_face - x_p); FLIP: v.
+        const Eigen::Vector3d ca =
+            apic ? Eigen::Vector3d(grid.dx * affine[p].row(a).transpose()) : Eigen::Vector3d::Zero();
         for (int dk = 0; dk < 2; ++dk) {
           const int kk = i0[2] + dk;
           if (kk < 0 || kk >= fz) continue;
@@ -522,7 +528,7 @@ struct Simulator::Impl {
               if (ii < 0 || ii >= fx) continue;
               const double w = wjk * (di ? fr[0] : 1 - fr[0]);
               const std::size_t f = grid.FaceIndex(a, ii, jj, kk);
-              sum[f] += w * va;
+              sum[f] += w * (va + ca.x() * (di - fr[0]) + ca.y() * (dj - fr[1]) + ca.z() * (dk - fr[2]));
               weight[f] += w;
             }
           }
@@ -903,6 +909,17 @@ struct Simulator::Impl {
   }
 
   void TransferToParticles() {
+    if (options.transfer == SimulatorOptions::Transfer::kApic) {
+      // APIC: the grid's velocity and its gradient at the particle (that of the trilinear
+      // interpolant, which for multilinear weights is APIC's affine part).
+      tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
+        if (!alive[p]) return;
+        v[p] = grid.Velocity(x[p]);
+        for (int a = 0; a < 3; ++a)
+          affine[p].row(a) = grid.InterpolateGradient(grid.face[a], a, x[p]).transpose();
+      });
+      return;
+    }
     const double alpha = options.flip_ratio;
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
@@ -1071,6 +1088,19 @@ double Simulator::time() const {
 const Eigen::AlignedBox3d& Simulator::domain() const {
   return impl_->domain;
 }
+void Simulator::SetVelocityField(const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& field) {
+  Impl& m = *impl_;
+  const double h = 1e-3 * m.grid.dx;
+  for (std::size_t p = 0; p < m.x.size(); ++p) {
+    m.v[p] = field(m.x[p]);
+    for (int d = 0; d < 3; ++d) {
+      Eigen::Vector3d step = Eigen::Vector3d::Zero();
+      step[d] = h;
+      m.affine[p].col(d) = (field(m.x[p] + step) - field(m.x[p] - step)) / (2 * h);
+    }
+  }
+}
+
 double Simulator::particle_volume() const {
   return impl_->particle_volume;
 }

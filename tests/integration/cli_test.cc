@@ -221,6 +221,9 @@ TEST_F(CliTest, SimulateBadInput) {
   const CliRun p = Pourplan("simulate tilt cylinder --pivot top");
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "pourplan: error: --pivot: expected lip or center, found 'top'\n");
+  const CliRun t = Pourplan("simulate tilt cylinder --transfer mpm");
+  EXPECT_EQ(t.code, 2);
+  EXPECT_EQ(t.err, "pourplan: error: --transfer: expected flip or apic, found 'mpm'\n");
 }
 
 // A pose file that tilts the demo scene's cup to `to_deg` about its lip over the bowl.

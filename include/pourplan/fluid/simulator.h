@@ -23,6 +23,7 @@
 /// Computer Graphics", 2nd ed.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,9 +36,14 @@ struct SimulatorOptions {
   double dx = 0.005;            ///< cell size [m], > 0
   double cfl = 1.0;             ///< the most cells a particle or wall moves in a step, (0, 5]
   double max_dt = 1.0 / 120.0;  ///< longest step [s]
-  double flip_ratio = 0.95;     ///< 0 = PIC, 1 = pure FLIP
-  int particles_per_cell = 8;   ///< seeding density, jittered
-  double density = 1000.0;      ///< [kg/m^3]
+  /// Particle-grid transfers: FLIP blended with PIC by flip_ratio (the paper's solver), or
+  /// APIC (Jiang et al. 2015): each particle carries its velocity's gradient as well, so
+  /// rotation and shear survive the round trip through the grid without FLIP's noise.
+  enum class Transfer { kFlip, kApic };
+  Transfer transfer = Transfer::kFlip;
+  double flip_ratio = 0.95;    ///< kFlip: 0 = PIC, 1 = pure FLIP
+  int particles_per_cell = 8;  ///< seeding density, jittered
+  double density = 1000.0;     ///< [kg/m^3]
   /// Dynamic viscosity [Pa s], >= 0 (0: inviscid). Applied implicitly (backward Euler) in the
   /// stress form div(mu (grad u + grad u^T)), as a variational problem coupling the three
   /// components (Batty & Bridson 2008): no slip at walls, traction-free at the free surface.
@@ -113,6 +119,10 @@ class Simulator {
   double FillSource(double volume);
   /// Seeds liquid in a world box (cells whose centre is in the box and outside all solids).
   double FillBox(const Eigen::AlignedBox3d& box);
+
+  /// Gives every particle the velocity of `field` at its position (and, with APIC, the
+  /// field's gradient there, by central differences): an initial flow for tests and studies.
+  void SetVelocityField(const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& field);
 
   /// Advances by one step of at most `max_dt` [s] (and the CFL limit).
   StepReport Step(double max_dt);

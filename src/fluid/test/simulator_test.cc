@@ -49,6 +49,51 @@ TEST(SimulatorTest, HydrostaticRestInAStaticCup) {
   EXPECT_NEAR(top_inner, top_outer, o.dx);
 }
 
+TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
+  // 300 ml turning as a rigid body at 10 rad/s about the axis of a static round cup. With
+  // free-slip walls nothing but the grid's picture of the round wall exerts a torque about
+  // the axis, so the angular momentum should stay (a real cup's spin-down takes ~20 s). PIC
+  // averages each particle's velocity into the grid and back every step and loses it; APIC
+  // carries the velocity's gradient with each particle and keeps what FLIP keeps. Today all
+  // three lose more than they should (APIC and FLIP about half in 1 s at dx 5 mm, 38 % at
+  // 2.5 mm; no slip 55 %): a known gap of the wall treatment (docs/fluid.md). What is
+  // asserted is the transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
+  auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio) {
+    auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
+                                                PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+    SimulatorOptions o;
+    o.dx = 0.005;
+    o.transfer = transfer;
+    o.flip_ratio = flip_ratio;
+    Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
+    sim.FillSource(300e-6);
+    const double omega = 10.0;
+    sim.SetVelocityField(
+        [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(-omega * x.y(), omega * x.x(), 0); });
+    auto spin = [&] {  // angular momentum about the axis per particle mass [m^2/s]
+      double l = 0.0;
+      for (std::size_t p = 0; p < sim.positions().size(); ++p)
+        l += sim.positions()[p].x() * sim.velocities()[p].y() -
+             sim.positions()[p].y() * sim.velocities()[p].x();
+      return l;
+    };
+    const double start = spin();
+    const int total = sim.Count().total;
+    StepReport r;
+    while (sim.time() < 1.0) r = sim.Step(1.0 / 60);
+    EXPECT_EQ(r.counts.in_source, total);
+    EXPECT_EQ(r.counts.in_solid, 0);
+    return spin() / start;
+  };
+  const double apic = spun(SimulatorOptions::Transfer::kApic, 0.0);
+  const double pic = spun(SimulatorOptions::Transfer::kFlip, 0.0);
+  const double flip = spun(SimulatorOptions::Transfer::kFlip, 0.95);
+  std::printf("angular momentum kept after 1 s: APIC %.3f, PIC %.3f, FLIP 0.95 %.3f\n", apic, pic, flip);
+  EXPECT_NEAR(apic, flip, 0.05);
+  EXPECT_GT(apic, 3 * pic);
+  EXPECT_GT(apic, 0.45);  // against the wall losses growing
+}
+
 TEST(SimulatorTest, RestInACupMovingAtConstantVelocity) {
   // The same cup carried sideways at 0.2 m/s: relative to the cup the liquid stays at rest.
   const Eigen::Vector3d velocity(0.2, 0.0, 0.0);
@@ -77,10 +122,11 @@ TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // Two modules, one answer: tilted slowly to 50 deg and held until nearly still, the
   // simulated cup keeps what the watershed tables say it holds at 50 deg, within a few
   // percent. The last of the excess runs off over the lip as a thin weir for seconds, so the
-  // hold is 7 s: this cup then holds 382 ml against the tables' 364 ml (+5.1 %, still
-  // falling), the built-in cylinder through `pourplan simulate tilt` 369 ml (+1.4 %;
-  // docs/fluid.md). It never keeps less (the liquid does not drain below the lip).
-  const geometry::Container c = Cup();
+  // hold is 7 s: the cup then holds 372 ml against the tables' 364 ml (+2.4 %, still falling
+  // by 2-3 ml/s; 369 ml through `pourplan simulate tilt`; with 4 mm walls and a 5 mm base,
+  // 382 ml: docs/fluid.md). It never keeps less (the liquid does not drain below the lip).
+  // The built-in cylinder: 4 cm radius, 12 cm high, 3 mm walls, a 4 mm base.
+  const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double theta = DegToRad(50.0);
   std::vector<double> times;
   std::vector<Eigen::Isometry3d> poses;
@@ -110,7 +156,7 @@ TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   ASSERT_LT(capacity, fill);
   std::printf("held %.1f ml after 7 s, the tables say %.1f ml\n", r.volume_in_source * 1e6, capacity * 1e6);
   EXPECT_GT(r.volume_in_source, 0.99 * capacity) << "held " << r.volume_in_source * 1e6 << " ml";
-  EXPECT_LT(r.volume_in_source, 1.06 * capacity)
+  EXPECT_LT(r.volume_in_source, 1.04 * capacity)
       << "held " << r.volume_in_source * 1e6 << " ml, tables say " << capacity * 1e6 << " ml";
   EXPECT_EQ(r.counts.in_solid, 0);
 }
