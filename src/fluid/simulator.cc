@@ -1088,6 +1088,7 @@ double Simulator::time() const {
 const Eigen::AlignedBox3d& Simulator::domain() const {
   return impl_->domain;
 }
+
 void Simulator::SetVelocityField(const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& field) {
   Impl& m = *impl_;
   const double h = 1e-3 * m.grid.dx;
