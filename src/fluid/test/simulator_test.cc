@@ -54,10 +54,11 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // free-slip walls nothing but the grid's picture of the round wall exerts a torque about
   // the axis, so the angular momentum should stay (a real cup's spin-down takes ~20 s). PIC
   // averages each particle's velocity into the grid and back every step and loses it; APIC
-  // carries the velocity's gradient with each particle and keeps what FLIP keeps. Today all
-  // three lose more than they should (APIC and FLIP about half in 1 s at dx 5 mm, 38 % at
-  // 2.5 mm; no slip 55 %): a known gap of the wall treatment (docs/fluid.md). What is
-  // asserted is the transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
+  // carries the velocity's gradient with each particle and keeps what FLIP keeps. All three
+  // lose more than a real cup (APIC and FLIP about half in 1 s): mostly the splitting of a
+  // step into advection and projection, omega^2 dt / 2 per second (measured 45 dt), the rest
+  // the round wall on the grid (docs/fluid.md, a known gap). What is asserted is the
+  // transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
   auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio) {
     auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
                                                 PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
