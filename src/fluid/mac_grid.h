@@ -70,22 +70,30 @@ struct MacGrid {
   }
   Eigen::Vector3d NodePosition(int i, int j, int k) const { return origin + dx * Eigen::Vector3d(i, j, k); }
 
-  // Trilinear interpolation of a face field of component a at world point x.
-  double Interpolate(const std::vector<double>& f, int a, const Eigen::Vector3d& x) const {
+  // The trilinear stencil of component a's faces at world point x: the lower corner i0, the
+  // fractions fr along each axis, and which axes are one face wide (flat: fraction 0).
+  void FaceStencil(int a, const Eigen::Vector3d& x, int i0[3], double fr[3], bool flat[3]) const {
     Eigen::Vector3d g = (x - origin) / dx - Eigen::Vector3d(0.5, 0.5, 0.5);
     g[a] += 0.5;
-    int i0[3];
-    double fr[3];
     for (int d = 0; d < 3; ++d) {
       const int n = FaceDim(a, d);
       const double c = std::clamp(g[d], 0.0, static_cast<double>(n - 1) - 1e-9);
       i0[d] = std::min(static_cast<int>(c), n - 2 < 0 ? 0 : n - 2);
       fr[d] = c - i0[d];
-      if (n == 1) {
+      flat[d] = n == 1;
+      if (flat[d]) {
         i0[d] = 0;
         fr[d] = 0.0;
       }
     }
+  }
+
+  // Trilinear interpolation of a face field of component a at world point x.
+  double Interpolate(const std::vector<double>& f, int a, const Eigen::Vector3d& x) const {
+    int i0[3];
+    double fr[3];
+    bool flat[3];
+    FaceStencil(a, x, i0, fr, flat);
     double v = 0.0;
     for (int dk = 0; dk < 2; ++dk)
       for (int dj = 0; dj < 2; ++dj)
@@ -98,22 +106,10 @@ struct MacGrid {
   }
   // The gradient [1/m] of that interpolant of component a at x (what APIC carries per particle).
   Eigen::Vector3d InterpolateGradient(const std::vector<double>& f, int a, const Eigen::Vector3d& x) const {
-    Eigen::Vector3d g = (x - origin) / dx - Eigen::Vector3d(0.5, 0.5, 0.5);
-    g[a] += 0.5;
     int i0[3];
     double fr[3];
     bool flat[3];
-    for (int d = 0; d < 3; ++d) {
-      const int n = FaceDim(a, d);
-      const double c = std::clamp(g[d], 0.0, static_cast<double>(n - 1) - 1e-9);
-      i0[d] = std::min(static_cast<int>(c), n - 2 < 0 ? 0 : n - 2);
-      fr[d] = c - i0[d];
-      flat[d] = n == 1;
-      if (flat[d]) {
-        i0[d] = 0;
-        fr[d] = 0.0;
-      }
-    }
+    FaceStencil(a, x, i0, fr, flat);
     Eigen::Vector3d grad = Eigen::Vector3d::Zero();
     for (int dk = 0; dk < 2; ++dk)
       for (int dj = 0; dj < 2; ++dj)
