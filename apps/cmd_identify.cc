@@ -279,6 +279,9 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
       auto& f = j["forms"][model::ToString(form)];
       f["lag_seconds"] = m.Form(form).coefficients.lag_seconds;
       f["discharge_lead"] = m.Form(form).coefficients.discharge_lead;
+      f["spin_head"] = m.Form(form).coefficients.spin_head;
+      f["slosh_frequency"] = m.Form(form).coefficients.slosh_frequency;
+      f["slosh_damping"] = m.Form(form).coefficients.slosh_damping;
       f["training_r2"] = q->training.r2;
       f["training_v_out_relative_rmse"] = q->training.relative_rmse;
       if (q->held_out) {
@@ -302,9 +305,18 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
               m.outflow_samples, FormatNumber(m.dx).c_str(), output.c_str());
   for (model::ModelForm f : scene::kModelForms) line(model::ToString(f), m.Form(f).quality);
   const model::ModelCoefficients& lagged = m.Form(model::ModelForm::kLagged).coefficients;
-  std::printf("  uses: %s (lagged: kappa = %.3f %+.3f w %+.3f (theta - phi), tau %.3f s); %.0f s in all\n",
-              model::ToString(m.use), lagged.discharge, lagged.discharge_tilt, lagged.discharge_lead,
-              lagged.lag_seconds, m.wall_seconds);
+  char lag[96];
+  if (lagged.slosh_frequency > 0) {
+    std::snprintf(lag, sizeof lag, "second-order lag: omega %.1f rad/s, zeta %.2f", lagged.slosh_frequency,
+                  lagged.slosh_damping);
+  } else {
+    std::snprintf(lag, sizeof lag, "tau %.3f s", lagged.lag_seconds);
+  }
+  std::printf(
+      "  uses: %s (lagged: kappa = %.3f %+.3f w %+.3f (theta - phi), %s, centrifugal head %s); %.0f s in "
+      "all\n",
+      model::ToString(m.use), lagged.discharge, lagged.discharge_tilt, lagged.discharge_lead, lag,
+      lagged.spin_head > 0 ? "in" : "off", m.wall_seconds);
   return kExitOk;
 }
 

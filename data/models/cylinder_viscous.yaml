@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 3
+version: 4
 container: {name: "cylinder", hash: "fa2564389b154dc3"}
 liquid: {name: "viscous", density: 1000, viscosity: 0.01}
 dx_m: 0.005
@@ -48,24 +48,27 @@ forms:
       mean_volume_error: 0.04114606176
     cross_validation: {folds: 4, max_volume_error: 0.09825811626, mean_volume_error: 0.04076830259}
   lagged:
-    coefficients: {a: -0.03578492919, b: 2.585758092, c: -1.825231911, d: 2.678837909, e: -9.469128319, f: 9.115182552, sw: -4.049004143, sw2: 3.684079616, s2w: 3.484597246}
-    discharge: 0.5423631392
-    discharge_tilt: -0.7973316857
-    discharge_lead: 0.5589221408
-    lag_seconds: 0.08436123164
+    coefficients: {a: 0.1205359641, b: 2.084427817, c: -1.4220106, d: 3.165370306, e: -10.16670144, f: 9.185134184, sw: -5.548885246, sw2: 4.961091457, s2w: 4.4783384}
+    discharge: 0.5360490386
+    discharge_tilt: -0.8107687074
+    discharge_lead: 0.667275172
+    spin_head: 1
+    slosh_frequency: 11.85036831
+    slosh_damping: 0.5296500242
+    lag_seconds: 0
     training:
       samples: 10558
-      r2: 0.8521857968
-      v_out_rmse_m_s: 0.0547597899
-      v_out_relative_rmse: 0.0882466699
+      r2: 0.8618770055
+      v_out_rmse_m_s: 0.05293424004
+      v_out_relative_rmse: 0.08530475403
     held_out:
       samples: 2859
-      r2: 0.8665286021
-      v_out_rmse_m_s: 0.05169139201
-      v_out_relative_rmse: 0.08457274843
-      max_volume_error: 0.05318936802
-      mean_volume_error: 0.02967198464
-    cross_validation: {folds: 4, max_volume_error: 0.06807700796, mean_volume_error: 0.02935748095}
-command: "pourplan identify cylinder --liquid viscous --runs 127 --dx 0.005 --jobs 2 --samples /tmp/v127/cylinder_viscous_samples.json -o /tmp/v127/cylinder_viscous.yaml --plots /tmp/v127/plots --json"
-wall_seconds: 1414.427025
+      r2: 0.8652734698
+      v_out_rmse_m_s: 0.05193386989
+      v_out_relative_rmse: 0.08496946866
+      max_volume_error: 0.05927235157
+      mean_volume_error: 0.02636978068
+    cross_validation: {folds: 4, max_volume_error: 0.054862701, mean_volume_error: 0.02547974287}
+command: "pourplan identify cylinder --liquid viscous --runs 127 --dx 0.005 --jobs 2 --samples /tmp/v127/cylinder_viscous_samples.json -o /tmp/v127/cylinder_viscous.yaml --plots /tmp/v127/plots --json (shards merged by: pourplan identify merge /tmp/v127/cylinder_viscous_samples.json -o /tmp/s7/ship2/cylinder_viscous.yaml --plots /tmp/s7/ship2/cylinder_viscous_plots --json)"
+wall_seconds: 1442.691888
 note: ""

@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 3
+version: 4
 container: {name: "cylinder", hash: "fa2564389b154dc3"}
 liquid: {name: "water", density: 1000, viscosity: 0.001}
 dx_m: 0.005
@@ -48,24 +48,27 @@ forms:
       mean_volume_error: 0.04015826683
     cross_validation: {folds: 4, max_volume_error: 0.09871909494, mean_volume_error: 0.03991673582}
   lagged:
-    coefficients: {a: -0.04252932032, b: 2.641647647, c: -1.895658044, d: 2.62026435, e: -9.397151708, f: 9.161942631, sw: -3.856754841, sw2: 3.450997361, s2w: 3.409258603}
-    discharge: 0.5481150545
-    discharge_tilt: -0.7949416551
-    discharge_lead: 0.5275709193
-    lag_seconds: 0.07997501772
+    coefficients: {a: 0.09405986465, b: 2.203739606, c: -1.544104237, d: 2.999165834, e: -9.95711341, f: 9.208264538, sw: -5.052323146, sw2: 4.499601197, s2w: 4.207004188}
+    discharge: 0.5417117047
+    discharge_tilt: -0.8073964621
+    discharge_lead: 0.6377972497
+    spin_head: 1
+    slosh_frequency: 12.3337983
+    slosh_damping: 0.5219183417
+    lag_seconds: 0
     training:
       samples: 10520
-      r2: 0.8570231328
-      v_out_rmse_m_s: 0.05424356176
-      v_out_relative_rmse: 0.08740873326
+      r2: 0.8666238239
+      v_out_rmse_m_s: 0.05239072895
+      v_out_relative_rmse: 0.08442305601
     held_out:
       samples: 2850
-      r2: 0.8681584313
-      v_out_rmse_m_s: 0.05170411858
-      v_out_relative_rmse: 0.08451833274
-      max_volume_error: 0.05236062666
-      mean_volume_error: 0.02933842502
-    cross_validation: {folds: 4, max_volume_error: 0.0652861992, mean_volume_error: 0.0289968042}
-command: "pourplan identify cylinder --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/cylinder_water_samples.json -o /tmp/m127b/cylinder_water.yaml --plots /tmp/m127b/cylinder_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/cylinder_water_samples.json -o /tmp/refit/cylinder_water_final.yaml)"
-wall_seconds: 1328.320946
+      r2: 0.8677561709
+      v_out_rmse_m_s: 0.05178293544
+      v_out_relative_rmse: 0.08464717102
+      max_volume_error: 0.05919687387
+      mean_volume_error: 0.02587690256
+    cross_validation: {folds: 4, max_volume_error: 0.05249896742, mean_volume_error: 0.0253769285}
+command: "pourplan identify cylinder --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/cylinder_water_samples.json -o /tmp/m127b/cylinder_water.yaml --plots /tmp/m127b/cylinder_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/cylinder_water_samples.json -o /tmp/s7/ship2/cylinder_water.yaml --plots /tmp/s7/ship2/cylinder_water_plots --json)"
+wall_seconds: 1365.190288
 note: ""

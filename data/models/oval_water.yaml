@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 3
+version: 4
 container: {name: "oval", hash: "2ae7e61def2db88e"}
 liquid: {name: "water", density: 1000, viscosity: 0.001}
 dx_m: 0.005
@@ -48,24 +48,27 @@ forms:
       mean_volume_error: 0.02469301982
     cross_validation: {folds: 4, max_volume_error: 0.05862512726, mean_volume_error: 0.028327057}
   lagged:
-    coefficients: {a: 0.6166891329, b: 0.6503693859, c: -0.6333038, d: 0.469127112, e: -3.235459998, f: 1.989981293, sw: 1.307182396, sw2: 2.406768245, s2w: -1.59489611}
-    discharge: 0.7037325972
-    discharge_tilt: -0.4961281932
-    discharge_lead: 0.3987748888
-    lag_seconds: 0.05138839559
+    coefficients: {a: 0.5940265563, b: 0.7353891103, c: -0.7059439864, d: 0.4946875575, e: -3.302170446, f: 2.047397342, sw: 1.237882454, sw2: 2.457602045, s2w: -1.535646281}
+    discharge: 0.7053933196
+    discharge_tilt: -0.5003779788
+    discharge_lead: 0.4070798899
+    spin_head: 1
+    slosh_frequency: 0
+    slosh_damping: 0
+    lag_seconds: 0.05362231968
     training:
       samples: 10771
-      r2: 0.8775682448
-      v_out_rmse_m_s: 0.03608358437
-      v_out_relative_rmse: 0.06742253732
+      r2: 0.8756852954
+      v_out_rmse_m_s: 0.03636000089
+      v_out_relative_rmse: 0.06793902434
     held_out:
       samples: 2942
-      r2: 0.8725001207
-      v_out_rmse_m_s: 0.03653569003
-      v_out_relative_rmse: 0.0693630047
-      max_volume_error: 0.04400222366
-      mean_volume_error: 0.02066305343
-    cross_validation: {folds: 4, max_volume_error: 0.07080207039, mean_volume_error: 0.02337607475}
-command: "pourplan identify oval --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/oval_water_samples.json -o /tmp/m127b/oval_water.yaml --plots /tmp/m127b/oval_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/oval_water_samples.json -o /tmp/refit/oval_water_final.yaml)"
-wall_seconds: 1465.708041
+      r2: 0.8696260269
+      v_out_rmse_m_s: 0.03694518772
+      v_out_relative_rmse: 0.07014043603
+      max_volume_error: 0.04431616895
+      mean_volume_error: 0.02061452057
+    cross_validation: {folds: 4, max_volume_error: 0.07263438775, mean_volume_error: 0.02313007633}
+command: "pourplan identify oval --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/oval_water_samples.json -o /tmp/m127b/oval_water.yaml --plots /tmp/m127b/oval_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/oval_water_samples.json -o /tmp/s7/ship2/oval_water.yaml --plots /tmp/s7/ship2/oval_water_plots --json)"
+wall_seconds: 1498.175897
 note: ""

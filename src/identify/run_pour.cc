@@ -52,6 +52,7 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
   const MonotoneProfile profile = spec.Profile();
   const fluid::TiltMotion motion = fluid::MakeTiltMotion(
       container, [&](double t) { return profile(t); }, spec.tilt_seconds, spec.pivot, dx, kStreamRoom);
+  const Eigen::Vector3d pivot = fluid::TiltPivotPoint(container, spec.pivot);
   fluid::SimulatorOptions o;
   o.dx = dx;
   o.density = liquid.density;
@@ -94,6 +95,7 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
     const geometry::TableSample t = tables.Lookup(s.theta, std::min(vol, tables.bounding_volume()));
     s.dh_table = t.dh_m;
     s.area = t.area_m2;
+    s.pivot = {pivot.x(), pivot.z()};
     const auto& x = sim.positions();
     in_b.resize(x.size());
     const Eigen::Isometry3d pose = cup->StateAt(r.time).pose;

@@ -119,7 +119,8 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
   if (auto problem = geometry::CheckContainerSpec(s.container)) {
     throw InputError(where + ": container." + problem->field + ": " + problem->message);
   }
-  if (geometry::Container(s.container).content_hash() != s.container_hash) {
+  const geometry::Container built(s.container);
+  if (built.content_hash() != s.container_hash) {
     throw InputError(where + ": container.hash: expected the hash of the recorded geometry, found " +
                      s.container_hash);
   }
@@ -144,7 +145,11 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
     p.spec.tilt_seconds = number(q, "tilt_seconds", at);
     p.spec.hold_seconds = number(q, "hold_seconds", at);
     p.spec.fill_fraction = number(q, "fill_fraction", at);
-    p.spec.pivot = text(q, "pivot", at) == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
+    const std::string pivot = text(q, "pivot", at);
+    if (pivot != "lip" && pivot != "center")
+      throw InputError(where + ": " + at + "pivot: expected lip or center, found '" + pivot + "'");
+    p.spec.pivot = pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
+    const Eigen::Vector3d turn = fluid::TiltPivotPoint(built, p.spec.pivot);
     p.spec.knot_times = need(q, "knot_times", at).get<std::vector<double>>();
     p.spec.knot_thetas = need(q, "knot_thetas", at).get<std::vector<double>>();
     p.seeded_volume = number(q, "seeded_volume_m3", at);
@@ -179,6 +184,7 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
       m.dh_table = col(8);
       m.dh_dynamic = col(9);
       m.area = col(10);
+      m.pivot = {turn.x(), turn.z()};
       p.samples.push_back(m);
     }
     s.pours.push_back(std::move(p));

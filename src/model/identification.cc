@@ -36,19 +36,26 @@ struct SpeedInput {
 std::vector<SpeedInput> SpeedInputs(const ModelCoefficients& m, const std::vector<PourSample>& samples,
                                     const geometry::ContainerTables* tables) {
   std::vector<SpeedInput> in(samples.size());
-  const bool lagged = m.form == ModelForm::kLagged && m.lag_seconds > 0;
+  const bool lagged = m.HasLag();
   if (lagged && tables == nullptr)
     throw InputError("identification: the lagged form needs the container's tables");
-  double phi = 0.0;
+  LiquidTilt tilt;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const PourSample& s = samples[i];
     if (!lagged) {
       in[i] = {s.theta, s.dh_table, s.area};
       continue;
     }
-    if (i == 0 || samples[i - 1].pour != s.pour) phi = s.theta;
-    phi = m.NextLiquidTilt(phi, s.theta, s.dt);
-    const geometry::TableSample t = tables->Lookup(phi, std::min(s.vol_before, tables->bounding_volume()));
+    const bool first = i == 0 || samples[i - 1].pour != s.pour;
+    if (first) tilt = {s.theta, 0.0};
+    StepLiquidTilt(m, &tilt, s.theta, s.dt);
+    const double phi = tilt.phi;
+    double vol = std::min(s.vol_before, tables->bounding_volume());
+    if (m.spin_head != 0 && s.pivot.allFinite()) {  // as Rollout reads the tables
+      const double omega = first ? 0.0 : (s.theta - samples[i - 1].theta) / s.dt;
+      vol = HeadShiftedVolume(*tables, phi, vol, m.spin_head * SpinHead(*tables, s.theta, omega, s.pivot));
+    }
+    const geometry::TableSample t = tables->Lookup(phi, vol);
     in[i] = {phi, t.dh_m, t.area_m2, s.theta - phi};
   }
   return in;
@@ -269,15 +276,25 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
   }
   ModelCoefficients m;
   m.form = form;
+  // The lagged form takes in the centrifugal head (its physical size) where every sample
+  // knows the point its container turned about.
+  const bool pivots =
+      std::all_of(samples.begin(), samples.end(), [](const PourSample& s) { return s.pivot.allFinite(); });
+  const double spin_head = form == ModelForm::kLagged && pivots ? 1.0 : 0.0;
+  m.spin_head = spin_head;
   if (form == ModelForm::kPaper) {
     m.g = FitSpeed(samples, SpeedInputs(m, samples, tables), SpeedTerms(form));
   } else {
     const std::vector<std::vector<PourSample>> pours = SplitPours(samples);
-    // For a lag tau: g on what the liquid sees through it, then kappa; the replay error.
-    auto fit_at = [&](double tau, ModelCoefficients* out) {
+    // For a lag (tau, or omega and zeta of the second-order one): g on what the liquid
+    // sees through it, then kappa; the replay error.
+    auto fit_at = [&](double tau, ModelCoefficients* out, double omega = 0.0, double zeta = 0.0) {
       ModelCoefficients trial;
       trial.form = form;
       trial.lag_seconds = tau;
+      trial.slosh_frequency = omega;
+      trial.slosh_damping = zeta;
+      trial.spin_head = spin_head;
       const std::vector<SpeedInput> in = SpeedInputs(trial, samples, tables);
       trial.g = FitSpeed(samples, in, SpeedTerms(form));
       const double cost = FitDischarge(samples, in, *tables, pours, &trial);
@@ -315,6 +332,38 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
         NelderMead([&](const Eigen::VectorXd& v) { return ReplayCost(*tables, model_at(v), pours); }, x0,
                    0.05, lagged ? 200 : 80);
     m = model_at(x);
+    if (lagged) {
+      // Then the second-order lag the same way: omega by golden-section search over log omega
+      // in [3, 80] rad/s at zeta 0.5 (g and kappa fitted at each), then (log omega, zeta)
+      // refined with kappa's coefficients on the replay error, g refitted at each trial. Kept
+      // only where it replays the training pours enough better to pay for its extra unknown
+      // (below): a liquid that follows a first-order lag keeps the simpler model. On the
+      // 127-pour cylinder samples it took the worst pour judged by a model that did not see
+      // it from 6.8 % to 5.9 % (docs/identify.md).
+      const double first_order = ReplayCost(*tables, m, pours);
+      const double log_omega = GoldenMinimum([&](double v) { return fit_at(0.0, nullptr, std::exp(v), 0.5); },
+                                             std::log(3.0), std::log(80.0), 25);
+      ModelCoefficients start;
+      fit_at(0.0, &start, std::exp(log_omega), 0.5);
+      Eigen::VectorXd y0(2 + k0.size());
+      y0(0) = log_omega;
+      y0(1) = 0.5;
+      y0.tail(k0.size()) = KappaOf(start);
+      auto slosh_at = [&](const Eigen::VectorXd& y) {
+        ModelCoefficients trial = start;
+        trial.slosh_frequency = std::exp(std::clamp(y(0), std::log(3.0), std::log(80.0)));
+        trial.slosh_damping = std::clamp(y(1), 0.1, 2.0);
+        trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
+        return WithKappa(trial, y.tail(k0.size()));
+      };
+      const Eigen::VectorXd y = NelderMead(
+          [&](const Eigen::VectorXd& v) { return ReplayCost(*tables, slosh_at(v), pours); }, y0, 0.1, 250);
+      const ModelCoefficients second_order = slosh_at(y);
+      // Akaike's criterion with one observation per pour (a pour's samples are far from
+      // independent): its one more unknown must lower n log(cost) by more than 2.
+      const double n = static_cast<double>(pours.size());
+      if (ReplayCost(*tables, second_order, pours) < std::exp(-2.0 / n) * first_order) m = second_order;
+    }
   }
   if (quality != nullptr) *quality = EvaluateSpeed(m, samples, tables);
   return m;
@@ -324,12 +373,17 @@ VolumeReplay ReplayVolume(const geometry::ContainerTables& tables, const ModelCo
                           const std::vector<PourSample>& pour_samples) {
   if (pour_samples.empty()) throw InputError("identification: replay of a pour without samples");
   std::vector<double> theta, dt;
+  std::vector<Eigen::Vector2d> pivot;
+  bool pivots = true;
   for (const auto& s : pour_samples) {
     theta.push_back(s.theta);
     dt.push_back(s.dt);
+    pivot.push_back(s.pivot);
+    pivots = pivots && s.pivot.allFinite();
   }
+  if (!pivots) pivot.clear();
   const double vol0 = pour_samples.front().vol_before;
-  const auto steps = Rollout(tables, m, theta, dt, std::min(vol0, tables.bounding_volume()));
+  const auto steps = Rollout(tables, m, theta, dt, std::min(vol0, tables.bounding_volume()), pivot);
   VolumeReplay r;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     r.time.push_back(pour_samples[i].time);

@@ -47,7 +47,12 @@ void WriteForm(std::ostringstream& o, const char* name, const model::ModelCoeffi
   o << "}\n"
     << "    discharge: " << Num(c.discharge) << "\n"
     << "    discharge_tilt: " << Num(c.discharge_tilt) << "\n";
-  if (c.form == model::ModelForm::kLagged) o << "    discharge_lead: " << Num(c.discharge_lead) << "\n";
+  if (c.form == model::ModelForm::kLagged) {
+    o << "    discharge_lead: " << Num(c.discharge_lead) << "\n"
+      << "    spin_head: " << Num(c.spin_head) << "\n"
+      << "    slosh_frequency: " << Num(c.slosh_frequency) << "\n"
+      << "    slosh_damping: " << Num(c.slosh_damping) << "\n";
+  }
   o << "    lag_seconds: " << Num(c.lag_seconds) << "\n"
     << "    training:\n";
   WriteQuality(o, "      ", q.training);
@@ -82,9 +87,10 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
   const char* name = model::ToString(form);
   const std::string key = std::string("forms.") + name;
   const YAML::Node node = in.Require(forms, "forms", name);
-  in.ExpectMap(node, key,
-               {"coefficients", "discharge", "discharge_tilt", "discharge_lead", "lag_seconds", "training",
-                "held_out", "cross_validation"});
+  in.ExpectMap(
+      node, key,
+      {"coefficients", "discharge", "discharge_tilt", "discharge_lead", "spin_head", "slosh_frequency",
+       "slosh_damping", "lag_seconds", "training", "held_out", "cross_validation"});
   const std::string ck = key + ".coefficients";
   const YAML::Node co = in.Require(node, key, "coefficients");
   in.ExpectMap(co, ck, {"a", "b", "c", "d", "e", "f", "sw", "sw2", "s2w"});
@@ -102,6 +108,20 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
     }
     if (node["discharge_lead"])
       c->discharge_lead = in.Number(node["discharge_lead"], key + ".discharge_lead");
+    if (node["spin_head"]) {  // absent before version 4: 0, no centrifugal head
+      c->spin_head = in.Number(node["spin_head"], key + ".spin_head");
+      if (!(c->spin_head >= 0 && c->spin_head <= 2))
+        in.Fail(node["spin_head"], key + ".spin_head", "expected a gain in [0, 2] (1: the physical head)");
+    }
+    if (node["slosh_frequency"]) {  // absent before version 4: 0, the first-order lag
+      c->slosh_frequency = in.Number(node["slosh_frequency"], key + ".slosh_frequency");
+      if (!(c->slosh_frequency >= 0))
+        in.Fail(node["slosh_frequency"], key + ".slosh_frequency", "expected a frequency >= 0 rad/s");
+      const YAML::Node damping = in.Require(node, key, "slosh_damping");
+      c->slosh_damping = in.Number(damping, key + ".slosh_damping");
+      if (c->slosh_frequency > 0 && !(c->slosh_damping > 0))
+        in.Fail(damping, key + ".slosh_damping", "expected a damping ratio > 0");
+    }
   }
   c->discharge = in.Number(in.Require(node, key, "discharge"), key + ".discharge");
   c->discharge_tilt = in.Number(in.Require(node, key, "discharge_tilt"), key + ".discharge_tilt");
@@ -141,7 +161,7 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
 void SaveModelFile(const ModelFile& m, const fs::path& path) {
   std::ostringstream o;
   o << "# pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model\n"
-    << "version: 3\n"
+    << "version: 4\n"
     << "container: {name: " << Quote(m.container_name) << ", hash: " << Quote(m.container_hash) << "}\n"
     << "liquid: {name: " << Quote(m.liquid.name) << ", density: " << Num(m.liquid.density)
     << ", viscosity: " << Num(m.liquid.viscosity) << "}\n"
@@ -171,10 +191,11 @@ ModelFile LoadModelFile(const fs::path& path) {
   const YAML::Node version = in.Require(root, "", "version");
   // Version 1 (two forms, no lag) is not read: its samples can be refitted with
   // `pourplan identify merge SAMPLES -o MODEL`. Version 2 is version 3 without the lagged
-  // form's cross terms and lead term (read as 0: the model it was fitted as).
+  // form's cross terms and lead term, version 3 is version 4 without its centrifugal head
+  // (read as 0: the model it was fitted as).
   const int v = in.Integer(version, "version");
-  if (v != 2 && v != 3)
-    in.Fail(version, "version", "expected 2 or 3 (remake older models with pourplan identify merge)");
+  if (v < 2 || v > 4)
+    in.Fail(version, "version", "expected 2, 3 or 4 (remake older models with pourplan identify merge)");
   ModelFile m;
   const YAML::Node c = in.Require(root, "", "container");
   in.ExpectMap(c, "container", {"name", "hash"});

@@ -85,6 +85,8 @@ class ContainerTables {
   double LipLevel(double theta) const;
 
   double bounding_volume() const { return bounding_volume_; }
+  double height() const { return height_; }            ///< H: the lip's height [m]
+  double lip_radius() const { return lip_radius_; }    ///< R_lip [m]
   double theta_step() const { return theta_step_; }    ///< [rad]
   double volume_step() const { return volume_step_; }  ///< [m^3]
   int theta_samples() const { return n_theta_; }

@@ -4,6 +4,8 @@
 /// pours in, coefficients and their errors out. Pure numerics: the pours themselves are made
 /// by the identify module with the full simulator.
 
+#include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,9 @@ struct PourSample {
   double dh_table = 0.0;    ///< dh(theta, vol_before) from the tables [m]
   double dh_dynamic = 0.0;  ///< dh from a cubic fit to the free surface at the lip (NaN if none) [m]
   double area = 0.0;        ///< A(theta, vol_before) from the tables [m^2]
+  /// The point the container turns about ([x, z], container frame; fixed in the world), for
+  /// the lagged form's centrifugal head; NaN where not known (then no centrifugal head).
+  Eigen::Vector2d pivot = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 /// Samples where liquid leaves (left > 0): the ones Eq. LSR fits.

@@ -57,6 +57,12 @@ TEST(SampleFileTest, RoundTripKeepsEverySampleAndNaN) {
   EXPECT_TRUE(std::isnan(r.pours[0].samples[1].v_out));
   EXPECT_TRUE(std::isnan(r.pours[0].samples[2].dh_dynamic));
   EXPECT_EQ(r.pours[0].samples[2].left, 2);
+  // Each sample knows the point its pour turned about (for the centrifugal head).
+  for (const auto& p : r.pours) {
+    const Eigen::Vector2d expected =
+        p.spec.pivot == fluid::TiltPivot::kLip ? Eigen::Vector2d(0.04, 0.12) : Eigen::Vector2d(0.0, 0.06);
+    for (const auto& m : p.samples) EXPECT_EQ(m.pivot, expected);
+  }
 }
 
 TEST(SampleFileTest, MergeJoinsShardsAndRefusesMismatches) {
@@ -82,6 +88,22 @@ TEST(SampleFileTest, MalformedFilesAreRefusedWithTheKey) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("container.name: expected a string"), std::string::npos) << e.what();
+  }
+  // A pivot other than lip or center is refused, not read as one of them.
+  SaveSampleSet(Example(0, 1), Temp("pivot.json"));
+  std::string text = ReadFile(Temp("pivot.json"));
+  for (const char* p : {"\"pivot\":\"lip\"", "\"pivot\":\"center\""}) {
+    const auto at = text.find(p);
+    if (at != std::string::npos) text.replace(at, std::string(p).size(), "\"pivot\":\"wrist\"");
+  }
+  WriteFileAtomically(Temp("pivot.json"), text);
+  try {
+    LoadSampleSet(Temp("pivot.json"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pours[0].pivot: expected lip or center, found 'wrist'"),
+              std::string::npos)
+        << e.what();
   }
   WriteFileAtomically(Temp("bad2.json"), "not json");
   EXPECT_THROW(LoadSampleSet(Temp("bad2.json")), InputError);

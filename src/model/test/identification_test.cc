@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <random>
 
@@ -63,13 +65,21 @@ TEST(IdentificationTest, OnlyOutflowSamplesAreFitted) {
 
 // Pours "simulated" by a model: the samples record what a simulated pour does (theta, the
 // volumes, v_out, the tables at the cup's own tilt), from tilt ramps of different rates.
-std::vector<PourSample> PoursOf(const ModelCoefficients& truth, const geometry::ContainerTables& tables) {
+// With `pivots`, the pours turn alternately about the lip and about a point at half height
+// on the axis, and the samples record it.
+std::vector<PourSample> PoursOf(const ModelCoefficients& truth, const geometry::ContainerTables& tables,
+                                bool pivots = false) {
   std::vector<PourSample> samples;
   for (int pour = 0; pour < 4; ++pour) {
     std::vector<double> theta;
     const double ramp = 40.0 + 25 * pour;  // steps to the final tilt
     for (int i = 1; i <= 150; ++i) theta.push_back(DegToRad(95.0 + 15 * pour) * std::min(1.0, i / ramp));
-    const auto steps = Rollout(tables, truth, theta, 1.0 / 60, (0.5 + 0.1 * pour) * tables.bounding_volume());
+    const Eigen::Vector2d pivot = pour % 2 == 0 ? Eigen::Vector2d(tables.lip_radius(), tables.height())
+                                                : Eigen::Vector2d(0.0, 0.5 * tables.height());
+    const std::vector<Eigen::Vector2d> turns =
+        pivots ? std::vector<Eigen::Vector2d>(theta.size(), pivot) : std::vector<Eigen::Vector2d>{};
+    const auto steps =
+        Rollout(tables, truth, theta, 1.0 / 60, (0.5 + 0.1 * pour) * tables.bounding_volume(), turns);
     for (std::size_t i = 0; i < steps.size(); ++i) {
       PourSample s;
       s.pour = pour;
@@ -83,6 +93,7 @@ std::vector<PourSample> PoursOf(const ModelCoefficients& truth, const geometry::
       s.dh_table = t.dh_m;
       s.v_out = steps[i].v_out;
       s.left = steps[i].v_out > 0 ? 5 : 0;
+      if (pivots) s.pivot = pivot;
       samples.push_back(s);
     }
   }
@@ -124,6 +135,7 @@ TEST(IdentificationTest, LagIsRecoveredFromWholePours) {
   FitQuality q;
   const ModelCoefficients fit = FitModel(samples, ModelForm::kLagged, &CupTables(), &q);
   EXPECT_NEAR(fit.lag_seconds, 0.08, 0.004);
+  EXPECT_EQ(fit.slosh_frequency, 0.0);  // a first-order liquid keeps the first-order lag
   EXPECT_NEAR(fit.Kappa(DegToRad(100)), truth.Kappa(DegToRad(100)), 0.01);
   EXPECT_NEAR(fit.Kappa(DegToRad(130)), truth.Kappa(DegToRad(130)), 0.01);
   EXPECT_NEAR(fit.g[0], 0.9, 0.01);
@@ -145,6 +157,69 @@ TEST(IdentificationTest, LagIsRecoveredFromWholePours) {
   const auto predicted = PredictSpeeds(fit, samples, &CupTables());
   ASSERT_EQ(predicted.size(), samples.size());
   EXPECT_LT(predicted[20].theta_liquid, samples[20].theta);  // behind the cup while it tilts
+}
+
+// The largest replay error of `m` over the pours of `samples`.
+double WorstReplay(const ModelCoefficients& m, const std::vector<PourSample>& samples) {
+  double worst = 0.0;
+  std::vector<PourSample> pour;
+  for (std::size_t i = 0; i <= samples.size(); ++i) {
+    if (!pour.empty() && (i == samples.size() || samples[i].pour != pour.back().pour)) {
+      worst = std::max(worst, ReplayVolume(CupTables(), m, pour).max_error_fraction);
+      pour.clear();
+    }
+    if (i < samples.size()) pour.push_back(samples[i]);
+  }
+  return worst;
+}
+
+TEST(IdentificationTest, CentrifugalHeadIsTakenInWhereThePivotIsKnown) {
+  // Pours whose liquid feels the centrifugal head of the turn, half of them turned about the
+  // lip (less head) and half about the middle of the cup (more once tilted): with the
+  // pivots recorded the lagged fit takes the head in and replays them; without, it cannot.
+  ModelCoefficients truth;
+  truth.form = ModelForm::kLagged;
+  truth.g = {0.9, 0.1, 0, 0.2, 0.1, 0};
+  truth.discharge = 0.6;
+  truth.discharge_tilt = -0.2;
+  truth.lag_seconds = 0.05;
+  truth.spin_head = 1.0;
+  const std::vector<PourSample> with = PoursOf(truth, CupTables(), true);
+  const ModelCoefficients fit = FitModel(with, ModelForm::kLagged, &CupTables());
+  EXPECT_DOUBLE_EQ(fit.spin_head, 1.0);
+  EXPECT_NEAR(fit.lag_seconds, 0.05, 0.003);
+  EXPECT_EQ(fit.slosh_frequency, 0.0);
+  EXPECT_LT(WorstReplay(fit, with), 0.005);
+  std::vector<PourSample> without = with;
+  for (auto& s : without) s.pivot.setConstant(std::numeric_limits<double>::quiet_NaN());
+  const ModelCoefficients blind = FitModel(without, ModelForm::kLagged, &CupTables());
+  EXPECT_DOUBLE_EQ(blind.spin_head, 0.0);
+  EXPECT_GT(WorstReplay(blind, without), 2 * WorstReplay(fit, with));
+  // The paper's and the discharge forms never take it in.
+  EXPECT_DOUBLE_EQ(FitModel(with, ModelForm::kDischarge, &CupTables()).spin_head, 0.0);
+}
+
+TEST(IdentificationTest, SecondOrderLagIsRecoveredFromWholePours) {
+  // Pours of a liquid whose tilt rings after the cup's like a damped oscillator (omega 15
+  // rad/s, zeta 0.4): the fit prefers the second-order lag and finds it; the first-order
+  // lag alone replays them worse.
+  ModelCoefficients truth;
+  truth.form = ModelForm::kLagged;
+  truth.g = {0.9, 0.1, 0, 0.2, 0.1, 0};
+  truth.discharge = 0.6;
+  truth.discharge_tilt = -0.2;
+  truth.slosh_frequency = 15.0;
+  truth.slosh_damping = 0.4;
+  const std::vector<PourSample> samples = PoursOf(truth, CupTables());
+  const ModelCoefficients fit = FitModel(samples, ModelForm::kLagged, &CupTables());
+  EXPECT_NEAR(fit.slosh_frequency, 15.0, 1.5);
+  EXPECT_NEAR(fit.slosh_damping, 0.4, 0.1);
+  EXPECT_EQ(fit.lag_seconds, 0.0);
+  EXPECT_LT(WorstReplay(fit, samples), 0.01);
+  ModelCoefficients first_order = fit;
+  first_order.slosh_frequency = 0.0;
+  first_order.lag_seconds = 2 * 0.4 / 15.0;  // the same mean delay
+  EXPECT_GT(WorstReplay(first_order, samples), 2 * WorstReplay(fit, samples));
 }
 
 TEST(IdentificationTest, ReplayComparesPredictedWithSimulatedVolume) {

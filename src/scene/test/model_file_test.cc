@@ -42,6 +42,9 @@ ModelFile Example() {
   m.Form(model::ModelForm::kLagged).coefficients.g[6] = 0.25;  // cross terms, lagged form only
   m.Form(model::ModelForm::kLagged).coefficients.g[8] = -0.125;
   m.Form(model::ModelForm::kLagged).coefficients.discharge_lead = 0.3;
+  m.Form(model::ModelForm::kLagged).coefficients.spin_head = 1.0;
+  m.Form(model::ModelForm::kLagged).coefficients.slosh_frequency = 12.5;
+  m.Form(model::ModelForm::kLagged).coefficients.slosh_damping = 0.5;
   ModelQuality& lagged = m.Form(model::ModelForm::kLagged).quality;
   lagged.cross_validation_folds = 4;
   lagged.cross_validation_max_volume_error = 0.071;
@@ -76,8 +79,22 @@ TEST_F(ModelFileTest, RoundTrip) {
   EXPECT_DOUBLE_EQ(r.Selected().g[8], -0.125);
   EXPECT_DOUBLE_EQ(r.Selected().discharge_lead, 0.3);
   EXPECT_DOUBLE_EQ(r.Form(model::ModelForm::kDischarge).coefficients.discharge_lead, 0.0);
-  // A version-2 file (no cross terms, no lead) reads as the same model with those at 0.
-  std::string v2 = ReadFile(dir_ / "m.yaml");
+  EXPECT_DOUBLE_EQ(r.Selected().spin_head, 1.0);
+  EXPECT_DOUBLE_EQ(r.Form(model::ModelForm::kDischarge).coefficients.spin_head, 0.0);
+  EXPECT_DOUBLE_EQ(r.Selected().slosh_frequency, 12.5);
+  EXPECT_DOUBLE_EQ(r.Selected().slosh_damping, 0.5);
+  // A version-3 file (no centrifugal head) reads as the same model with it at 0; a version-2
+  // file (no cross terms, no lead either) with those at 0 too.
+  std::string v3 = ReadFile(dir_ / "m.yaml");
+  v3.replace(v3.find("version: 4"), 10, "version: 3");
+  v3.replace(v3.find("    spin_head: 1\n"), 16, "");
+  v3.replace(v3.find("    slosh_frequency: 12.5\n"), 25, "");
+  v3.replace(v3.find("    slosh_damping: 0.5\n"), 22, "");
+  const ModelFile three = LoadModelFile(Write("v3.yaml", v3));
+  EXPECT_DOUBLE_EQ(three.Selected().spin_head, 0.0);
+  EXPECT_DOUBLE_EQ(three.Selected().slosh_frequency, 0.0);
+  EXPECT_DOUBLE_EQ(three.Selected().discharge_lead, 0.3);
+  std::string v2 = v3;
   v2.replace(v2.find("version: 3"), 10, "version: 2");
   v2.replace(v2.find(", sw: 0.25, sw2: 0, s2w: -0.125"), 31, "");
   v2.replace(v2.find("    discharge_lead: 0.3\n"), 24, "");
@@ -85,6 +102,7 @@ TEST_F(ModelFileTest, RoundTrip) {
   EXPECT_DOUBLE_EQ(old.Selected().g[6], 0.0);
   EXPECT_DOUBLE_EQ(old.Selected().g[8], 0.0);
   EXPECT_DOUBLE_EQ(old.Selected().discharge_lead, 0.0);
+  EXPECT_DOUBLE_EQ(old.Selected().spin_head, 0.0);
   EXPECT_DOUBLE_EQ(old.Selected().lag_seconds, 0.07);
   // Cross-validation reads back where it was run, and is absent where it was not.
   EXPECT_FALSE(paper.quality.cross_validation_max_volume_error.has_value());
@@ -128,10 +146,20 @@ TEST_F(ModelFileTest, ErrorsNameTheLineAndKey) {
       << few;
   // A version-1 file (two forms, no lag) is refused with the way out.
   std::string old = good;
-  old.replace(old.find("version: 3"), 10, "version: 1");
+  old.replace(old.find("version: 4"), 10, "version: 1");
   const std::string v1 = error_of("old.yaml", old);
   EXPECT_NE(v1.find("old.yaml:2: version: expected 2"), std::string::npos) << v1;
   EXPECT_NE(v1.find("identify merge"), std::string::npos) << v1;
+  // A centrifugal-head gain out of [0, 2] is refused, naming it.
+  std::string spin = good;
+  spin.replace(spin.find("spin_head: 1"), 12, "spin_head: 3");
+  const std::string gain = error_of("spin.yaml", spin);
+  EXPECT_NE(gain.find("forms.lagged.spin_head: expected a gain in [0, 2]"), std::string::npos) << gain;
+  // A second-order lag needs a positive damping ratio.
+  std::string slosh = good;
+  slosh.replace(slosh.find("slosh_damping: 0.5"), 18, "slosh_damping: 0  ");
+  const std::string zeta = error_of("slosh.yaml", slosh);
+  EXPECT_NE(zeta.find("forms.lagged.slosh_damping: expected a damping ratio > 0"), std::string::npos) << zeta;
 }
 
 TEST_F(ModelFileTest, LiquidFiles) {
@@ -177,6 +205,8 @@ TEST(ShippedModelsTest, EachMatchesItsBuiltInContainerAndLiquid) {
     ASSERT_TRUE(q.cross_validation_max_volume_error.has_value()) << stem;
     EXPECT_GE(q.cross_validation_folds, 2) << stem;
     EXPECT_GE(*q.cross_validation_max_volume_error, *q.cross_validation_mean_volume_error) << stem;
+    // Its lagged form takes in the centrifugal head of the turn (made since it exists).
+    EXPECT_EQ(m.Form(model::ModelForm::kLagged).coefficients.spin_head, 1.0) << stem;
   }
   EXPECT_GE(models, 2);
 }
