@@ -58,7 +58,10 @@ struct FitQuality {
 /// theta(t) (samples in time order, pour by pour). With kLagged, the same for every trial lag
 /// tau (g and kappa on what the liquid sees through it), tau chosen by the same replay error
 /// (golden-section search over 1 ms to 0.5 s). Both then refine k0 and k1 together on that
-/// replay error (Nelder-Mead). Both need `tables`; InputError otherwise,
+/// replay error (Nelder-Mead). The lagged form then fits the second-order lag (omega, zeta)
+/// the same way and keeps it where Akaike's criterion, one observation per pour, prefers it
+/// (n ln(cost2 / cost1) < -2); and where every sample knows its pivot it takes in the
+/// centrifugal head throughout (spin_head 1). Both need `tables`; InputError otherwise,
 /// and with fewer than 12 outflow samples.
 ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form,
                            const geometry::ContainerTables* tables = nullptr, FitQuality* quality = nullptr);
