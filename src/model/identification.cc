@@ -52,8 +52,8 @@ std::vector<SpeedInput> SpeedInputs(const ModelCoefficients& m, const std::vecto
     const double phi = tilt.phi;
     double vol = std::min(s.vol_before, tables->bounding_volume());
     if (m.spin_head != 0 && s.pivot.allFinite()) {  // as Rollout reads the tables
-      const double omega = first ? 0.0 : (s.theta - samples[i - 1].theta) / s.dt;
-      vol = HeadShiftedVolume(*tables, phi, vol, m.spin_head * SpinHead(*tables, s.theta, omega, s.pivot));
+      vol = SpinReadVolume(*tables, m, s.theta, first ? s.theta : samples[i - 1].theta, s.dt, phi, 0.0, vol,
+                           s.pivot);
     }
     const geometry::TableSample t = tables->Lookup(phi, vol);
     in[i] = {phi, t.dh_m, t.area_m2, s.theta - phi};

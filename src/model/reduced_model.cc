@@ -149,6 +149,18 @@ double HeadShiftedVolume(const geometry::ContainerTables& tables, double phi, do
   return shifted;
 }
 
+double SpinReadVolume(const geometry::ContainerTables& tables, const ModelCoefficients& m, double theta,
+                      double previous_theta, double dt, double phi, double gain, double vol,
+                      const Eigen::Vector2d& pivot, double* head, double* d_dtheta) {
+  const double omega = (theta - previous_theta) / dt;
+  double h_theta = 0.0, h_omega = 0.0, v_head = 0.0, v_phi = 0.0;
+  const double h = m.spin_head * SpinHead(tables, theta, omega, pivot, &h_theta, &h_omega);
+  const double read = HeadShiftedVolume(tables, phi, vol, h, &v_head, &v_phi);
+  if (head != nullptr) *head = h;
+  if (d_dtheta != nullptr) *d_dtheta = v_head * m.spin_head * (h_theta + h_omega / dt) + v_phi * gain;
+  return read;
+}
+
 std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const ModelCoefficients& m,
                                  const std::vector<double>& theta, const std::vector<double>& dt, double vol0,
                                  const std::vector<Eigen::Vector2d>& pivot) {
@@ -185,12 +197,8 @@ std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const 
     if (spin) {
       if (!pivot[i].allFinite())
         throw InputError("rollout: pivot[" + std::to_string(i) + "]: expected a finite point");
-      const double omega = i > 0 ? (theta[i] - theta[i - 1]) / dt[i] : 0.0;
-      double h_theta = 0.0, h_omega = 0.0, v_head = 0.0, v_phi = 0.0;
-      r.spin_head = m.spin_head * SpinHead(tables, theta[i], omega, pivot[i], &h_theta, &h_omega);
-      const double d_head = m.spin_head * (h_theta + (i > 0 ? h_omega / dt[i] : 0.0));
-      read_vol = HeadShiftedVolume(tables, phi, vol, r.spin_head, &v_head, &v_phi);
-      d_read_vol = v_head * d_head + v_phi * gain;
+      read_vol = SpinReadVolume(tables, m, theta[i], i > 0 ? theta[i - 1] : theta[i], dt[i], phi, gain, vol,
+                                pivot[i], &r.spin_head, &d_read_vol);
     }
     const geometry::TableSample t = tables.Lookup(phi, read_vol);
     r.area = t.area_m2;

@@ -114,6 +114,15 @@ double SpinHead(const geometry::ContainerTables& tables, double theta, double om
 /// respect to head and phi when asked (0 where clamped).
 double HeadShiftedVolume(const geometry::ContainerTables& tables, double phi, double vol, double head,
                          double* d_dhead = nullptr, double* d_dphi = nullptr);
+/// The volume the lagged form reads the tables at in a step to `theta` from `previous_theta`
+/// over dt, its liquid at `phi` (which moves with theta by `gain`) and `vol` in the cup, the
+/// container turning about `pivot`: HeadShiftedVolume(phi, vol, head) with head =
+/// spin_head * SpinHead(theta, (theta - previous_theta) / dt, pivot) (pass previous_theta =
+/// theta at a pour's first step: at rest). Rollout and the fit both read the tables through
+/// it. `head` and the partial with respect to theta (previous_theta and vol fixed) when asked.
+double SpinReadVolume(const geometry::ContainerTables& tables, const ModelCoefficients& m, double theta,
+                      double previous_theta, double dt, double phi, double gain, double vol,
+                      const Eigen::Vector2d& pivot, double* head = nullptr, double* d_dtheta = nullptr);
 
 /// One step of a rollout: the state after step i and the partials the planner needs, taken
 /// with the state P held fixed (the paper's inner loop): how v_out, A and e move with this

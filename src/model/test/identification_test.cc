@@ -106,6 +106,30 @@ const geometry::ContainerTables& CupTables() {
   return tables;
 }
 
+// The largest replay error of `m` over the pours of `samples`.
+double WorstReplay(const ModelCoefficients& m, const std::vector<PourSample>& samples) {
+  double worst = 0.0;
+  std::vector<PourSample> pour;
+  for (std::size_t i = 0; i <= samples.size(); ++i) {
+    if (!pour.empty() && (i == samples.size() || samples[i].pour != pour.back().pour)) {
+      worst = std::max(worst, ReplayVolume(CupTables(), m, pour).max_error_fraction);
+      pour.clear();
+    }
+    if (i < samples.size()) pour.push_back(samples[i]);
+  }
+  return worst;
+}
+
+// The lagged liquid of the whole-pour tests: g and kappa known, no lag yet.
+ModelCoefficients LaggedTruth() {
+  ModelCoefficients truth;
+  truth.form = ModelForm::kLagged;
+  truth.g = {0.9, 0.1, 0, 0.2, 0.1, 0};
+  truth.discharge = 0.6;
+  truth.discharge_tilt = -0.2;
+  return truth;
+}
+
 TEST(IdentificationTest, DischargeFactorIsRecoveredFromWholePours) {
   // Outflow volume 0.6 A g dt: the fitted g is exact (v_out unchanged) and the fitted kappa
   // makes the replayed volumes match.
@@ -125,11 +149,7 @@ TEST(IdentificationTest, DischargeFactorIsRecoveredFromWholePours) {
 TEST(IdentificationTest, LagIsRecoveredFromWholePours) {
   // Pours of a liquid that follows the tilt 80 ms late: the lagged fit finds the lag, g and
   // kappa, and replays the pours exactly; the discharge form (no lag) cannot.
-  ModelCoefficients truth;
-  truth.form = ModelForm::kLagged;
-  truth.g = {0.9, 0.1, 0, 0.2, 0.1, 0};
-  truth.discharge = 0.6;
-  truth.discharge_tilt = -0.2;
+  ModelCoefficients truth = LaggedTruth();
   truth.lag_seconds = 0.08;
   const std::vector<PourSample> samples = PoursOf(truth, CupTables());
   FitQuality q;
@@ -141,16 +161,7 @@ TEST(IdentificationTest, LagIsRecoveredFromWholePours) {
   EXPECT_NEAR(fit.g[0], 0.9, 0.01);
   EXPECT_GT(q.r2, 0.999);
   const ModelCoefficients no_lag = FitModel(samples, ModelForm::kDischarge, &CupTables());
-  std::vector<PourSample> pour;
-  double lagged_error = 0, direct_error = 0;
-  for (const auto& s : samples) {
-    if (!pour.empty() && s.pour != pour.back().pour) {
-      lagged_error = std::max(lagged_error, ReplayVolume(CupTables(), fit, pour).max_error_fraction);
-      direct_error = std::max(direct_error, ReplayVolume(CupTables(), no_lag, pour).max_error_fraction);
-      pour.clear();
-    }
-    pour.push_back(s);
-  }
+  const double lagged_error = WorstReplay(fit, samples), direct_error = WorstReplay(no_lag, samples);
   EXPECT_LT(lagged_error, 0.005);
   EXPECT_GT(direct_error, 2 * lagged_error);
   EXPECT_THROW(EvaluateSpeed(fit, samples), InputError);  // the lag needs the tables
@@ -159,29 +170,11 @@ TEST(IdentificationTest, LagIsRecoveredFromWholePours) {
   EXPECT_LT(predicted[20].theta_liquid, samples[20].theta);  // behind the cup while it tilts
 }
 
-// The largest replay error of `m` over the pours of `samples`.
-double WorstReplay(const ModelCoefficients& m, const std::vector<PourSample>& samples) {
-  double worst = 0.0;
-  std::vector<PourSample> pour;
-  for (std::size_t i = 0; i <= samples.size(); ++i) {
-    if (!pour.empty() && (i == samples.size() || samples[i].pour != pour.back().pour)) {
-      worst = std::max(worst, ReplayVolume(CupTables(), m, pour).max_error_fraction);
-      pour.clear();
-    }
-    if (i < samples.size()) pour.push_back(samples[i]);
-  }
-  return worst;
-}
-
 TEST(IdentificationTest, CentrifugalHeadIsTakenInWhereThePivotIsKnown) {
   // Pours whose liquid feels the centrifugal head of the turn, half of them turned about the
   // lip (less head) and half about the middle of the cup (more once tilted): with the
   // pivots recorded the lagged fit takes the head in and replays them; without, it cannot.
-  ModelCoefficients truth;
-  truth.form = ModelForm::kLagged;
-  truth.g = {0.9, 0.1, 0, 0.2, 0.1, 0};
-  truth.discharge = 0.6;
-  truth.discharge_tilt = -0.2;
+  ModelCoefficients truth = LaggedTruth();
   truth.lag_seconds = 0.05;
   truth.spin_head = 1.0;
   const std::vector<PourSample> with = PoursOf(truth, CupTables(), true);
@@ -203,11 +196,7 @@ TEST(IdentificationTest, SecondOrderLagIsRecoveredFromWholePours) {
   // Pours of a liquid whose tilt rings after the cup's like a damped oscillator (omega 15
   // rad/s, zeta 0.4): the fit prefers the second-order lag and finds it; the first-order
   // lag alone replays them worse.
-  ModelCoefficients truth;
-  truth.form = ModelForm::kLagged;
-  truth.g = {0.9, 0.1, 0, 0.2, 0.1, 0};
-  truth.discharge = 0.6;
-  truth.discharge_tilt = -0.2;
+  ModelCoefficients truth = LaggedTruth();
   truth.slosh_frequency = 15.0;
   truth.slosh_damping = 0.4;
   const std::vector<PourSample> samples = PoursOf(truth, CupTables());
