@@ -279,6 +279,9 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
       auto& f = j["forms"][model::ToString(form)];
       f["lag_seconds"] = m.Form(form).coefficients.lag_seconds;
       f["discharge_lead"] = m.Form(form).coefficients.discharge_lead;
+      f["discharge_head"] = m.Form(form).coefficients.discharge_head;
+      f["discharge_head_tilt"] = m.Form(form).coefficients.discharge_head_tilt;
+      f["discharge_tilt2"] = m.Form(form).coefficients.discharge_tilt2;
       f["spin_head"] = m.Form(form).coefficients.spin_head;
       f["slosh_frequency"] = m.Form(form).coefficients.slosh_frequency;
       f["slosh_damping"] = m.Form(form).coefficients.slosh_damping;
@@ -313,9 +316,10 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
     std::snprintf(lag, sizeof lag, "tau %.3f s", lagged.lag_seconds);
   }
   std::printf(
-      "  uses: %s (lagged: kappa = %.3f %+.3f w %+.3f (theta - phi), %s, centrifugal head %s); %.0f s in "
-      "all\n",
-      model::ToString(m.use), lagged.discharge, lagged.discharge_tilt, lagged.discharge_lead, lag,
+      "  uses: %s (lagged: kappa = %.3f %+.3f w %+.3f (theta - phi) %+.3f s %+.3f s w %+.3f w^2, %s, "
+      "centrifugal head %s); %.0f s in all\n",
+      model::ToString(m.use), lagged.discharge, lagged.discharge_tilt, lagged.discharge_lead,
+      lagged.discharge_head, lagged.discharge_head_tilt, lagged.discharge_tilt2, lag,
       lagged.spin_head > 0 ? "in" : "off", m.wall_seconds);
   return kExitOk;
 }

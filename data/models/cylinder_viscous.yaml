@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 4
+version: 5
 container: {name: "cylinder", hash: "fa2564389b154dc3"}
 liquid: {name: "viscous", density: 1000, viscosity: 0.01}
 dx_m: 0.005
@@ -48,27 +48,30 @@ forms:
       mean_volume_error: 0.04114606176
     cross_validation: {folds: 4, max_volume_error: 0.09825811626, mean_volume_error: 0.04076830259}
   lagged:
-    coefficients: {a: 0.1205359641, b: 2.084427817, c: -1.4220106, d: 3.165370306, e: -10.16670144, f: 9.185134184, sw: -5.548885246, sw2: 4.961091457, s2w: 4.4783384}
-    discharge: 0.5360490386
-    discharge_tilt: -0.8107687074
-    discharge_lead: 0.667275172
+    coefficients: {a: -0.3142916713, b: 3.284242214, c: -2.340937323, d: 2.662471119, e: -8.825857426, f: 8.297942114, sw: -3.458115011, sw2: 2.841163706, s2w: 2.915363342}
+    discharge: 0.3025187088
+    discharge_tilt: -3.527893971
+    discharge_lead: -1.703519289
+    discharge_head: 0.5086103191
+    discharge_head_tilt: 2.541036945
+    discharge_tilt2: 2.674169587
     spin_head: 1
-    slosh_frequency: 11.85036831
-    slosh_damping: 0.5296500242
-    lag_seconds: 0
+    slosh_frequency: 0
+    slosh_damping: 0
+    lag_seconds: 0.05942113192
     training:
       samples: 10558
-      r2: 0.8618770055
-      v_out_rmse_m_s: 0.05293424004
-      v_out_relative_rmse: 0.08530475403
+      r2: 0.8530825432
+      v_out_rmse_m_s: 0.05459343122
+      v_out_relative_rmse: 0.08797857905
     held_out:
       samples: 2859
-      r2: 0.8652734698
-      v_out_rmse_m_s: 0.05193386989
-      v_out_relative_rmse: 0.08496946866
-      max_volume_error: 0.05927235157
-      mean_volume_error: 0.02636978068
-    cross_validation: {folds: 4, max_volume_error: 0.054862701, mean_volume_error: 0.02547974287}
-command: "pourplan identify cylinder --liquid viscous --runs 127 --dx 0.005 --jobs 2 --samples /tmp/v127/cylinder_viscous_samples.json -o /tmp/v127/cylinder_viscous.yaml --plots /tmp/v127/plots --json (shards merged by: pourplan identify merge /tmp/v127/cylinder_viscous_samples.json -o /tmp/s7/ship2/cylinder_viscous.yaml --plots /tmp/s7/ship2/cylinder_viscous_plots --json)"
-wall_seconds: 1442.691888
+      r2: 0.8653953872
+      v_out_rmse_m_s: 0.05191036643
+      v_out_relative_rmse: 0.08493101444
+      max_volume_error: 0.04112173162
+      mean_volume_error: 0.01942068733
+    cross_validation: {folds: 4, max_volume_error: 0.06112837257, mean_volume_error: 0.02067636582}
+command: "pourplan identify cylinder --liquid viscous --runs 127 --dx 0.005 --jobs 2 --samples /tmp/v127/cylinder_viscous_samples.json -o /tmp/v127/cylinder_viscous.yaml --plots /tmp/v127/plots --json (shards merged by: pourplan identify merge /tmp/v127/cylinder_viscous_samples.json -o /tmp/s8/ship/cylinder_viscous.yaml --plots /tmp/s8/ship/cylinder_viscous_plots --json)"
+wall_seconds: 1454.358885
 note: ""

@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 4
+version: 5
 container: {name: "cylinder", hash: "fa2564389b154dc3"}
 liquid: {name: "water", density: 1000, viscosity: 0.001}
 dx_m: 0.005
@@ -48,27 +48,30 @@ forms:
       mean_volume_error: 0.04015826683
     cross_validation: {folds: 4, max_volume_error: 0.09871909494, mean_volume_error: 0.03991673582}
   lagged:
-    coefficients: {a: 0.09405986465, b: 2.203739606, c: -1.544104237, d: 2.999165834, e: -9.95711341, f: 9.208264538, sw: -5.052323146, sw2: 4.499601197, s2w: 4.207004188}
-    discharge: 0.5417117047
-    discharge_tilt: -0.8073964621
-    discharge_lead: 0.6377972497
+    coefficients: {a: -0.2885307164, b: 3.25453143, c: -2.347610925, d: 2.613887853, e: -8.805650066, f: 8.386118715, sw: -3.344698982, sw2: 2.709536812, s2w: 2.90292425}
+    discharge: 0.3453480458
+    discharge_tilt: -3.635821094
+    discharge_lead: -1.723671951
+    discharge_head: 0.4524707144
+    discharge_head_tilt: 2.615541321
+    discharge_tilt2: 2.768089784
     spin_head: 1
-    slosh_frequency: 12.3337983
-    slosh_damping: 0.5219183417
-    lag_seconds: 0
+    slosh_frequency: 0
+    slosh_damping: 0
+    lag_seconds: 0.05713423737
     training:
       samples: 10520
-      r2: 0.8666238239
-      v_out_rmse_m_s: 0.05239072895
-      v_out_relative_rmse: 0.08442305601
+      r2: 0.8573326102
+      v_out_rmse_m_s: 0.0541848241
+      v_out_relative_rmse: 0.08731408269
     held_out:
       samples: 2850
-      r2: 0.8677561709
-      v_out_rmse_m_s: 0.05178293544
-      v_out_relative_rmse: 0.08464717102
-      max_volume_error: 0.05919687387
-      mean_volume_error: 0.02587690256
-    cross_validation: {folds: 4, max_volume_error: 0.05249896742, mean_volume_error: 0.0253769285}
-command: "pourplan identify cylinder --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/cylinder_water_samples.json -o /tmp/m127b/cylinder_water.yaml --plots /tmp/m127b/cylinder_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/cylinder_water_samples.json -o /tmp/s7/ship2/cylinder_water.yaml --plots /tmp/s7/ship2/cylinder_water_plots --json)"
-wall_seconds: 1365.190288
+      r2: 0.8663329464
+      v_out_rmse_m_s: 0.05206083693
+      v_out_relative_rmse: 0.08510144374
+      max_volume_error: 0.03829629314
+      mean_volume_error: 0.01805913918
+    cross_validation: {folds: 4, max_volume_error: 0.05836654843, mean_volume_error: 0.0202912713}
+command: "pourplan identify cylinder --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/cylinder_water_samples.json -o /tmp/m127b/cylinder_water.yaml --plots /tmp/m127b/cylinder_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/cylinder_water_samples.json -o /tmp/s8/ship/cylinder_water.yaml --plots /tmp/s8/ship/cylinder_water_plots --json)"
+wall_seconds: 1369.829253
 note: ""

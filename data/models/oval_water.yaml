@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 4
+version: 5
 container: {name: "oval", hash: "2ae7e61def2db88e"}
 liquid: {name: "water", density: 1000, viscosity: 0.001}
 dx_m: 0.005
@@ -48,27 +48,30 @@ forms:
       mean_volume_error: 0.02469301982
     cross_validation: {folds: 4, max_volume_error: 0.05862512726, mean_volume_error: 0.028327057}
   lagged:
-    coefficients: {a: 0.5940265563, b: 0.7353891103, c: -0.7059439864, d: 0.4946875575, e: -3.302170446, f: 2.047397342, sw: 1.237882454, sw2: 2.457602045, s2w: -1.535646281}
-    discharge: 0.7053933196
-    discharge_tilt: -0.5003779788
-    discharge_lead: 0.4070798899
+    coefficients: {a: 0.5393123651, b: 0.8253488934, c: -0.7707737919, d: 0.5965557463, e: -3.232512221, f: 1.944850281, sw: 1.10461838, sw2: 2.251067958, s2w: -1.448996385}
+    discharge: 0.6218069921
+    discharge_tilt: -2.456865604
+    discharge_lead: -3.478347731
+    discharge_head: 0.2436299443
+    discharge_head_tilt: 2.082194333
+    discharge_tilt2: 1.46166965
     spin_head: 1
     slosh_frequency: 0
     slosh_damping: 0
-    lag_seconds: 0.05362231968
+    lag_seconds: 0.03267009788
     training:
       samples: 10771
-      r2: 0.8756852954
-      v_out_rmse_m_s: 0.03636000089
-      v_out_relative_rmse: 0.06793902434
+      r2: 0.8636649305
+      v_out_rmse_m_s: 0.03807732457
+      v_out_relative_rmse: 0.07114786076
     held_out:
       samples: 2942
-      r2: 0.8696260269
-      v_out_rmse_m_s: 0.03694518772
-      v_out_relative_rmse: 0.07014043603
-      max_volume_error: 0.04431616895
-      mean_volume_error: 0.02061452057
-    cross_validation: {folds: 4, max_volume_error: 0.07263438775, mean_volume_error: 0.02313007633}
-command: "pourplan identify oval --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/oval_water_samples.json -o /tmp/m127b/oval_water.yaml --plots /tmp/m127b/oval_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/oval_water_samples.json -o /tmp/s7/ship2/oval_water.yaml --plots /tmp/s7/ship2/oval_water_plots --json)"
-wall_seconds: 1498.175897
+      r2: 0.8564599614
+      v_out_rmse_m_s: 0.03876581838
+      v_out_relative_rmse: 0.07359690319
+      max_volume_error: 0.03567365879
+      mean_volume_error: 0.01764754811
+    cross_validation: {folds: 4, max_volume_error: 0.06491520528, mean_volume_error: 0.01926322075}
+command: "pourplan identify oval --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/oval_water_samples.json -o /tmp/m127b/oval_water.yaml --plots /tmp/m127b/oval_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/oval_water_samples.json -o /tmp/s8/ship/oval_water.yaml --plots /tmp/s8/ship/oval_water_plots --json)"
+wall_seconds: 1507.491208
 note: ""

@@ -1,10 +1,14 @@
 #include "pourplan/model/identification.h"
 
+#include <tbb/parallel_for.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <unsupported/Eigen/LevenbergMarquardt>
 
 #include "pourplan/common/error.h"
 
@@ -222,6 +226,62 @@ double FitDischarge(const std::vector<PourSample>& samples, const std::vector<Sp
   return ReplayCost(tables, *m, pours);
 }
 
+// The replayed volume's error at every sample of every pour [ml], as a function of a vector
+// of unknowns (`model` maps it to the coefficients), for Levenberg-Marquardt (Eigen's MINPACK
+// port). The Jacobian by forward differences, steps 1e-4 max(1, |x|) (the tables are
+// interpolated linearly, so much smaller steps would see their kinks), its columns in
+// parallel; each column is a replay of its own, so the result does not depend on the threads.
+struct WholePourResiduals : Eigen::DenseFunctor<double> {
+  WholePourResiduals(int unknowns, int residuals, const geometry::ContainerTables& t,
+                     const std::vector<std::vector<PourSample>>& p,
+                     std::function<ModelCoefficients(const Eigen::VectorXd&)> coefficients)
+      : Eigen::DenseFunctor<double>(unknowns, residuals),
+        tables(&t),
+        pours(&p),
+        model(std::move(coefficients)) {}
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
+    const ModelCoefficients m = model(x);
+    Eigen::Index k = 0;
+    for (const auto& pour : *pours) {
+      const VolumeReplay rep = ReplayVolume(*tables, m, pour);
+      for (std::size_t i = 0; i < rep.simulated.size(); ++i)
+        r(k++) = 1e6 * (rep.predicted[i] - rep.simulated[i]);
+    }
+    return 0;
+  }
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) const {
+    Eigen::VectorXd r0(values());
+    (*this)(x, r0);
+    tbb::parallel_for(0, static_cast<int>(x.size()), [&](int j) {
+      Eigen::VectorXd xj = x, rj(values());
+      const double h = 1e-4 * std::max(1.0, std::abs(x(j)));
+      xj(j) += h;
+      (*this)(xj, rj);
+      jac.col(j) = (rj - r0) / h;
+    });
+    return 0;
+  }
+  const geometry::ContainerTables* tables;
+  const std::vector<std::vector<PourSample>>* pours;
+  std::function<ModelCoefficients(const Eigen::VectorXd&)> model;
+};
+
+// Levenberg-Marquardt from x on those residuals, at most `iterations` steps; returns the
+// minimum found.
+Eigen::VectorXd MinimiseReplayError(const WholePourResiduals& f, Eigen::VectorXd x, int iterations) {
+  WholePourResiduals functor = f;
+  Eigen::LevenbergMarquardt<WholePourResiduals> lm(functor);
+  lm.setMaxfev(4 * iterations);
+  lm.setFtol(1e-6);
+  lm.setXtol(1e-6);
+  using Status = Eigen::LevenbergMarquardtSpace::Status;
+  Status status = lm.minimizeInit(x);
+  if (status != Status::NotStarted) return x;
+  status = Status::Running;
+  for (int it = 0; it < iterations && status == Status::Running; ++it) status = lm.minimizeOneStep(x);
+  return x;
+}
+
 }  // namespace
 
 FitQuality EvaluateSpeed(const ModelCoefficients& m, const std::vector<PourSample>& samples,
@@ -335,12 +395,7 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
     if (lagged) {
       // Then the second-order lag the same way: omega by golden-section search over log omega
       // in [3, 80] rad/s at zeta 0.5 (g and kappa fitted at each), then (log omega, zeta)
-      // refined with kappa's coefficients on the replay error, g refitted at each trial. Kept
-      // only where it replays the training pours enough better to pay for its extra unknown
-      // (below): a liquid that follows a first-order lag keeps the simpler model. On the
-      // 127-pour cylinder samples it took the worst pour judged by a model that did not see
-      // it from 6.8 % to 5.9 % (docs/identify.md).
-      const double first_order = ReplayCost(*tables, m, pours);
+      // refined with kappa's coefficients on the replay error, g refitted at each trial.
       const double log_omega = GoldenMinimum([&](double v) { return fit_at(0.0, nullptr, std::exp(v), 0.5); },
                                              std::log(3.0), std::log(80.0), 25);
       ModelCoefficients start;
@@ -359,10 +414,60 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       const Eigen::VectorXd y = NelderMead(
           [&](const Eigen::VectorXd& v) { return ReplayCost(*tables, slosh_at(v), pours); }, y0, 0.1, 250);
       const ModelCoefficients second_order = slosh_at(y);
-      // Akaike's criterion with one observation per pour (a pour's samples are far from
-      // independent): its one more unknown must lower n log(cost) by more than 2.
+      // Then kappa's three head terms (s, s w, w^2) with all of kappa and the lag, together
+      // on the same replay error by Levenberg-Marquardt (g refitted at each trial lag), from
+      // each of the two lags. The search above fits kappa's shape on single samples and then
+      // moves a few unknowns at a time; on the 127-pour cylinder samples this step lowered
+      // the training pours' squared error by more than half and the cross-validated mean
+      // volume error from 2.5 % to 2.0 % (docs/identify.md).
+      int residuals = 0;
+      for (const auto& pour : pours) residuals += static_cast<int>(pour.size());
+      auto refine = [&](const ModelCoefficients& base) {
+        const bool second = base.slosh_frequency > 0;
+        const int n_lag = second ? 2 : 1;
+        Eigen::VectorXd z0(n_lag + 6);
+        if (second) {
+          z0(0) = std::log(base.slosh_frequency);
+          z0(1) = base.slosh_damping;
+        } else {
+          z0(0) = std::log(base.lag_seconds);
+        }
+        z0.tail(6) << base.discharge, base.discharge_tilt, base.discharge_lead, 0.0, 0.0, 0.0;
+        auto refined_at = [&, base, second, n_lag](const Eigen::VectorXd& z) {
+          ModelCoefficients trial = base;
+          if (second) {
+            trial.slosh_frequency = std::exp(std::clamp(z(0), std::log(3.0), std::log(80.0)));
+            trial.slosh_damping = std::clamp(z(1), 0.1, 2.0);
+          } else {
+            trial.lag_seconds = std::exp(std::clamp(z(0), std::log(0.001), std::log(0.5)));
+          }
+          trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
+          trial.discharge = z(n_lag);
+          trial.discharge_tilt = z(n_lag + 1);
+          trial.discharge_lead = z(n_lag + 2);
+          trial.discharge_head = z(n_lag + 3);
+          trial.discharge_head_tilt = z(n_lag + 4);
+          trial.discharge_tilt2 = z(n_lag + 5);
+          return trial;
+        };
+        const WholePourResiduals f(static_cast<int>(z0.size()), residuals, *tables, pours, refined_at);
+        return refined_at(MinimiseReplayError(f, z0, 25));
+      };
+      // Of the four (first- or second-order lag, with or without the head terms; 4, 5, 7 and
+      // 8 unknowns fitted on whole pours) the one Akaike's criterion prefers, counting one
+      // observation per pour (a pour's samples are far from independent): the least
+      // n ln(cost) + 2 unknowns. A liquid that follows a first-order lag keeps it.
       const double n = static_cast<double>(pours.size());
-      if (ReplayCost(*tables, second_order, pours) < std::exp(-2.0 / n) * first_order) m = second_order;
+      const std::pair<ModelCoefficients, int> candidates[] = {
+          {m, 4}, {second_order, 5}, {refine(m), 7}, {refine(second_order), 8}};
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& [c, unknowns] : candidates) {
+        const double aic = n * std::log(ReplayCost(*tables, c, pours)) + 2.0 * unknowns;
+        if (aic < best) {
+          best = aic;
+          m = c;
+        }
+      }
     }
   }
   if (quality != nullptr) *quality = EvaluateSpeed(m, samples, tables);

@@ -25,9 +25,11 @@ ModelForm ParseModelForm(const std::string& text, const std::string& field) {
   throw InputError(field + ": expected paper, discharge or lagged, found '" + text + "'");
 }
 
-double ModelCoefficients::Kappa(double phi, double lead) const {
+double ModelCoefficients::Kappa(double phi, double lead, double s) const {
   if (form == ModelForm::kPaper) return 1.0;
-  return std::max(0.02, discharge + discharge_tilt * TiltFeature(phi) + discharge_lead * lead);
+  const double w = TiltFeature(phi);
+  return std::max(0.02, discharge + discharge_tilt * w + discharge_lead * lead + discharge_head * s +
+                            discharge_head_tilt * s * w + discharge_tilt2 * w * w);
 }
 
 double ModelCoefficients::LagGain(double dt) const {
@@ -213,7 +215,8 @@ std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const 
         r.d_v_out_d_theta = gain * (dg_dtheta + dg_ddh * t.d_dh_d_theta) + dg_ddh * t.d_dh_d_vol * d_read_vol;
       }
     }
-    r.poured = std::min(vol, m.Kappa(phi, theta[i] - phi) * r.area * r.v_out * dt[i]);
+    r.discharge = m.Kappa(phi, theta[i] - phi, BernoulliSpeed(r.dh));
+    r.poured = std::min(vol, r.discharge * r.area * r.v_out * dt[i]);
     vol -= r.poured;
     r.vol = vol;
   }

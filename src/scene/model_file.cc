@@ -49,6 +49,9 @@ void WriteForm(std::ostringstream& o, const char* name, const model::ModelCoeffi
     << "    discharge_tilt: " << Num(c.discharge_tilt) << "\n";
   if (c.form == model::ModelForm::kLagged) {
     o << "    discharge_lead: " << Num(c.discharge_lead) << "\n"
+      << "    discharge_head: " << Num(c.discharge_head) << "\n"
+      << "    discharge_head_tilt: " << Num(c.discharge_head_tilt) << "\n"
+      << "    discharge_tilt2: " << Num(c.discharge_tilt2) << "\n"
       << "    spin_head: " << Num(c.spin_head) << "\n"
       << "    slosh_frequency: " << Num(c.slosh_frequency) << "\n"
       << "    slosh_damping: " << Num(c.slosh_damping) << "\n";
@@ -87,10 +90,10 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
   const char* name = model::ToString(form);
   const std::string key = std::string("forms.") + name;
   const YAML::Node node = in.Require(forms, "forms", name);
-  in.ExpectMap(
-      node, key,
-      {"coefficients", "discharge", "discharge_tilt", "discharge_lead", "spin_head", "slosh_frequency",
-       "slosh_damping", "lag_seconds", "training", "held_out", "cross_validation"});
+  in.ExpectMap(node, key,
+               {"coefficients", "discharge", "discharge_tilt", "discharge_lead", "discharge_head",
+                "discharge_head_tilt", "discharge_tilt2", "spin_head", "slosh_frequency", "slosh_damping",
+                "lag_seconds", "training", "held_out", "cross_validation"});
   const std::string ck = key + ".coefficients";
   const YAML::Node co = in.Require(node, key, "coefficients");
   in.ExpectMap(co, ck, {"a", "b", "c", "d", "e", "f", "sw", "sw2", "s2w"});
@@ -108,6 +111,12 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
     }
     if (node["discharge_lead"])
       c->discharge_lead = in.Number(node["discharge_lead"], key + ".discharge_lead");
+    // kappa's head terms (absent before version 5: 0, the same model).
+    for (auto [name_k, value] : {std::pair<const char*, double*>{"discharge_head", &c->discharge_head},
+                                 {"discharge_head_tilt", &c->discharge_head_tilt},
+                                 {"discharge_tilt2", &c->discharge_tilt2}}) {
+      if (node[name_k]) *value = in.Number(node[name_k], key + "." + name_k);
+    }
     if (node["spin_head"]) {  // absent before version 4: 0, no centrifugal head
       c->spin_head = in.Number(node["spin_head"], key + ".spin_head");
       if (!(c->spin_head >= 0 && c->spin_head <= 2))
@@ -161,7 +170,7 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
 void SaveModelFile(const ModelFile& m, const fs::path& path) {
   std::ostringstream o;
   o << "# pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model\n"
-    << "version: 4\n"
+    << "version: 5\n"
     << "container: {name: " << Quote(m.container_name) << ", hash: " << Quote(m.container_hash) << "}\n"
     << "liquid: {name: " << Quote(m.liquid.name) << ", density: " << Num(m.liquid.density)
     << ", viscosity: " << Num(m.liquid.viscosity) << "}\n"
@@ -192,10 +201,11 @@ ModelFile LoadModelFile(const fs::path& path) {
   // Version 1 (two forms, no lag) is not read: its samples can be refitted with
   // `pourplan identify merge SAMPLES -o MODEL`. Version 2 is version 3 without the lagged
   // form's cross terms and lead term, version 3 is version 4 without its centrifugal head
-  // (read as 0: the model it was fitted as).
+  // and second-order lag, version 4 is version 5 without kappa's head terms (each read as 0:
+  // the model it was fitted as).
   const int v = in.Integer(version, "version");
-  if (v < 2 || v > 4)
-    in.Fail(version, "version", "expected 2, 3 or 4 (remake older models with pourplan identify merge)");
+  if (v < 2 || v > 5)
+    in.Fail(version, "version", "expected 2, 3, 4 or 5 (remake older models with pourplan identify merge)");
   ModelFile m;
   const YAML::Node c = in.Require(root, "", "container");
   in.ExpectMap(c, "container", {"name", "hash"});

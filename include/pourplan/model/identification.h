@@ -59,9 +59,11 @@ struct FitQuality {
 /// tau (g and kappa on what the liquid sees through it), tau chosen by the same replay error
 /// (golden-section search over 1 ms to 0.5 s). Both then refine k0 and k1 together on that
 /// replay error (Nelder-Mead). The lagged form then fits the second-order lag (omega, zeta)
-/// the same way and keeps it where Akaike's criterion, one observation per pour, prefers it
-/// (n ln(cost2 / cost1) < -2); and where every sample knows its pivot it takes in the
-/// centrifugal head throughout (spin_head 1). Both need `tables`; InputError otherwise,
+/// the same way, refines each of the two lags with all of kappa and kappa's head terms on
+/// the replay error (Levenberg-Marquardt, g refitted at each trial lag), and keeps the one of
+/// the four that Akaike's criterion prefers, one observation per pour (the least n ln(cost) +
+/// 2 unknowns); and where every sample knows its pivot it takes in the centrifugal head
+/// throughout (spin_head 1). Both need `tables`; InputError otherwise,
 /// and with fewer than 12 outflow samples.
 ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form,
                            const geometry::ContainerTables* tables = nullptr, FitQuality* quality = nullptr);

@@ -24,7 +24,9 @@
 /// held at theta_{i+1} over the step; the state grows to (vol, v_out, phi, phi')), which can
 /// lag a fast start more and then catch up faster than a first-order lag. Its g has the three cross
 /// terms above, and its kappa a lead term k2 (theta_{i+1} - phi_{i+1}): the container running
-/// ahead of its liquid. Where the rollout is told the point the container turns about, the
+/// ahead of its liquid, and three head terms: kappa = k0 + k1 w + k2 (theta - phi) + k3 s +
+/// k4 s w + k5 w^2, a thicker stream filling more of the flooded area, differently as the
+/// cup turns over. Where the rollout is told the point the container turns about, the
 /// lagged form also takes in the centrifugal head of the turn (`SpinHead`): the tables are
 /// read at the volume that raises the liquid's level over the lip by it. This module knows nothing
 /// of the simulator: the planner uses it with tables and coefficients alone.
@@ -56,7 +58,13 @@ struct ModelCoefficients {
   double discharge = 1.0;       ///< kappa at theta <= 90 deg (1 for kPaper)
   double discharge_tilt = 0.0;  ///< kappa(theta) = discharge + discharge_tilt * w (0 for kPaper)
   double discharge_lead = 0.0;  ///< ... + discharge_lead * (theta - phi) [1/rad] (kLagged only)
-  double lag_seconds = 0.0;     ///< tau of kLagged's first-order lag [s] (0: none, or the second-order one)
+  /// kLagged's head terms of kappa: ... + discharge_head * s [s/m] + discharge_head_tilt * s w
+  /// [s/m] + discharge_tilt2 * w^2 (s = sqrt(2 |g| dh) and w at phi; 0 in the other forms and
+  /// in models identified before they were added).
+  double discharge_head = 0.0;
+  double discharge_head_tilt = 0.0;
+  double discharge_tilt2 = 0.0;
+  double lag_seconds = 0.0;  ///< tau of kLagged's first-order lag [s] (0: none, or the second-order one)
   /// omega [rad/s] and zeta of kLagged's second-order lag (omega 0: the first-order lag tau).
   double slosh_frequency = 0.0;
   double slosh_damping = 0.0;
@@ -64,9 +72,9 @@ struct ModelCoefficients {
   /// liquid's head over the lip: 1 (the physical head) or 0 (none; every form but kLagged,
   /// and models identified before it was added).
   double spin_head = 0.0;
-  /// kappa at the liquid's tilt phi with the container `lead` = theta - phi ahead of it, at
-  /// least 0.02 (1 for kPaper).
-  double Kappa(double phi, double lead = 0.0) const;
+  /// kappa at the liquid's tilt phi with the container `lead` = theta - phi ahead of it and
+  /// the Bernoulli speed `s` [m/s] of the head over the lip, at least 0.02 (1 for kPaper).
+  double Kappa(double phi, double lead = 0.0, double s = 0.0) const;
   /// How far the first-order lag moves the liquid's tilt towards the container's in a step
   /// dt: 1 - exp(-dt / tau) (1 without a lag).
   double LagGain(double dt) const;
@@ -139,7 +147,8 @@ struct RolloutStep {
   double dh = 0.0;          ///< dh(phi_{i+1}, vol_i) [m]
   double spin_head = 0.0;   ///< the centrifugal head taken in (0 without a pivot) [m]
   Eigen::Vector2d exit = Eigen::Vector2d::Zero();  ///< e(phi_{i+1}, vol_i): centroid [x, z], tilt frame [m]
-  double poured = 0.0;                             ///< vol_i - vol_{i+1} [m^3]
+  double discharge = 1.0;  ///< kappa(phi_{i+1}, theta_{i+1} - phi_{i+1}, s(dh)) of this step
+  double poured = 0.0;     ///< vol_i - vol_{i+1} = min(vol_i, kappa A v_out dt) [m^3]
   /// Partials with respect to this step's container tilt theta_{i+1}, the state (vol_i,
   /// phi_i) held fixed: through phi_{i+1}, whose own partial is the lag gain.
   double d_v_out_d_theta = 0.0;                              ///< [m/s/rad]

@@ -211,6 +211,29 @@ TEST(IdentificationTest, SecondOrderLagIsRecoveredFromWholePours) {
   EXPECT_GT(WorstReplay(first_order, samples), 2 * WorstReplay(fit, samples));
 }
 
+TEST(IdentificationTest, HeadTermsOfKappaAreRecoveredFromWholePours) {
+  // Pours of a liquid whose stream fills more of the flooded area the higher the head over
+  // the lip (and less as the cup turns over): the fit takes kappa's head terms in, finds
+  // kappa over the heads and tilts of the pours and replays them; the same model without
+  // them does not.
+  ModelCoefficients truth = LaggedTruth();
+  truth.lag_seconds = 0.05;
+  truth.discharge_head = 0.4;
+  truth.discharge_head_tilt = 0.3;
+  truth.discharge_tilt2 = -0.6;
+  const std::vector<PourSample> samples = PoursOf(truth, CupTables());
+  const ModelCoefficients fit = FitModel(samples, ModelForm::kLagged, &CupTables());
+  EXPECT_NEAR(fit.lag_seconds, 0.05, 0.003);
+  EXPECT_EQ(fit.slosh_frequency, 0.0);
+  for (double theta : {DegToRad(80), DegToRad(100), DegToRad(120)}) {
+    for (double s : {0.2, 0.4}) EXPECT_NEAR(fit.Kappa(theta, 0.0, s), truth.Kappa(theta, 0.0, s), 0.02);
+  }
+  EXPECT_LT(WorstReplay(fit, samples), 0.005);
+  ModelCoefficients without = fit;
+  without.discharge_head = without.discharge_head_tilt = without.discharge_tilt2 = 0.0;
+  EXPECT_GT(WorstReplay(without, samples), 4 * WorstReplay(fit, samples));
+}
+
 TEST(IdentificationTest, ReplayComparesPredictedWithSimulatedVolume) {
   const geometry::ContainerTables& tables = CupTables();
   ModelCoefficients m;

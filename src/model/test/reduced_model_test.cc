@@ -56,6 +56,12 @@ TEST(ReducedModelTest, FeaturesFollowTheirDefinitions) {
   m.discharge_lead = 0.3;
   EXPECT_NEAR(m.Kappa(DegToRad(120), 0.1), 0.5 - 0.2 * w + 0.03, 1e-15);
   EXPECT_DOUBLE_EQ(m.Kappa(DegToRad(120), -10.0), 0.02);  // never below 0.02
+  // Its head terms: k3 s + k4 s w + k5 w^2 at the Bernoulli speed s of the head over the lip.
+  m.discharge_head = 0.4;
+  m.discharge_head_tilt = 0.25;
+  m.discharge_tilt2 = -0.5;
+  EXPECT_NEAR(m.Kappa(DegToRad(120), 0.1, 0.3), 0.5 - 0.2 * w + 0.03 + 0.12 + 0.075 * w - 0.5 * w * w, 1e-15);
+  EXPECT_NEAR(m.Kappa(DegToRad(60), 0.0, 0.3), 0.5 + 0.12, 1e-15);  // w = 0 below 90 degrees
 }
 
 TEST(ReducedModelTest, PourIsAMassBalance) {
@@ -65,7 +71,10 @@ TEST(ReducedModelTest, PourIsAMassBalance) {
     m.form = form;
     m.discharge = 0.7;
     m.lag_seconds = form == ModelForm::kLagged ? 0.08 : 0.0;
-    if (form == ModelForm::kLagged) m.discharge_lead = 0.4;  // kappa then grows while the cup leads
+    if (form == ModelForm::kLagged) {
+      m.discharge_lead = 0.4;  // kappa then grows while the cup leads
+      m.discharge_head = 0.3;  // and with the head over the lip
+    }
     const double vol0 = 0.9 * CupTables().bounding_volume();
     const auto steps = Rollout(CupTables(), m, TiltRamp(300, DegToRad(130)), 0.01, vol0);
     double poured = 0.0;
@@ -75,8 +84,10 @@ TEST(ReducedModelTest, PourIsAMassBalance) {
       EXPECT_GE(s.vol, 0.0);
       EXPECT_NEAR(s.vol_before - s.vol, s.poured, 1e-15);
       if (s.poured < s.vol_before) {
-        const double kappa =
-            form == ModelForm::kPaper ? 1.0 : 0.7 + m.discharge_lead * (s.theta - s.theta_liquid);
+        const double kappa = form == ModelForm::kPaper ? 1.0
+                                                       : 0.7 + m.discharge_lead * (s.theta - s.theta_liquid) +
+                                                             m.discharge_head * BernoulliSpeed(s.dh);
+        EXPECT_NEAR(s.discharge, kappa, 1e-15);
         EXPECT_NEAR(s.poured, kappa * s.area * s.v_out * s.dt, 1e-15);
       }
       if (s.poured > 0) ++flowing;

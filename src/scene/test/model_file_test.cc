@@ -42,6 +42,9 @@ ModelFile Example() {
   m.Form(model::ModelForm::kLagged).coefficients.g[6] = 0.25;  // cross terms, lagged form only
   m.Form(model::ModelForm::kLagged).coefficients.g[8] = -0.125;
   m.Form(model::ModelForm::kLagged).coefficients.discharge_lead = 0.3;
+  m.Form(model::ModelForm::kLagged).coefficients.discharge_head = 0.5;
+  m.Form(model::ModelForm::kLagged).coefficients.discharge_head_tilt = 2.25;
+  m.Form(model::ModelForm::kLagged).coefficients.discharge_tilt2 = -1.5;
   m.Form(model::ModelForm::kLagged).coefficients.spin_head = 1.0;
   m.Form(model::ModelForm::kLagged).coefficients.slosh_frequency = 12.5;
   m.Form(model::ModelForm::kLagged).coefficients.slosh_damping = 0.5;
@@ -83,9 +86,24 @@ TEST_F(ModelFileTest, RoundTrip) {
   EXPECT_DOUBLE_EQ(r.Form(model::ModelForm::kDischarge).coefficients.spin_head, 0.0);
   EXPECT_DOUBLE_EQ(r.Selected().slosh_frequency, 12.5);
   EXPECT_DOUBLE_EQ(r.Selected().slosh_damping, 0.5);
-  // A version-3 file (no centrifugal head) reads as the same model with it at 0; a version-2
-  // file (no cross terms, no lead either) with those at 0 too.
-  std::string v3 = ReadFile(dir_ / "m.yaml");
+  EXPECT_DOUBLE_EQ(r.Selected().discharge_head, 0.5);
+  EXPECT_DOUBLE_EQ(r.Selected().discharge_head_tilt, 2.25);
+  EXPECT_DOUBLE_EQ(r.Selected().discharge_tilt2, -1.5);
+  EXPECT_DOUBLE_EQ(r.Form(model::ModelForm::kDischarge).coefficients.discharge_head, 0.0);
+  // A version-4 file (no head terms in kappa) reads as the same model with them at 0; a
+  // version-3 file (no centrifugal head either) with it at 0 too; a version-2 file (no cross
+  // terms, no lead either) with those at 0 too.
+  std::string v4 = ReadFile(dir_ / "m.yaml");
+  v4.replace(v4.find("version: 5"), 10, "version: 4");
+  v4.replace(v4.find("    discharge_head: 0.5\n"), 24, "");
+  v4.replace(v4.find("    discharge_head_tilt: 2.25\n"), 30, "");
+  v4.replace(v4.find("    discharge_tilt2: -1.5\n"), 25, "");
+  const ModelFile four = LoadModelFile(Write("v4.yaml", v4));
+  EXPECT_DOUBLE_EQ(four.Selected().discharge_head, 0.0);
+  EXPECT_DOUBLE_EQ(four.Selected().discharge_head_tilt, 0.0);
+  EXPECT_DOUBLE_EQ(four.Selected().discharge_tilt2, 0.0);
+  EXPECT_DOUBLE_EQ(four.Selected().slosh_frequency, 12.5);
+  std::string v3 = v4;
   v3.replace(v3.find("version: 4"), 10, "version: 3");
   v3.replace(v3.find("    spin_head: 1\n"), 16, "");
   v3.replace(v3.find("    slosh_frequency: 12.5\n"), 25, "");
@@ -146,7 +164,7 @@ TEST_F(ModelFileTest, ErrorsNameTheLineAndKey) {
       << few;
   // A version-1 file (two forms, no lag) is refused with the way out.
   std::string old = good;
-  old.replace(old.find("version: 4"), 10, "version: 1");
+  old.replace(old.find("version: 5"), 10, "version: 1");
   const std::string v1 = error_of("old.yaml", old);
   EXPECT_NE(v1.find("old.yaml:2: version: expected 2"), std::string::npos) << v1;
   EXPECT_NE(v1.find("identify merge"), std::string::npos) << v1;
