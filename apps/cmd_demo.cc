@@ -1,7 +1,12 @@
 // pourplan demo: the main job on the built-in scene, as far as the pipeline is built.
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "commands.h"
 #include "pourplan/common/file_io.h"
@@ -9,9 +14,11 @@
 #include "pourplan/fluid/simulator.h"
 #include "pourplan/fluid/tilt_motion.h"
 #include "pourplan/geometry/container_tables.h"
+#include "pourplan/model/reduced_model.h"
 #include "pourplan/robot/collision.h"
 #include "pourplan/robot/kinematics.h"
 #include "pourplan/scene/container_file.h"
+#include "pourplan/scene/model_file.h"
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/scene_world.h"
 #include "table_output.h"
@@ -19,6 +26,26 @@
 namespace pourplan::apps {
 namespace {
 namespace fs = std::filesystem;
+
+// The identified model in data/models/ made from `container` (same content hash) and a liquid
+// of the same density and viscosity; none when there is no such file.
+std::optional<std::pair<fs::path, scene::ModelFile>> FindModel(const geometry::Container& container,
+                                                               const model::Liquid& liquid) {
+  const fs::path dir = scene::DataDir() / "models";
+  if (!fs::is_directory(dir)) return std::nullopt;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    scene::ModelFile m = scene::LoadModelFile(f);
+    if (m.container_hash == container.content_hash() && m.liquid.density == liquid.density &&
+        m.liquid.viscosity == liquid.viscosity)
+      return std::make_pair(f, std::move(m));
+  }
+  return std::nullopt;
+}
 
 struct DemoArgs {
   std::string scene;
@@ -110,13 +137,22 @@ int RunDemo(const DemoArgs& a) {
     int steps = 0;
     const auto start = std::chrono::steady_clock::now();
     fluid::StepReport r;
-    while (sim.time() < kSeconds - 1e-9) {
-      r = sim.Step(kSeconds - sim.time());
-      ++steps;
-      // Onset: the first 0.5 % of the liquid has left the cup.
-      if (sim_onset < 0 && r.counts.in_source < 0.995 * total) {
-        sim_onset = RadToDeg(fluid::TiltAngleAt(sim.time(), DegToRad(kTo), kSeconds));
+    // In frames of 1/60 s (the identification's samples): the volume left in the cup at the
+    // end of each, for the reduced model's prediction of the same pour below.
+    constexpr int kFrames = static_cast<int>(kSeconds * 60 + 0.5);
+    std::vector<double> frame_theta, frame_volume;
+    for (int frame = 1; frame <= kFrames; ++frame) {
+      const double frame_end = frame / 60.0;
+      while (sim.time() < frame_end - 1e-9) {
+        r = sim.Step(frame_end - sim.time());
+        ++steps;
+        // Onset: the first 0.5 % of the liquid has left the cup.
+        if (sim_onset < 0 && r.counts.in_source < 0.995 * total) {
+          sim_onset = RadToDeg(fluid::TiltAngleAt(sim.time(), DegToRad(kTo), kSeconds));
+        }
       }
+      frame_theta.push_back(fluid::TiltAngleAt(frame_end, DegToRad(kTo), kSeconds));
+      frame_volume.push_back(seeded * static_cast<double>(r.counts.in_source) / total);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf(
@@ -127,12 +163,55 @@ int RunDemo(const DemoArgs& a) {
         "  outflow began at %.0f deg (tables: %.0f deg); %.0f%% poured by %.0f deg; %d steps in %.1f s\n",
         sim_onset, onset_deg, 100.0 * (1.0 - static_cast<double>(r.counts.in_source) / total), kTo, steps,
         wall);
+    // The same pour predicted by the identified reduced model (Eq. Pred on the same tilt,
+    // turned about the same lip), against the simulator's volume frame by frame.
+    model::Liquid liquid;
+    liquid.density = s.liquid.density;
+    liquid.viscosity = s.liquid.viscosity;
+    const auto found = FindModel(source, liquid);
+    if (!found) {
+      std::printf(
+          "\n[4/5] reduced model: no identified model of %s with this liquid in %s (make one with "
+          "pourplan identify)\n",
+          source.name().c_str(), (scene::DataDir() / "models").string().c_str());
+    } else {
+      const model::ModelCoefficients& m = found->second.Selected();
+      const auto model_start = std::chrono::steady_clock::now();
+      const std::vector<Eigen::Vector2d> lip(frame_theta.size(),
+                                             Eigen::Vector2d(source.lip_radius(), source.height()));
+      const double vol0 = std::min(seeded, tables.bounding_volume());
+      const auto steps_m = model::Rollout(tables, m, frame_theta, 1.0 / 60, vol0, lip);
+      const double model_wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - model_start).count();
+      double model_onset = -1.0, worst = 0.0, worst_t = 0.0;
+      for (std::size_t i = 0; i < steps_m.size(); ++i) {
+        if (model_onset < 0 && steps_m[i].vol < 0.995 * vol0) model_onset = RadToDeg(frame_theta[i]);
+        const double e = std::abs(steps_m[i].vol - frame_volume[i]) / seeded;
+        if (e > worst) {
+          worst = e;
+          worst_t = (static_cast<double>(i) + 1) / 60;
+        }
+      }
+      std::printf("\n[4/5] reduced model (%s form of %s): the same pour in %.2f ms\n",
+                  model::ToString(m.form), found->first.filename().string().c_str(), model_wall * 1e3);
+      if (model_onset < 0) {
+        std::printf("  outflow never began (simulator: %.0f deg)", sim_onset);
+      } else {
+        std::printf("  outflow began at %.0f deg (simulator: %.0f deg)", model_onset, sim_onset);
+      }
+      std::printf("; %.0f%% poured by %.0f deg (simulator: %.0f%%)\n",
+                  100.0 * (1.0 - steps_m.back().vol / vol0), kTo,
+                  100.0 * (1.0 - frame_volume.back() / seeded));
+      std::printf(
+          "  largest difference in the volume poured: %.1f%% of the fill, at %.2f s (fitted at dx %.0f mm)\n",
+          100.0 * worst, worst_t, found->second.dx * 1e3);
+    }
   }
-  std::printf("[4/5] reduced model identification not built yet\n");
-  std::printf("[5/5] SQP planner and validation . not built yet\n");
+  std::printf("\n[5/5] SQP planner and validation: not built yet\n");
   std::printf(
       "\nThe demo grows with the pipeline: today it loads the scene, builds the source's tables,\n"
-      "checks the arm against the world and pours the cup in the simulator.\n");
+      "checks the arm against the world, pours the cup in the simulator and predicts the same\n"
+      "pour with the identified reduced model.\n");
   return kExitOk;
 }
 

@@ -291,6 +291,17 @@ TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {
   EXPECT_NE(r.out.find("scene 'demo'"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder.tables.json"));
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder_area.svg"));
+  // The shipped reduced model of the cylinder with water predicts the simulated pour: its
+  // largest difference in the volume poured is a few percent of the fill (2.6 % measured;
+  // the model was fitted at dx 5 mm, the demo simulates at 6 mm).
+  EXPECT_NE(r.out.find("[4/5] reduced model (lagged form of cylinder_water.yaml)"), std::string::npos)
+      << r.out;
+  const std::string key = "largest difference in the volume poured: ";
+  const auto at = r.out.find(key);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double percent = std::stod(r.out.substr(at + key.size()));
+  EXPECT_GT(percent, 0.0);
+  EXPECT_LT(percent, 8.0);
 }
 
 TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
