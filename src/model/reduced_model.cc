@@ -215,7 +215,18 @@ std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const 
         r.d_v_out_d_theta = gain * (dg_dtheta + dg_ddh * t.d_dh_d_theta) + dg_ddh * t.d_dh_d_vol * d_read_vol;
       }
     }
-    r.discharge = m.Kappa(phi, theta[i] - phi, BernoulliSpeed(r.dh));
+    const double s = BernoulliSpeed(r.dh);
+    r.discharge = m.Kappa(phi, theta[i] - phi, s);
+    if (m.form != ModelForm::kPaper && r.discharge > 0.02) {  // kappa's partial (0 where clamped)
+      const double w = TiltFeature(phi);
+      const double dw_dphi = phi > 0.5 * kPi ? std::cos(phi - 0.5 * kPi) : 0.0;
+      const double ds_ddh = s > 0 ? kGravity / s : 0.0;
+      const double ddh_dtheta = gain * t.d_dh_d_theta + t.d_dh_d_vol * d_read_vol;
+      r.d_discharge_d_theta =
+          (m.discharge_tilt + m.discharge_head_tilt * s + 2 * m.discharge_tilt2 * w) * dw_dphi * gain +
+          m.discharge_lead * (1 - gain) +
+          (m.discharge_head + m.discharge_head_tilt * w) * ds_ddh * ddh_dtheta;
+    }
     r.poured = std::min(vol, r.discharge * r.area * r.v_out * dt[i]);
     vol -= r.poured;
     r.vol = vol;

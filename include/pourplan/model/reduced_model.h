@@ -154,6 +154,7 @@ struct RolloutStep {
   double d_v_out_d_theta = 0.0;                              ///< [m/s/rad]
   double d_area_d_theta = 0.0;                               ///< [m^2/rad]
   Eigen::Vector2d d_exit_d_theta = Eigen::Vector2d::Zero();  ///< [m/rad]
+  double d_discharge_d_theta = 0.0;                          ///< of kappa [1/rad] (0 where clamped)
 };
 
 /// Runs Eq. Pred from `vol0` [m^3] along theta_1..theta_N [rad] with steps dt_i [s] (one per

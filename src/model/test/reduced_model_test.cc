@@ -123,6 +123,11 @@ TEST(ReducedModelTest, PartialsAtFixedVolumeMatchFiniteDifferences) {
     m.lag_seconds = form == ModelForm::kLagged ? 0.03 : 0.0;
     if (form == ModelForm::kLagged) {
       m.g[6] = 0.5, m.g[7] = -0.3, m.g[8] = 0.2;  // cross terms
+      m.discharge_tilt = -0.2;                    // and kappa's terms in the tilt, the lead and the head
+      m.discharge_lead = 0.3;
+      m.discharge_head = 0.4;
+      m.discharge_head_tilt = 0.25;
+      m.discharge_tilt2 = 0.3;
     }
     std::vector<Eigen::Vector2d> pivot;
     if (variant == 2) {
@@ -153,6 +158,12 @@ TEST(ReducedModelTest, PartialsAtFixedVolumeMatchFiniteDifferences) {
       EXPECT_NEAR(s.d_area_d_theta, (hi.area - lo.area) / (2 * h), 1e-3 * (1e-4 + std::abs(s.d_area_d_theta)))
           << deg;
       EXPECT_NEAR(s.d_exit_d_theta.x(), (hi.exit.x() - lo.exit.x()) / (2 * h), 1e-4) << deg;
+      EXPECT_NEAR(s.d_discharge_d_theta, (hi.discharge - lo.discharge) / (2 * h),
+                  1e-3 * (1 + std::abs(s.d_discharge_d_theta)))
+          << deg;
+      if (form == ModelForm::kLagged) {
+        EXPECT_GT(std::abs(s.d_discharge_d_theta), 1e-3) << deg;
+      }
     }
   }
 }
