@@ -177,18 +177,36 @@ double ReplayCost(const geometry::ContainerTables& tables, const ModelCoefficien
   return sum;
 }
 
-// kappa's coefficients in a vector: (k0, k1), and k2 for the lagged form.
-Eigen::VectorXd KappaOf(const ModelCoefficients& m) {
-  Eigen::VectorXd k(m.form == ModelForm::kLagged ? 3 : 2);
+// kappa's coefficients in a vector: (k0, k1), and k2 for the lagged form; with `head_terms`
+// also k3, k4, k5 (the lagged form's head terms). WithKappa takes either size back.
+Eigen::VectorXd KappaOf(const ModelCoefficients& m, bool head_terms = false) {
+  Eigen::VectorXd k(m.form != ModelForm::kLagged ? 2 : head_terms ? 6 : 3);
   k(0) = m.discharge;
   k(1) = m.discharge_tilt;
-  if (k.size() == 3) k(2) = m.discharge_lead;
+  if (k.size() >= 3) k(2) = m.discharge_lead;
+  if (k.size() == 6) k.tail(3) << m.discharge_head, m.discharge_head_tilt, m.discharge_tilt2;
   return k;
 }
 ModelCoefficients WithKappa(ModelCoefficients m, const Eigen::VectorXd& k) {
   m.discharge = k(0);
   m.discharge_tilt = k(1);
-  m.discharge_lead = k.size() == 3 ? k(2) : 0.0;
+  m.discharge_lead = k.size() >= 3 ? k(2) : 0.0;
+  m.discharge_head = k.size() == 6 ? k(3) : 0.0;
+  m.discharge_head_tilt = k.size() == 6 ? k(4) : 0.0;
+  m.discharge_tilt2 = k.size() == 6 ? k(5) : 0.0;
+  return m;
+}
+
+// The lagged form's lag as the fit's unknowns: (log tau) for the first-order lag, (log omega,
+// zeta) for the second-order one, read back within their bounds (tau 1 ms to 0.5 s, omega 3
+// to 80 rad/s, zeta 0.1 to 2).
+ModelCoefficients WithLag(ModelCoefficients m, bool second_order, const Eigen::VectorXd& x) {
+  if (second_order) {
+    m.slosh_frequency = std::exp(std::clamp(x(0), std::log(3.0), std::log(80.0)));
+    m.slosh_damping = std::clamp(x(1), 0.1, 2.0);
+  } else {
+    m.lag_seconds = std::exp(std::clamp(x(0), std::log(0.001), std::log(0.5)));
+  }
   return m;
 }
 
@@ -383,7 +401,7 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
     auto model_at = [&](const Eigen::VectorXd& x) {
       ModelCoefficients trial = m;
       if (lagged) {
-        trial.lag_seconds = std::exp(std::clamp(x(0), std::log(0.001), std::log(0.5)));
+        trial = WithLag(trial, false, x);
         trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
       }
       return WithKappa(trial, x.tail(k0.size()));
@@ -405,9 +423,7 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       y0(1) = 0.5;
       y0.tail(k0.size()) = KappaOf(start);
       auto slosh_at = [&](const Eigen::VectorXd& y) {
-        ModelCoefficients trial = start;
-        trial.slosh_frequency = std::exp(std::clamp(y(0), std::log(3.0), std::log(80.0)));
-        trial.slosh_damping = std::clamp(y(1), 0.1, 2.0);
+        ModelCoefficients trial = WithLag(start, true, y);
         trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
         return WithKappa(trial, y.tail(k0.size()));
       };
@@ -425,30 +441,18 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       auto refine = [&](const ModelCoefficients& base) {
         const bool second = base.slosh_frequency > 0;
         const int n_lag = second ? 2 : 1;
-        Eigen::VectorXd z0(n_lag + 6);
+        const Eigen::VectorXd k = KappaOf(base, true);  // the head terms start at 0
+        Eigen::VectorXd z0(n_lag + k.size());
         if (second) {
-          z0(0) = std::log(base.slosh_frequency);
-          z0(1) = base.slosh_damping;
+          z0.head(2) << std::log(base.slosh_frequency), base.slosh_damping;
         } else {
           z0(0) = std::log(base.lag_seconds);
         }
-        z0.tail(6) << base.discharge, base.discharge_tilt, base.discharge_lead, 0.0, 0.0, 0.0;
+        z0.tail(k.size()) = k;
         auto refined_at = [&, base, second, n_lag](const Eigen::VectorXd& z) {
-          ModelCoefficients trial = base;
-          if (second) {
-            trial.slosh_frequency = std::exp(std::clamp(z(0), std::log(3.0), std::log(80.0)));
-            trial.slosh_damping = std::clamp(z(1), 0.1, 2.0);
-          } else {
-            trial.lag_seconds = std::exp(std::clamp(z(0), std::log(0.001), std::log(0.5)));
-          }
+          ModelCoefficients trial = WithLag(base, second, z);
           trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
-          trial.discharge = z(n_lag);
-          trial.discharge_tilt = z(n_lag + 1);
-          trial.discharge_lead = z(n_lag + 2);
-          trial.discharge_head = z(n_lag + 3);
-          trial.discharge_head_tilt = z(n_lag + 4);
-          trial.discharge_tilt2 = z(n_lag + 5);
-          return trial;
+          return WithKappa(trial, z.tail(z.size() - n_lag));
         };
         const WholePourResiduals f(static_cast<int>(z0.size()), residuals, *tables, pours, refined_at);
         return refined_at(MinimiseReplayError(f, z0, 25));

@@ -1,6 +1,9 @@
 #include "pourplan/scene/model_file.h"
 
 #include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -93,29 +96,36 @@ TEST_F(ModelFileTest, RoundTrip) {
   // A version-4 file (no head terms in kappa) reads as the same model with them at 0; a
   // version-3 file (no centrifugal head either) with it at 0 too; a version-2 file (no cross
   // terms, no lead either) with those at 0 too.
-  std::string v4 = ReadFile(dir_ / "m.yaml");
-  v4.replace(v4.find("version: 5"), 10, "version: 4");
-  v4.replace(v4.find("    discharge_head: 0.5\n"), 24, "");
-  v4.replace(v4.find("    discharge_head_tilt: 2.25\n"), 30, "");
-  v4.replace(v4.find("    discharge_tilt2: -1.5\n"), 25, "");
+  // `text` with each {piece, replacement} made (each piece must be there).
+  using Edits = std::initializer_list<std::pair<std::string, std::string>>;
+  auto edited = [](std::string text, Edits edits) {
+    for (const auto& [piece, replacement] : edits) {
+      const auto at = text.find(piece);
+      EXPECT_NE(at, std::string::npos) << piece;
+      if (at != std::string::npos) text.replace(at, piece.size(), replacement);
+    }
+    return text;
+  };
+  const std::string v4 = edited(ReadFile(dir_ / "m.yaml"), {{"version: 5", "version: 4"},
+                                                            {"    discharge_head: 0.5\n", ""},
+                                                            {"    discharge_head_tilt: 2.25\n", ""},
+                                                            {"    discharge_tilt2: -1.5\n", ""}});
   const ModelFile four = LoadModelFile(Write("v4.yaml", v4));
   EXPECT_DOUBLE_EQ(four.Selected().discharge_head, 0.0);
   EXPECT_DOUBLE_EQ(four.Selected().discharge_head_tilt, 0.0);
   EXPECT_DOUBLE_EQ(four.Selected().discharge_tilt2, 0.0);
   EXPECT_DOUBLE_EQ(four.Selected().slosh_frequency, 12.5);
-  std::string v3 = v4;
-  v3.replace(v3.find("version: 4"), 10, "version: 3");
-  v3.replace(v3.find("    spin_head: 1\n"), 16, "");
-  v3.replace(v3.find("    slosh_frequency: 12.5\n"), 25, "");
-  v3.replace(v3.find("    slosh_damping: 0.5\n"), 22, "");
+  const std::string v3 = edited(v4, {{"version: 4", "version: 3"},
+                                     {"    spin_head: 1\n", ""},
+                                     {"    slosh_frequency: 12.5\n", ""},
+                                     {"    slosh_damping: 0.5\n", ""}});
   const ModelFile three = LoadModelFile(Write("v3.yaml", v3));
   EXPECT_DOUBLE_EQ(three.Selected().spin_head, 0.0);
   EXPECT_DOUBLE_EQ(three.Selected().slosh_frequency, 0.0);
   EXPECT_DOUBLE_EQ(three.Selected().discharge_lead, 0.3);
-  std::string v2 = v3;
-  v2.replace(v2.find("version: 3"), 10, "version: 2");
-  v2.replace(v2.find(", sw: 0.25, sw2: 0, s2w: -0.125"), 31, "");
-  v2.replace(v2.find("    discharge_lead: 0.3\n"), 24, "");
+  const std::string v2 = edited(v3, {{"version: 3", "version: 2"},
+                                     {", sw: 0.25, sw2: 0, s2w: -0.125", ""},
+                                     {"    discharge_lead: 0.3\n", ""}});
   const ModelFile old = LoadModelFile(Write("v2.yaml", v2));
   EXPECT_DOUBLE_EQ(old.Selected().g[6], 0.0);
   EXPECT_DOUBLE_EQ(old.Selected().g[8], 0.0);
