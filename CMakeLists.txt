@@ -41,6 +41,7 @@ add_subdirectory(src/robot)
 add_subdirectory(src/fluid)
 add_subdirectory(src/model)
 add_subdirectory(src/identify)
+add_subdirectory(src/planner)
 add_subdirectory(src/scene)
 add_subdirectory(apps)
 

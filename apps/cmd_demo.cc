@@ -15,10 +15,14 @@
 #include "pourplan/fluid/tilt_motion.h"
 #include "pourplan/geometry/container_tables.h"
 #include "pourplan/model/reduced_model.h"
+#include "pourplan/planner/planner.h"
 #include "pourplan/robot/collision.h"
 #include "pourplan/robot/kinematics.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/model_file.h"
+#include "pourplan/scene/plan_file.h"
+#include "pourplan/scene/plan_setup.h"
+#include "pourplan/scene/pose_file.h"
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/scene_world.h"
 #include "table_output.h"
@@ -26,26 +30,6 @@
 namespace pourplan::apps {
 namespace {
 namespace fs = std::filesystem;
-
-// The identified model in data/models/ made from `container` (same content hash) and a liquid
-// of the same density and viscosity; none when there is no such file.
-std::optional<std::pair<fs::path, scene::ModelFile>> FindModel(const geometry::Container& container,
-                                                               const model::Liquid& liquid) {
-  const fs::path dir = scene::DataDir() / "models";
-  if (!fs::is_directory(dir)) return std::nullopt;
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
-    scene::ModelFile m = scene::LoadModelFile(f);
-    if (m.container_hash == container.content_hash() && m.liquid.density == liquid.density &&
-        m.liquid.viscosity == liquid.viscosity)
-      return std::make_pair(f, std::move(m));
-  }
-  return std::nullopt;
-}
 
 struct DemoArgs {
   std::string scene;
@@ -168,7 +152,7 @@ int RunDemo(const DemoArgs& a) {
     model::Liquid liquid;
     liquid.density = s.liquid.density;
     liquid.viscosity = s.liquid.viscosity;
-    const auto found = FindModel(source, liquid);
+    const auto found = scene::FindShippedModel(source, liquid);
     if (!found) {
       std::printf(
           "\n[4/5] reduced model: no identified model of %s with this liquid in %s (make one with "
@@ -207,11 +191,42 @@ int RunDemo(const DemoArgs& a) {
           100.0 * worst, worst_t, found->second.dx * 1e3);
     }
   }
-  std::printf("\n[5/5] SQP planner and validation: not built yet\n");
+  // The planner (the paper's Algorithm 1) on the scene, with the same reduced model.
+  {
+    scene::PlanSetup setup = scene::BuildPlanSetup(s);
+    const planner::PlanResult plan = planner::Plan(setup.problem, setup.planner);
+    scene::PlanFileInfo info;
+    info.scene_file = scene_file.string();
+    info.model_file = setup.model_file.string();
+    info.setup_seconds = setup.setup_seconds;
+    const auto j = scene::PlanToJson(setup.problem, plan, info);
+    const fs::path plan_file = fs::path(a.out_dir) / "plan.json",
+                   pose_file = fs::path(a.out_dir) / "plan_poses.csv";
+    WriteFileAtomically(plan_file, j.dump(1) + "\n");
+    scene::SavePoseFile(pose_file, scene::PlanContainerPoses(setup.problem, plan.x),
+                        "the demo plan's cup poses");
+    const auto& ev = plan.evaluation;
+    std::printf(
+        "\n[5/5] SQP planner (%s penalty, %d waypoints over %.1f s): %s in %.3f s, %zu iterations (seed "
+        "'%s')\n",
+        planner::ToString(setup.problem.options.penalty), setup.problem.num_waypoints(),
+        setup.problem.options.duration_s, j["status"].get<std::string>().c_str(), plan.planning_seconds,
+        plan.summary.iterations.size(), plan.seed.c_str());
+    std::printf(
+        "  predicted: %.0f ml of %.0f ml poured during the motion, %.1f%% of it landing in the target\n",
+        ev.poured_m3 * 1e6, setup.problem.fill_m3 * 1e6,
+        ev.poured_m3 > 0 ? 100.0 * ev.into_target_m3 / ev.poured_m3 : 0.0);
+    std::printf("  clearance %.1f mm (margin %.1f mm); largest joint speed %.0f%% of its limit\n",
+                ev.min_clearance_m * 1e3, setup.problem.options.collision_margin_m * 1e3,
+                100 * ev.max_velocity_ratio);
+    std::printf("  wrote %s and %s (simulate scene --poses replays it)\n", plan_file.string().c_str(),
+                pose_file.string().c_str());
+  }
   std::printf(
       "\nThe demo grows with the pipeline: today it loads the scene, builds the source's tables,\n"
-      "checks the arm against the world, pours the cup in the simulator and predicts the same\n"
-      "pour with the identified reduced model.\n");
+      "checks the arm against the world, pours the cup in the simulator, predicts the same pour\n"
+      "with the identified reduced model and plans the pour; validation of the plan in the full\n"
+      "simulator is next (docs/roadmap.md).\n");
   return kExitOk;
 }
 

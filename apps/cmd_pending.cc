@@ -23,8 +23,6 @@ void AddPending(CLI::App& app, Action* action, const char* name, const char* des
 }  // namespace
 
 void RegisterPending(CLI::App& app, Action* action) {
-  AddPending(app, action, "plan", "Plan a pour for a scene (trust-region SQP, the paper's Algorithm 1)",
-             "the planner needs the robot module and the reduced model (docs/roadmap.md)");
   AddPending(app, action, "validate", "Replay a plan in the full simulator and report the liquid landed",
              "validation needs the full simulator and the planner (docs/roadmap.md)");
   AddPending(app, action, "bench", "Run the benchmarks and save their JSON",

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   RegisterDemo(app, &action);
   RegisterRobot(app, &action);
   RegisterSimulate(app, &action);
+  RegisterPlan(app, &action);
   RegisterPending(app, &action);
   std::string command_line = "pourplan";
   for (int i = 1; i < argc; ++i) {

@@ -5,6 +5,7 @@
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
@@ -358,7 +359,13 @@ namespace {
 // that is caught and reported as a contact, never passed on.
 void Query(const Body& a, const Eigen::Isometry3d& ta, const Body& b, const Eigen::Isometry3d& tb,
            SignedDistance* out) {
-  fcl::DistanceRequestd request(true, true);
+  // Apart: GJK (libccd) gives the distance and the witness points. In contact: the
+  // penetration from libccd's MPR through a collision query, because the EPA behind FCL 0.7's
+  // signed distance can abort the process on an assertion (isOutsidePolytopeFace, seen for
+  // a capsule in a box during planning), which no catch can recover from; FCL's own solver
+  // (GST_INDEP) gives wrong normals for penetrating primitives. MPR's depth and normal are
+  // those of the contact; its witness points are approximate along the contact (mm).
+  fcl::DistanceRequestd request(true, false);
   request.gjk_solver_type = fcl::GST_LIBCCD;
   // libccd's default (1e-6) leaves witness points off by ~0.5 mm and distances too noisy for
   // finite-difference checks; 1e-10 costs a few more GJK iterations.
@@ -369,27 +376,58 @@ void Query(const Body& a, const Eigen::Isometry3d& ta, const Body& b, const Eige
   } catch (const std::exception&) {
     out->solver_failed = true;
   }
+  const Eigen::Vector3d centres = ta.translation() - tb.translation();
+  const Eigen::Vector3d centre_dir =
+      centres.norm() > 1e-12 ? Eigen::Vector3d(centres.normalized()) : Eigen::Vector3d::UnitZ();
   const double d = result.min_distance;
-  if (out->solver_failed || !std::isfinite(d)) {
-    out->solver_failed = true;
-    out->distance = 0.0;
-    out->point_robot = ta.translation();
-    out->point_other = tb.translation();
-    const Eigen::Vector3d c = ta.translation() - tb.translation();
-    out->normal = c.norm() > 1e-12 ? Eigen::Vector3d(c.normalized()) : Eigen::Vector3d::UnitZ();
+  if (!out->solver_failed && std::isfinite(d) && d > 1e-9) {
+    out->distance = d;
+    out->point_robot = result.nearest_points[0];
+    out->point_other = result.nearest_points[1];
+    const Eigen::Vector3d diff = out->point_robot - out->point_other;
+    // Touching: no direction from the witnesses; use the centres.
+    out->normal = std::abs(d) > 1e-9 && diff.norm() > 1e-9
+                      ? Eigen::Vector3d(diff.normalized() * (d > 0 ? 1.0 : -1.0))
+                      : centre_dir;
     return;
   }
-  out->distance = d;
-  out->point_robot = result.nearest_points[0];
-  out->point_other = result.nearest_points[1];
-  const Eigen::Vector3d diff = out->point_robot - out->point_other;
-  if (std::abs(d) > 1e-9 && diff.norm() > 1e-9) {
-    out->normal = diff.normalized() * (d > 0 ? 1.0 : -1.0);
-  } else {
-    // Touching: no direction from the witnesses; use the centres.
-    const Eigen::Vector3d c = ta.translation() - tb.translation();
-    out->normal = c.norm() > 1e-12 ? Eigen::Vector3d(c.normalized()) : Eigen::Vector3d::UnitZ();
+  // In contact (or GJK failed): the penetration depth and its direction.
+  fcl::CollisionRequestd creq(1, true);
+  creq.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd cres;
+  bool ok = true;
+  try {
+    fcl::collide(a.geometry.get(), ta, b.geometry.get(), tb, creq, cres);
+  } catch (const std::exception&) {
+    ok = false;
   }
+  if (ok && cres.numContacts() > 0) {
+    const auto& c = cres.getContact(0);
+    const double depth = std::max(0.0, c.penetration_depth);
+    const Eigen::Vector3d n = c.normal.norm() > 1e-12 ? Eigen::Vector3d(c.normal.normalized()) : -centre_dir;
+    if (std::isfinite(depth) && n.allFinite() && c.pos.allFinite()) {
+      out->solver_failed = false;
+      out->distance = -depth;
+      // FCL's normal points from a to b: a moves out of b along -n.
+      out->normal = -n;
+      out->point_robot = c.pos + 0.5 * depth * n;
+      out->point_other = c.pos - 0.5 * depth * n;
+      return;
+    }
+  }
+  if (ok && cres.numContacts() == 0 && !out->solver_failed && std::isfinite(d)) {
+    // GJK says touching, the collision query says apart: a grazing contact.
+    out->distance = std::max(d, 0.0);
+    out->point_robot = result.nearest_points[0];
+    out->point_other = result.nearest_points[1];
+    out->normal = centre_dir;
+    return;
+  }
+  out->solver_failed = true;
+  out->distance = 0.0;
+  out->point_robot = ta.translation();
+  out->point_other = tb.translation();
+  out->normal = centre_dir;
 }
 
 }  // namespace
@@ -429,6 +467,30 @@ std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const 
         if (d.distance <= options.cutoff) out.push_back(d);
       }
     }
+  }
+  return out;
+}
+
+std::vector<SignedDistance> BallDistances(const CollisionWorld& world, const Eigen::Vector3d& center,
+                                          double radius, double cutoff) {
+  if (!(radius > 0.0) || !std::isfinite(radius) || !center.allFinite())
+    throw InputError("ball distance: expected a finite centre and a radius > 0 m, found " +
+                     std::to_string(radius));
+  Body ball;
+  ball.name = "ball";
+  ball.geometry = MakeGeometry(ShapeSpec::Sphere(radius), "ball");
+  ball.bounding_radius = radius;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = center;
+  std::vector<SignedDistance> out;
+  const auto& wb = world.impl().bodies;
+  for (std::size_t o = 0; o < wb.size(); ++o) {
+    const double gap = (center - wb[o].pose.translation()).norm() - radius - wb[o].bounding_radius;
+    if (gap > cutoff) continue;
+    SignedDistance d;
+    d.obstacle = static_cast<int>(o);
+    Query(ball, pose, wb[o], wb[o].pose, &d);
+    if (d.distance <= cutoff) out.push_back(d);
   }
   return out;
 }

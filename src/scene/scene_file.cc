@@ -203,7 +203,8 @@ Obstacle ReadObstacle(const YamlReader& in, const YAML::Node& node, const std::s
 PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
   in.ExpectMap(node, "planner",
                {"waypoints", "duration_s", "theta_final_deg", "collision_margin_m", "collision_penalty",
-                "max_iterations"});
+                "max_iterations", "goal", "pour", "seeds", "collision_substeps", "stream_clearance",
+                "stream_weighting", "joint_weights", "smoothness_weight", "stream_weight", "goal_weight"});
   PlannerSpec p;
   if (node["waypoints"]) {
     p.waypoints = in.Integer(node["waypoints"], "planner.waypoints");
@@ -238,9 +239,84 @@ PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
   }
   if (node["max_iterations"]) {
     p.max_iterations = in.Integer(node["max_iterations"], "planner.max_iterations");
-    if (p.max_iterations < 1)
-      in.Fail(node["max_iterations"], "planner.max_iterations", "expected at least 1");
+    if (p.max_iterations < 1 || p.max_iterations > 100000)
+      in.Fail(node["max_iterations"], "planner.max_iterations",
+              "expected an integer in [1, 100000], found " + std::to_string(p.max_iterations));
   }
+  if (node["goal"]) {
+    const std::string g = in.String(node["goal"], "planner.goal");
+    if (g == "paper") {
+      p.goal = PlannerGoal::kPaper;
+    } else if (g == "amount") {
+      p.goal = PlannerGoal::kAmount;
+    } else {
+      in.Fail(node["goal"], "planner.goal", "expected paper or amount, found '" + g + "'");
+    }
+  }
+  if (node["pour"]) {
+    const YAML::Node pour = node["pour"];
+    in.ExpectMap(pour, "planner.pour", {"millilitres", "fraction"});
+    if (pour["millilitres"] && pour["fraction"])
+      in.Fail(pour, "planner.pour", "expected one of millilitres or fraction, found both");
+    if (pour["millilitres"]) {
+      p.pour_m3 = Positive(in, pour["millilitres"], "planner.pour.millilitres", "ml") * 1e-6;
+    } else if (pour["fraction"]) {
+      const double f = in.Number(pour["fraction"], "planner.pour.fraction");
+      if (!(f > 0 && f < 1))
+        in.Fail(pour["fraction"], "planner.pour.fraction",
+                "expected a share of the fill in (0, 1), found " + FormatNumber(f));
+      p.pour_m3 = -f;  // resolved against the fill by the caller (negative: a fraction)
+    } else {
+      in.Fail(pour, "planner.pour", "expected millilitres or fraction");
+    }
+  }
+  if (p.goal == PlannerGoal::kAmount && !node["pour"])
+    in.Fail(node, "planner.pour", "expected {millilitres: X} or {fraction: f} with goal: amount");
+  if (p.goal != PlannerGoal::kAmount && node["pour"])
+    in.Fail(node["pour"], "planner.pour", "expected only with goal: amount");
+  auto integer_in = [&](const char* key, int lo, int hi, int* out) {
+    if (!node[key]) return;
+    const std::string full = std::string("planner.") + key;
+    *out = in.Integer(node[key], full);
+    if (*out < lo || *out > hi)
+      in.Fail(node[key], full,
+              "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " +
+                  std::to_string(*out));
+  };
+  integer_in("seeds", 1, 6, &p.seeds);
+  integer_in("collision_substeps", 0, 20, &p.collision_substeps);
+  if (node["stream_clearance"]) {
+    const YAML::Node b = node["stream_clearance"];
+    bool value = false;
+    if (!b.IsScalar() || !YAML::convert<bool>::decode(b, value))
+      in.Fail(b, "planner.stream_clearance", "expected true or false");
+    p.stream_clearance = value;
+  }
+  if (node["stream_weighting"]) {
+    const std::string w = in.String(node["stream_weighting"], "planner.stream_weighting");
+    if (w != "area" && w != "volume")
+      in.Fail(node["stream_weighting"], "planner.stream_weighting",
+              "expected area or volume, found '" + w + "'");
+    p.weight_by_volume = w == "volume";
+  }
+  if (node["joint_weights"]) {
+    p.joint_weights = in.Numbers(node["joint_weights"], "planner.joint_weights");
+    for (double w : p.joint_weights)
+      if (!(w >= 0) || !std::isfinite(w))
+        in.Fail(node["joint_weights"], "planner.joint_weights",
+                "expected weights >= 0, found " + FormatNumber(w));
+  }
+  auto weight = [&](const char* key, std::optional<double>* out) {
+    if (!node[key]) return;
+    const std::string full = std::string("planner.") + key;
+    const double w = in.Number(node[key], full);
+    if (!(w >= 0) || !std::isfinite(w) || w > 1e12)
+      in.Fail(node[key], full, "expected a weight in [0, 1e12], found " + FormatNumber(w));
+    *out = w;
+  };
+  weight("smoothness_weight", &p.smoothness_weight);
+  weight("stream_weight", &p.stream_weight);
+  weight("goal_weight", &p.goal_weight);
   return p;
 }
 
@@ -311,7 +387,22 @@ Scene LoadSceneFile(const fs::path& path) {
       s.obstacles.push_back(ReadObstacle(in, list[i], "obstacles[" + std::to_string(i) + "]"));
     }
   }
-  if (root["planner"]) s.planner = ReadPlanner(in, root["planner"]);
+  if (root["planner"]) {
+    const YAML::Node node = root["planner"];
+    s.planner = ReadPlanner(in, node);
+    auto& p = s.planner;
+    if (p.pour_m3 < 0) p.pour_m3 = -p.pour_m3 * s.source.fill_volume_m3;
+    if (p.goal == PlannerGoal::kAmount && !(p.pour_m3 < s.source.fill_volume_m3)) {
+      in.Fail(node["pour"], "planner.pour",
+              "expected less than the fill (" + FormatNumber(s.source.fill_volume_m3 * 1e6) + " ml), found " +
+                  FormatNumber(p.pour_m3 * 1e6) + " ml");
+    }
+    if (!p.joint_weights.empty() && p.joint_weights.size() != s.robot.start_joints.size()) {
+      in.Fail(node["joint_weights"], "planner.joint_weights",
+              "expected one weight per joint (" + std::to_string(s.robot.start_joints.size()) + "), found " +
+                  std::to_string(p.joint_weights.size()));
+    }
+  }
   if (root["validation"]) s.validation = ReadValidation(in, root["validation"]);
   return s;
 }

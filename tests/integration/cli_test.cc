@@ -136,7 +136,7 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 }
 
 TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
-  for (const char* sub : {"plan", "validate", "bench"}) {
+  for (const char* sub : {"validate", "bench"}) {
     const CliRun r = Pourplan(sub);
     EXPECT_EQ(r.code, 3) << sub;
     EXPECT_NE(r.err.find("not built yet"), std::string::npos) << sub << ": " << r.err;
@@ -283,6 +283,92 @@ TEST_F(CliTest, SimulateSceneBadInput) {
   const CliRun s = Pourplan("simulate scene " + scene + " --poses poses.csv --settle-seconds -2");
   EXPECT_EQ(s.code, 2);
   EXPECT_EQ(s.err, "pourplan: error: --settle-seconds: expected a time >= 0 s, found -2\n");
+}
+
+TEST_F(CliTest, PlanWritesThePlanFileAndAPoseFileTheSimulatorReplays) {
+  const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
+  const CliRun r = Pourplan("plan '" + scene + "' -o plan.json --poses poses.csv");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("pourplan plan: converged"), std::string::npos) << r.out;
+  std::ifstream in(dir_ / "plan.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "pourplan.plan/1");
+  for (const char* key : {"status", "planning_seconds", "joint_names", "times_s", "positions_rad", "container_poses",
+                          "predicted", "costs", "min_clearance_m", "max_velocity_ratio", "iterations"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"theta_rad", "volume_m3", "v_out_m_s", "area_m2", "landing_m", "poured_m3", "into_target_m3"})
+    EXPECT_TRUE(j["predicted"].contains(key)) << key;
+  const std::size_t n = j["times_s"].size();
+  EXPECT_EQ(n, 100u);
+  EXPECT_EQ(j["positions_rad"].size(), n);
+  EXPECT_EQ(j["positions_rad"][0].size(), 7u);
+  EXPECT_EQ(j["container_poses"][0].size(), 7u);
+  EXPECT_EQ(j["predicted"]["theta_rad"].size(), n);
+  EXPECT_GE(j["min_clearance_m"].get<double>(), 0.009);
+  EXPECT_LE(j["max_velocity_ratio"].get<double>(), 1.0 + 1e-6);
+  EXPECT_GT(j["predicted"]["into_target_m3"].get<double>(), 0.0);
+  // The pose file replays in the full simulator (a coarse, short check: it loads and runs).
+  ASSERT_TRUE(fs::exists(dir_ / "poses.csv"));
+  const CliRun sim = Pourplan("simulate scene '" + scene + "' --poses poses.csv --dx 0.012 --settle-seconds 0 --json");
+  EXPECT_EQ(sim.code, 0) << sim.err;
+  // --json: one object with the top-level keys, no per-waypoint arrays.
+  const CliRun js = Pourplan("plan '" + scene + "' --json");
+  ASSERT_EQ(js.code, 0) << js.err;
+  const auto s = nlohmann::json::parse(js.out);
+  EXPECT_EQ(s["status"], "converged");
+  EXPECT_FALSE(s.contains("positions_rad"));
+  EXPECT_TRUE(s.contains("min_clearance_m"));
+}
+
+TEST_F(CliTest, PlanBadInputAndInfeasibleScenes) {
+  const std::string data = POURPLAN_DATA_DIR;
+  auto scene_with = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::ifstream in(data + "/scenes/demo.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const std::string rel : {"../robots/", "../containers/"})
+      for (auto at = text.find(rel); at != std::string::npos; at = text.find(rel, at))
+        text.replace(at, rel.size(), data + "/" + rel.substr(3));
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return Write(name, text);
+  };
+  // A bad key's value: exit 2, one line naming the file, the line and the key, no plan file.
+  const fs::path bad = scene_with("bad.yaml", "  collision_penalty: l1\n", "  collision_penalty: l1\n  goal: pour\n");
+  CliRun r = Pourplan("plan '" + bad.string() + "' -o plan.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("planner.goal: expected paper or amount, found 'pour'"), std::string::npos) << r.err;
+  EXPECT_EQ(Lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "plan.json"));
+  // Amount mode needs a volume below the fill.
+  const fs::path big = scene_with("big.yaml", "  collision_penalty: l1\n",
+                                  "  collision_penalty: l1\n  goal: amount\n  pour: {millilitres: 400}\n");
+  r = Pourplan("plan '" + big.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("planner.pour: expected less than the fill (300 ml), found 400 ml"), std::string::npos) << r.err;
+  // The output may not be the scene itself.
+  r = Pourplan("plan '" + bad.string() + "' -o '" + bad.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  // No model for this liquid: a located error, not a silent default.
+  const fs::path syrup = scene_with("syrup.yaml", "  viscosity: 0.001\n", "  viscosity: 0.5\n");
+  r = Pourplan("plan '" + syrup.string() + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("liquid.model: expected a reduced model of the source container 'cylinder'"), std::string::npos)
+      << r.err;
+  // A cup caged at the start: exit 1, status infeasible, the constraint named.
+  const fs::path caged =
+      scene_with("caged.yaml", "obstacles:\n",
+                 "obstacles:\n  - {name: cage, type: box, size: [0.4, 0.4, 0.4], pose: {xyz: [0.513, 0.0, 0.677]}}\n");
+  r = Pourplan("plan '" + caged.string() + "' -o caged.json");
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("infeasible"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("violated: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cage"), std::string::npos) << r.out;
+  std::ifstream in(dir_ / "caged.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_FALSE(j["violated"].empty());
 }
 
 TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {

@@ -115,6 +115,13 @@ std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const 
                                              const CollisionWorld& world,
                                              const DistanceOptions& options = {});
 
+/// Signed distances of a ball of `radius` [m] centred at the world point `center` to every
+/// obstacle within `cutoff` [m] (robot_body -1; point_robot is the ball's witness point and
+/// `normal` the direction in which moving the centre increases the distance). Used for
+/// points that are not robot bodies: samples along a predicted liquid stream.
+std::vector<SignedDistance> BallDistances(const CollisionWorld& world, const Eigen::Vector3d& center,
+                                          double radius, double cutoff);
+
 /// d(distance)/dq, size num_dofs.
 Eigen::VectorXd DistanceGradient(const RobotModel& model, const RobotCollision& robot,
                                  const KinematicsData& data, const SignedDistance& d);

@@ -76,6 +76,8 @@ struct TableSpec {
 enum class CollisionPenalty { kL1, kAugmentedLagrangian };
 const char* ToString(CollisionPenalty penalty);
 
+enum class PlannerGoal { kPaper, kAmount };
+
 struct PlannerSpec {
   int waypoints = 100;            ///< N
   double duration_s = 10.0;       ///< trajectory duration [s]
@@ -83,6 +85,15 @@ struct PlannerSpec {
   double collision_margin_m = 0.01;
   CollisionPenalty collision_penalty = CollisionPenalty::kL1;
   int max_iterations = 100;
+  /// paper: the guiding term to theta_final; amount: pour `pour_m3`, then stop the flow.
+  PlannerGoal goal = PlannerGoal::kPaper;
+  double pour_m3 = 0.0;                ///< planner.pour: {millilitres: X} or {fraction: f of the fill}
+  int seeds = 3;                       ///< initial trajectories tried
+  int collision_substeps = 1;          ///< states checked between two waypoints
+  bool stream_clearance = true;        ///< the predicted arc keeps the margin
+  bool weight_by_volume = false;       ///< planner.stream_weighting: area (default) | volume
+  std::vector<double> joint_weights;   ///< per-joint factors of the smoothness term (empty: 1)
+  std::optional<double> smoothness_weight, stream_weight, goal_weight;  ///< planner defaults when unset
 };
 
 struct ValidationSpec {

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// The planner's front door: seeds (the start pose held, and straight lines in joint space
+/// through IK poses that put the cup's lip above the target), the SQP from each, the best
+/// feasible plan kept. Deterministic for the same input, whether the seeds run in parallel
+/// (TBB) or not.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "pourplan/planner/evaluation.h"
+#include "pourplan/planner/problem.h"
+#include "pourplan/planner/sqp.h"
+
+namespace pourplan::planner {
+
+/// One initial trajectory.
+struct Seed {
+  std::string name;   ///< "start", "ik phi=24deg" ...
+  Eigen::VectorXd x;  ///< size problem.num_variables()
+};
+
+/// The seeds for `problem`, `count` at most (the held start first). IK failures drop a seed.
+std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count);
+
+struct PlannerOptions {
+  SqpOptions sqp;
+  int seeds = 3;          ///< initial trajectories tried, >= 1
+  bool parallel = false;  ///< run the seeds' SQPs in parallel with TBB
+  void Validate() const;
+};
+
+struct SeedOutcome {
+  std::string name;
+  SqpSummary summary;
+  double cost = 0.0;  ///< the smooth costs at its end
+  CostValues costs;
+  double poured_m3 = 0.0, into_target_m3 = 0.0;
+  bool skipped = false;  ///< not run: an earlier seed's plan was good enough
+};
+
+struct PlanResult {
+  Eigen::VectorXd x;               ///< the best plan's unknowns
+  std::string seed;                ///< which seed it came from
+  SqpSummary summary;              ///< its SQP run
+  std::vector<SeedOutcome> seeds;  ///< every seed's run, in seed order
+  Evaluation evaluation;           ///< the plan evaluated, clearance measured out to 1 m
+  double planning_seconds = 0.0;   ///< wall time of Plan, seeds included
+};
+
+/// Plans: every seed through the SQP, then the feasible plan of least cost (or, with none
+/// feasible, the one of least violation). `callback` sees the chosen seeds' iterations when
+/// run serially; returning false stops the planning (status kUserStop).
+PlanResult Plan(const PlanProblem& problem, const PlannerOptions& options,
+                const IterationCallback& callback = {});
+
+}  // namespace pourplan::planner

@@ -1,0 +1,288 @@
+// Seeds, the SQP from each, and the choice of the plan (docs/planner.md).
+
+#include "pourplan/planner/planner.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "pourplan/common/error.h"
+#include "pourplan/common/math.h"
+#include "pourplan/planner/qp_solver.h"
+#include "pourplan/robot/inverse_kinematics.h"
+#include "pourplan/robot/kinematics.h"
+#include "terms.h"
+
+namespace pourplan::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double Smoothstep(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * (3 - 2 * s);
+}
+
+// A leg of a seed: configurations along a path (consecutive ones close), traversed with
+// smoothstep timing between two fractions of the duration: at rest at both ends, straight
+// lines in joint space between consecutive configurations.
+struct Leg {
+  std::vector<Eigen::VectorXd> path;
+  double from = 0.0, to = 1.0;  // fractions of the duration
+};
+
+Eigen::VectorXd PathAt(const std::vector<Eigen::VectorXd>& path, double s) {
+  if (path.size() == 1) return path[0];
+  const double u = std::clamp(s, 0.0, 1.0) * static_cast<double>(path.size() - 1);
+  const auto k = std::min(static_cast<std::size_t>(u), path.size() - 2);
+  const double f = u - static_cast<double>(k);
+  return path[k] + f * (path[k + 1] - path[k]);
+}
+
+// The seed through `legs` (in time order; between and after them the arm holds still).
+Eigen::VectorXd SeedFromLegs(const PlanProblem& problem, const std::vector<Leg>& legs) {
+  const int n = problem.num_waypoints();
+  std::vector<Eigen::VectorXd> q(static_cast<std::size_t>(n), problem.q_start);
+  for (int i = 1; i < n; ++i) {
+    const double f = static_cast<double>(i) / (n - 1);
+    Eigen::VectorXd at = problem.q_start;
+    for (const Leg& leg : legs) {
+      if (f < leg.from) break;
+      at = PathAt(leg.path, Smoothstep((f - leg.from) / std::max(leg.to - leg.from, 1e-9)));
+    }
+    q[static_cast<std::size_t>(i)] = at;
+  }
+  return Unknowns(q);
+}
+
+// The cup at tilt theta facing phi with its lowest lip point `height` above the target's
+// opening and `back` short of its centre (the stream carries it forward); tilting it keeps
+// that lip point in place (a turn about the lip).
+Eigen::Isometry3d CupPose(const PlanProblem& problem, const Eigen::Matrix3d& upright, double theta,
+                          double phi) {
+  constexpr double kHeight = 0.08, kBack = 0.03;
+  const Eigen::Vector3d facing(std::cos(phi), std::sin(phi), 0.0);
+  const Eigen::Vector3d hinge(-std::sin(phi), std::cos(phi), 0.0);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(theta, hinge).toRotationMatrix() * upright;
+  const Eigen::Vector3d axis = pose.linear().col(2);
+  const Eigen::Vector3d lip_dir(std::cos(theta) * facing.x(), std::cos(theta) * facing.y(), -std::sin(theta));
+  const Eigen::Vector3d lip = problem.target_opening + Eigen::Vector3d(0, 0, kHeight) - kBack * facing;
+  pose.translation() = lip - problem.tables.height() * axis - problem.tables.lip_radius() * lip_dir;
+  return pose;
+}
+
+// IK for the cup near `seed`: its origin at the pose's and its axis along the pose's, the
+// spin about the axis left free (the cup is a solid of revolution), by damped least squares
+// with the joint limits clamped and no restarts, so that a seed's path never jumps between
+// branches.
+bool SolveCupIk(const PlanProblem& problem, const Eigen::Isometry3d& cup, const Eigen::VectorXd& seed,
+                Eigen::VectorXd* q_out) {
+  const Eigen::VectorXd lo = problem.robot.LowerLimits(), hi = problem.robot.UpperLimits();
+  const Eigen::Vector3d p_goal = cup.translation(), a_goal = cup.linear().col(2);
+  Eigen::VectorXd q = seed;
+  robot::KinematicsData kin;
+  constexpr double kDamping = 0.02;
+  for (int it = 0; it < 100; ++it) {
+    robot::ForwardKinematics(problem.robot, q, kin, problem.base_pose);
+    const auto tilt = robot::ComputeContainerTilt(problem.robot, kin, problem.ee_link, problem.grasp);
+    Eigen::Matrix<double, 6, 1> r;
+    r.head<3>() = p_goal - tilt.pose.translation();
+    r.tail<3>() = (a_goal - tilt.axis) * 0.1;  // 0.1 m per unit of axis error
+    if (r.head<3>().norm() < 5e-4 && r.tail<3>().norm() < 5e-4) {
+      if ((q - seed).lpNorm<Eigen::Infinity>() > 0.6) return false;  // another branch
+      *q_out = q;
+      return true;
+    }
+    Eigen::MatrixXd J(6, problem.num_dofs());
+    J.topRows<3>() = robot::PointJacobian(problem.robot, kin, problem.ee_link, tilt.pose.translation());
+    const Eigen::Matrix3Xd w = robot::AngularJacobian(problem.robot, kin, problem.ee_link);
+    for (int c = 0; c < problem.num_dofs(); ++c) J.block<3, 1>(3, c) = 0.1 * w.col(c).cross(tilt.axis);
+    // A joint at its limit that the step pushes further is locked and the step solved again
+    // without it (the redundant joints then take over).
+    Eigen::VectorXd dq;
+    for (int pass = 0; pass < problem.num_dofs(); ++pass) {
+      const Eigen::MatrixXd JJt = J * J.transpose() + kDamping * kDamping * Eigen::MatrixXd::Identity(6, 6);
+      dq = J.transpose() * JJt.ldlt().solve(r);
+      const double big = dq.lpNorm<Eigen::Infinity>();
+      if (big > 0.2) dq *= 0.2 / big;
+      bool locked = false;
+      for (int c = 0; c < problem.num_dofs(); ++c) {
+        if ((q[c] + dq[c] > hi[c] - 1e-9 && dq[c] > 0) || (q[c] + dq[c] < lo[c] + 1e-9 && dq[c] < 0)) {
+          if (J.col(c).isZero()) continue;
+          J.col(c).setZero();
+          locked = true;
+        }
+      }
+      if (!locked) break;
+    }
+    q = (q + dq).cwiseMax(lo).cwiseMin(hi);
+  }
+  return false;
+}
+
+// IK along the poses `pose(s)`, s = 0 .. 1 in `steps` steps, each from the last: a path in
+// joint space that follows the cup's motion. Empty when a step fails.
+template <typename PoseAt>
+std::vector<Eigen::VectorXd> IkPath(const PlanProblem& problem, const Eigen::VectorXd& from, int steps,
+                                    PoseAt pose) {
+  std::vector<Eigen::VectorXd> path{from};
+  for (int k = 1; k <= steps; ++k) {
+    Eigen::VectorXd q;
+    if (!SolveCupIk(problem, pose(static_cast<double>(k) / steps), path.back(), &q)) return {};
+    path.push_back(q);
+  }
+  return path;
+}
+
+// From the start pose to `goal`: position straight, orientation slerped.
+std::vector<Eigen::VectorXd> ApproachPath(const PlanProblem& problem, const Eigen::Isometry3d& start,
+                                          const Eigen::Isometry3d& goal) {
+  const Eigen::Quaterniond qa(start.linear()), qb(goal.linear());
+  return IkPath(problem, problem.q_start, 24, [&](double s) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.linear() = qa.slerp(s, qb).toRotationMatrix();
+    p.translation() = (1 - s) * start.translation() + s * goal.translation();
+    return p;
+  });
+}
+
+}  // namespace
+
+std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count) {
+  std::vector<Seed> seeds;
+  const int n = problem.num_waypoints();
+  seeds.push_back(
+      {"start", Unknowns(std::vector<Eigen::VectorXd>(static_cast<std::size_t>(n), problem.q_start))});
+  if (count <= 1) return seeds;
+
+  robot::KinematicsData kin;
+  robot::ForwardKinematics(problem.robot, problem.q_start, kin, problem.base_pose);
+  const auto tilt0 = robot::ComputeContainerTilt(problem.robot, kin, problem.ee_link, problem.grasp);
+  const Eigen::Matrix3d upright =
+      Eigen::Quaterniond::FromTwoVectors(tilt0.axis, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      tilt0.pose.linear();
+  // Pour away from the arm's base, and to either side.
+  const Eigen::Vector3d base = problem.base_pose.translation();
+  const double phi0 =
+      std::atan2(problem.target_opening.y() - base.y(), problem.target_opening.x() - base.x());
+  const double pre = DegToRad(20);
+  const bool amount = problem.options.goal == GoalMode::kAmount;
+  const double peak_max = amount ? DegToRad(150) : problem.options.theta_final_rad;
+  for (double side : {0.0, 35.0, -35.0, 70.0, -70.0}) {
+    if (static_cast<int>(seeds.size()) >= count) break;
+    const double phi = phi0 + DegToRad(side);
+    const auto approach = ApproachPath(problem, tilt0.pose, CupPose(problem, upright, pre, phi));
+    if (approach.empty()) continue;
+    // The tilt about the lip, from the approach's tilt to the largest peak, in 2.5 deg steps.
+    const int tilt_steps = std::max(1, static_cast<int>(std::ceil((peak_max - pre) / DegToRad(2.5))));
+    const auto tilt = IkPath(problem, approach.back(), tilt_steps, [&](double s) {
+      return CupPose(problem, upright, pre + s * (peak_max - pre), phi);
+    });
+    if (tilt.empty()) continue;
+    char name[64];
+    std::snprintf(name, sizeof name, "ik phi=%.0fdeg", RadToDeg(phi));
+    if (!amount) {
+      seeds.push_back({name, SeedFromLegs(problem, {{approach, 0.0, 0.4}, {tilt, 0.45, 0.9}})});
+      continue;
+    }
+    // Amount: tilt to the peak that pours about the requested volume (the reduced model
+    // rolled out along each candidate), hold, come back to the approach's tilt.
+    EvaluationRequest quick;
+    quick.gradients = false;
+    quick.constraints = false;
+    double best_error = kInf;
+    Eigen::VectorXd best;
+    for (std::size_t k = 2; k < tilt.size(); k += 2) {
+      const std::vector<Eigen::VectorXd> up(tilt.begin(), tilt.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      const std::vector<Eigen::VectorXd> down(up.rbegin(), up.rend());
+      const Eigen::VectorXd x = SeedFromLegs(
+          problem, {{approach, 0.0, 0.35}, {up, 0.37, 0.5}, {{up.back()}, 0.5, 0.62}, {down, 0.62, 0.8}});
+      const double error = std::abs(Evaluate(problem, x, quick).poured_m3 - problem.options.pour_volume_m3);
+      if (error < best_error) {
+        best_error = error;
+        best = x;
+      }
+    }
+    if (best.size() > 0) seeds.push_back({name, best});
+  }
+  return seeds;
+}
+
+void PlannerOptions::Validate() const {
+  sqp.Validate();
+  if (seeds < 1 || seeds > 6)
+    throw InputError("planner.seeds: expected an integer in [1, 6], found " + std::to_string(seeds));
+}
+
+PlanResult Plan(const PlanProblem& problem, const PlannerOptions& options,
+                const IterationCallback& callback) {
+  const auto start = std::chrono::steady_clock::now();
+  options.Validate();
+  problem.Validate();
+  const std::vector<Seed> seeds = MakeSeeds(problem, options.seeds);
+  std::vector<SeedOutcome> outcomes(seeds.size());
+  std::vector<Eigen::VectorXd> xs(seeds.size());
+  std::atomic<bool> stopped{false};
+  auto run = [&](std::size_t s) {
+    if (stopped) return;
+    auto qp = MakeDefaultQpSolver(options.sqp.qp);
+    xs[s] = seeds[s].x;
+    IterationCallback cb = [&](const SqpIteration& it) {
+      if (stopped) return false;
+      if (callback && !callback(it)) {
+        stopped = true;
+        return false;
+      }
+      return true;
+    };
+    outcomes[s].name = seeds[s].name;
+    outcomes[s].summary = SolveSqp(problem, &xs[s], options.sqp, *qp, cb);
+    EvaluationRequest r;
+    r.gradients = false;
+    r.constraints = false;
+    const Evaluation e = Evaluate(problem, xs[s], r);
+    outcomes[s].cost = e.costs.Total();
+    outcomes[s].costs = e.costs;
+    outcomes[s].poured_m3 = e.poured_m3;
+    outcomes[s].into_target_m3 = e.into_target_m3;
+  };
+  if (options.parallel) {
+    tbb::parallel_for(std::size_t{0}, seeds.size(), run);
+  } else {
+    for (std::size_t s = 0; s < seeds.size(); ++s) run(s);
+  }
+  // The feasible plan of least cost; with none feasible, the least violation.
+  const double tol = options.sqp.constraint_tolerance;
+  std::size_t best = 0;
+  auto better = [&](std::size_t a, std::size_t b) {
+    const auto& A = outcomes[a].summary;
+    const auto& B = outcomes[b].summary;
+    const bool fa = A.IsSolutionUsable() && A.final_violation <= tol,
+               fb = B.IsSolutionUsable() && B.final_violation <= tol;
+    if (fa != fb) return fa;
+    if (!fa) return A.final_violation < B.final_violation;
+    return outcomes[a].cost < outcomes[b].cost;
+  };
+  for (std::size_t s = 1; s < seeds.size(); ++s)
+    if (better(s, best)) best = s;
+  PlanResult result;
+  result.x = xs[best];
+  result.seed = seeds[best].name;
+  result.summary = outcomes[best].summary;
+  result.seeds = std::move(outcomes);
+  EvaluationRequest final_check;
+  final_check.gradients = false;
+  final_check.clearance_cutoff_m = 1.0;
+  result.evaluation = Evaluate(problem, result.x, final_check);
+  result.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace pourplan::planner

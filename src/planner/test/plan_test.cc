@@ -1,0 +1,134 @@
+// Plans on the demo scene and its variants: collisions, limits, landing, the amount mode,
+// both penalty forms, an infeasible scene, determinism.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "demo_problem.h"
+#include "pourplan/common/math.h"
+#include "pourplan/planner/planner.h"
+
+namespace pourplan::planner {
+namespace {
+
+using testing::DemoSetup;
+using testing::Replace;
+
+// The plan keeps the margin at every waypoint and at 4 states between each two (the planner
+// checks 1), the joint and velocity limits everywhere.
+void ExpectSafe(const PlanProblem& problem, const PlanResult& r) {
+  const double margin = problem.options.collision_margin_m;
+  EXPECT_GE(r.evaluation.min_clearance_m, margin - 1e-3);
+  EXPECT_LE(r.evaluation.max_joint_excess, 1e-9);
+  EXPECT_LE(r.evaluation.max_velocity_ratio, 1.0 + 1e-6);
+  EvaluationRequest check;
+  check.gradients = false;
+  check.collision_substeps = 4;
+  const Evaluation e = Evaluate(problem, r.x, check);
+  EXPECT_GE(e.min_clearance_m, margin - 2e-3) << "between waypoints";
+}
+
+// Every step that pours sends its stream into the target's opening.
+void ExpectLandsInside(const PlanProblem& problem, const PlanResult& r) {
+  int pouring = 0;
+  for (std::size_t i = 1; i < r.evaluation.streams.size(); ++i) {
+    const auto& s = r.evaluation.streams[i];
+    if (!s.pouring) continue;
+    ++pouring;
+    EXPECT_TRUE(s.inside) << "step " << i << " misses by " << s.miss.transpose();
+    EXPECT_LT(s.miss.head<2>().norm(), problem.target_radius) << i;
+  }
+  EXPECT_GT(pouring, 5);
+  EXPECT_GT(r.evaluation.poured_m3, 0.3 * problem.fill_m3);
+  EXPECT_NEAR(r.evaluation.into_target_m3, r.evaluation.poured_m3, 1e-3 * problem.fill_m3);
+}
+
+bool Usable(const PlanResult& r) {
+  return r.summary.status == SqpStatus::kConverged || r.summary.status == SqpStatus::kIterationLimit;
+}
+
+TEST(PlanTest, DemoSceneAroundTheBlockWithoutCollision) {
+  const scene::PlanSetup setup = DemoSetup();
+  const PlanResult r = Plan(setup.problem, setup.planner);
+  ASSERT_TRUE(Usable(r)) << r.summary.FullReport();
+  EXPECT_LE(r.summary.final_violation, 1e-3);
+  ExpectSafe(setup.problem, r);
+  ExpectLandsInside(setup.problem, r);
+  // The guiding term: the cup ends near theta_final.
+  EXPECT_NEAR(r.evaluation.tilt.back().theta, kPi / 2, DegToRad(5));
+}
+
+TEST(PlanTest, FreeSceneEveryOutflowingStreamLandsInTheOpening) {
+  const scene::PlanSetup setup = DemoSetup([](std::string t) {
+    return Replace(
+        t, "  - {name: block, type: box, size: [0.08, 0.30, 0.22], pose: {xyz: [0.45, -0.05, 0.11]}}\n",
+        "  []\n");
+  });
+  const PlanResult r = Plan(setup.problem, setup.planner);
+  ASSERT_TRUE(Usable(r)) << r.summary.FullReport();
+  ExpectSafe(setup.problem, r);
+  ExpectLandsInside(setup.problem, r);
+}
+
+TEST(PlanTest, AugmentedLagrangianConvergesToo) {
+  const scene::PlanSetup setup = DemoSetup([](std::string t) {
+    return Replace(t, "collision_penalty: l1", "collision_penalty: augmented_lagrangian");
+  });
+  ASSERT_EQ(setup.problem.options.penalty, PenaltyForm::kAugmentedLagrangian);
+  const PlanResult r = Plan(setup.problem, setup.planner);
+  ASSERT_TRUE(Usable(r)) << r.summary.FullReport();
+  EXPECT_LE(r.summary.final_violation, 1e-3);
+  ExpectSafe(setup.problem, r);
+  ExpectLandsInside(setup.problem, r);
+}
+
+TEST(PlanTest, AmountModePoursTheRequestWithinTwoPercentThenStops) {
+  for (double ml : {80.0, 150.0}) {
+    const scene::PlanSetup setup = DemoSetup([&](std::string t) {
+      return Replace(t, "planner:\n",
+                     "planner:\n  goal: amount\n  pour: {millilitres: " + std::to_string(ml) + "}\n");
+    });
+    const PlanResult r = Plan(setup.problem, setup.planner);
+    ASSERT_TRUE(Usable(r)) << r.summary.FullReport();
+    const double fill = setup.problem.fill_m3;
+    EXPECT_NEAR(r.evaluation.poured_m3, ml * 1e-6, 0.02 * fill) << ml;
+    EXPECT_NEAR(r.evaluation.into_target_m3, r.evaluation.poured_m3, 0.01 * fill) << ml;
+    // The cup ends at a tilt where what is left stays in: the last steps pour nothing.
+    EXPECT_LE(r.evaluation.tilt.back().theta, r.evaluation.theta_stop + 1e-3) << ml;
+    const auto& steps = r.evaluation.rollout;
+    for (std::size_t i = steps.size() - 5; i < steps.size(); ++i)
+      EXPECT_EQ(steps[i].poured, 0.0) << ml << " step " << i;
+    ExpectSafe(setup.problem, r);
+  }
+}
+
+TEST(PlanTest, ACagedCupIsReportedInfeasibleWithTheConstraintNamed) {
+  // A box around the cup at the start, 0.2 m from it to every face: the velocity limits keep
+  // the first sub-step (q_0 is fixed) deep inside, whatever the plan.
+  const scene::PlanSetup setup = DemoSetup([](std::string t) {
+    return Replace(
+        t, "obstacles:\n",
+        "obstacles:\n  - {name: cage, type: box, size: [0.4, 0.4, 0.4], pose: {xyz: [0.513, 0.0, 0.677]}}\n");
+  });
+  PlannerOptions options = setup.planner;
+  options.sqp.max_iterations = 60;
+  const PlanResult r = Plan(setup.problem, options);
+  EXPECT_GT(r.summary.final_violation, 1e-3);
+  ASSERT_FALSE(r.summary.violated.empty());
+  EXPECT_NE(r.summary.violated.front().what.find("cage"), std::string::npos)
+      << r.summary.violated.front().what;
+}
+
+TEST(PlanTest, DeterministicSerialOrParallel) {
+  const scene::PlanSetup setup = DemoSetup();
+  const PlanResult a = Plan(setup.problem, setup.planner);
+  PlannerOptions parallel = setup.planner;
+  parallel.parallel = true;
+  const PlanResult b = Plan(setup.problem, parallel);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ((a.x - b.x).cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace pourplan::planner
