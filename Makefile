@@ -40,6 +40,7 @@ bench: build
 	@mkdir -p bench/results
 	$(BUILD)/bench/bench_tables --benchmark_out=bench/results/tables.json --benchmark_out_format=json
 	$(BUILD)/bench/bench_robot --benchmark_out=bench/results/robot.json --benchmark_out_format=json
+	$(BUILD)/bench/bench_planner --benchmark_out=bench/results/planner.json --benchmark_out_format=json
 
 bench-sim: build
 	@mkdir -p bench/results

@@ -199,6 +199,7 @@ int RunDemo(const DemoArgs& a) {
     info.scene_file = scene_file.string();
     info.model_file = setup.model_file.string();
     info.setup_seconds = setup.setup_seconds;
+    info.seed_policy = planner::ToString(setup.planner.policy);
     const auto j = scene::PlanToJson(setup.problem, plan, info);
     const fs::path plan_file = fs::path(a.out_dir) / "plan.json",
                    pose_file = fs::path(a.out_dir) / "plan_poses.csv";

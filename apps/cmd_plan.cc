@@ -65,6 +65,7 @@ int RunPlan(const PlanArgs& a) {
   info.scene_file = a.scene;
   info.model_file = setup.model_file.string();
   info.setup_seconds = setup.setup_seconds;
+  info.seed_policy = planner::ToString(setup.planner.policy);
   const auto plan = scene::PlanToJson(setup.problem, result, info);
   if (!a.out.empty()) WriteFileAtomically(a.out, plan.dump(1) + "\n");
   if (!a.poses.empty()) {

@@ -11,3 +11,7 @@ pourplan_set_warnings(bench_robot)
 add_executable(bench_simulator bench_simulator.cc)
 target_link_libraries(bench_simulator PRIVATE pourplan_scene pourplan_fluid benchmark::benchmark)
 pourplan_set_warnings(bench_simulator)
+
+add_executable(bench_planner bench_planner.cc)
+target_link_libraries(bench_planner PRIVATE pourplan_scene pourplan_planner pourplan_planner_ipopt benchmark::benchmark)
+pourplan_set_warnings(bench_planner)

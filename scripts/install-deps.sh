@@ -20,6 +20,8 @@ PACKAGES=(
   libgtest-dev      # unit tests
   libgmock-dev      # matchers for unit tests
   libbenchmark-dev  # bench/ programs
+  coinor-libipopt-dev  # Ipopt: the planner's outside reference in tests and bench
+  pkgconf           # finds Ipopt (ipopt.pc)
 )
 
 missing=()

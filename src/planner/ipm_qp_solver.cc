@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "banded_kkt.h"
 #include "pourplan/common/error.h"
 #include "pourplan/planner/qp_solver.h"
 
@@ -78,6 +79,11 @@ class InteriorPointQpSolver final : public QpSolver {
     reg *= 1e-10 * std::max(1.0, diag_scale);
     Eigen::SimplicialLDLT<Sparse> ldlt;
     bool analysed = false;
+    BandedKkt banded;
+    const bool structured =
+        problem.block_size > 0 &&
+        banded.Init(P, G, problem.block_size, problem.num_blocks, problem.block_bandwidth);
+    summary.linear_solver = structured ? "banded" : "sparse_ldlt";
     const double qn = q.size() ? q.lpNorm<Eigen::Infinity>() : 0.0;
     const double hn = p ? h.lpNorm<Eigen::Infinity>() : 0.0;
     summary.status = QpStatus::kIterationLimit;
@@ -97,22 +103,31 @@ class InteriorPointQpSolver final : public QpSolver {
         break;
       }
       const Eigen::VectorXd w = z.cwiseQuotient(s);
-      Sparse K = P + Gt * w.asDiagonal() * G + reg;
-      if (!analysed) {
-        ldlt.analyzePattern(K);
-        analysed = true;
+      bool factorized = false;
+      if (structured) {
+        factorized = banded.Factorize(w, reg.coeff(0, 0));
+      } else {
+        Sparse K = P + Gt * w.asDiagonal() * G + reg;
+        if (!analysed) {
+          ldlt.analyzePattern(K);
+          analysed = true;
+        }
+        ldlt.factorize(K);
+        factorized = ldlt.info() == Eigen::Success;
       }
-      ldlt.factorize(K);
       ++summary.factorizations;
-      if (ldlt.info() != Eigen::Success) {
+      if (!factorized) {
         summary.status = QpStatus::kNumericalFailure;
         break;
       }
+      auto solve = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+        return structured ? banded.Solve(b) : Eigen::VectorXd(ldlt.solve(b));
+      };
       // Newton directions for a complementarity target r_c (s o z - target).
       auto direction = [&](const Eigen::VectorXd& rc, Eigen::VectorXd* dx, Eigen::VectorXd* ds,
                            Eigen::VectorXd* dz) {
         const Eigen::VectorXd t = (z.cwiseProduct(rp) - rc).cwiseQuotient(s);
-        *dx = ldlt.solve(-rd - Gt * t);
+        *dx = solve(-rd - Gt * t);
         *ds = -rp - G * *dx;
         *dz = (-rc - z.cwiseProduct(*ds)).cwiseQuotient(s);
       };

@@ -155,13 +155,13 @@ std::vector<Eigen::VectorXd> ApproachPath(const PlanProblem& problem, const Eige
 
 }  // namespace
 
-std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count) {
-  std::vector<Seed> seeds;
+std::optional<Seed> MakeSeed(const PlanProblem& problem, int k) {
   const int n = problem.num_waypoints();
-  seeds.push_back(
-      {"start", Unknowns(std::vector<Eigen::VectorXd>(static_cast<std::size_t>(n), problem.q_start))});
-  if (count <= 1) return seeds;
-
+  if (k == 0)
+    return Seed{"start",
+                Unknowns(std::vector<Eigen::VectorXd>(static_cast<std::size_t>(n), problem.q_start))};
+  constexpr double kSides[] = {0.0, 35.0, -35.0, 70.0, -70.0};
+  if (k < 0 || k > 5) return std::nullopt;
   robot::KinematicsData kin;
   robot::ForwardKinematics(problem.robot, problem.q_start, kin, problem.base_pose);
   const auto tilt0 = robot::ComputeContainerTilt(problem.robot, kin, problem.ee_link, problem.grasp);
@@ -175,44 +175,49 @@ std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count) {
   const double pre = DegToRad(20);
   const bool amount = problem.options.goal == GoalMode::kAmount;
   const double peak_max = amount ? DegToRad(150) : problem.options.theta_final_rad;
-  for (double side : {0.0, 35.0, -35.0, 70.0, -70.0}) {
-    if (static_cast<int>(seeds.size()) >= count) break;
-    const double phi = phi0 + DegToRad(side);
-    const auto approach = ApproachPath(problem, tilt0.pose, CupPose(problem, upright, pre, phi));
-    if (approach.empty()) continue;
-    // The tilt about the lip, from the approach's tilt to the largest peak, in 2.5 deg steps.
-    const int tilt_steps = std::max(1, static_cast<int>(std::ceil((peak_max - pre) / DegToRad(2.5))));
-    const auto tilt = IkPath(problem, approach.back(), tilt_steps, [&](double s) {
-      return CupPose(problem, upright, pre + s * (peak_max - pre), phi);
-    });
-    if (tilt.empty()) continue;
-    char name[64];
-    std::snprintf(name, sizeof name, "ik phi=%.0fdeg", RadToDeg(phi));
-    if (!amount) {
-      seeds.push_back({name, SeedFromLegs(problem, {{approach, 0.0, 0.4}, {tilt, 0.45, 0.9}})});
-      continue;
+  const double phi = phi0 + DegToRad(kSides[k - 1]);
+  const auto approach = ApproachPath(problem, tilt0.pose, CupPose(problem, upright, pre, phi));
+  if (approach.empty()) return std::nullopt;
+  // The tilt about the lip, from the approach's tilt to the largest peak, in 2.5 deg steps.
+  const int tilt_steps = std::max(1, static_cast<int>(std::ceil((peak_max - pre) / DegToRad(2.5))));
+  const auto tilt = IkPath(problem, approach.back(), tilt_steps, [&](double s) {
+    return CupPose(problem, upright, pre + s * (peak_max - pre), phi);
+  });
+  if (tilt.empty()) return std::nullopt;
+  char name[64];
+  std::snprintf(name, sizeof name, "ik phi=%.0fdeg", RadToDeg(phi));
+  if (!amount) return Seed{name, SeedFromLegs(problem, {{approach, 0.0, 0.4}, {tilt, 0.45, 0.9}})};
+  // Amount: tilt to the peak that pours about the requested volume (the reduced model
+  // rolled out along each candidate), hold, come back to the approach's tilt.
+  EvaluationRequest quick;
+  quick.gradients = false;
+  quick.constraints = false;
+  double best_error = kInf;
+  Eigen::VectorXd best;
+  for (std::size_t j = 2; j < tilt.size(); j += 2) {
+    const std::vector<Eigen::VectorXd> up(tilt.begin(), tilt.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+    const std::vector<Eigen::VectorXd> down(up.rbegin(), up.rend());
+    const Eigen::VectorXd x = SeedFromLegs(
+        problem, {{approach, 0.0, 0.35}, {up, 0.37, 0.5}, {{up.back()}, 0.5, 0.62}, {down, 0.62, 0.8}});
+    const double error = std::abs(Evaluate(problem, x, quick).poured_m3 - problem.options.pour_volume_m3);
+    if (error < best_error) {
+      best_error = error;
+      best = x;
     }
-    // Amount: tilt to the peak that pours about the requested volume (the reduced model
-    // rolled out along each candidate), hold, come back to the approach's tilt.
-    EvaluationRequest quick;
-    quick.gradients = false;
-    quick.constraints = false;
-    double best_error = kInf;
-    Eigen::VectorXd best;
-    for (std::size_t k = 2; k < tilt.size(); k += 2) {
-      const std::vector<Eigen::VectorXd> up(tilt.begin(), tilt.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-      const std::vector<Eigen::VectorXd> down(up.rbegin(), up.rend());
-      const Eigen::VectorXd x = SeedFromLegs(
-          problem, {{approach, 0.0, 0.35}, {up, 0.37, 0.5}, {{up.back()}, 0.5, 0.62}, {down, 0.62, 0.8}});
-      const double error = std::abs(Evaluate(problem, x, quick).poured_m3 - problem.options.pour_volume_m3);
-      if (error < best_error) {
-        best_error = error;
-        best = x;
-      }
-    }
-    if (best.size() > 0) seeds.push_back({name, best});
   }
+  if (best.size() == 0) return std::nullopt;
+  return Seed{name, best};
+}
+
+std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count) {
+  std::vector<Seed> seeds;
+  for (int k = 0; k < kSeedCandidates && static_cast<int>(seeds.size()) < count; ++k)
+    if (auto s = MakeSeed(problem, k)) seeds.push_back(std::move(*s));
   return seeds;
+}
+
+const char* ToString(SeedPolicy policy) {
+  return policy == SeedPolicy::kFirstGood ? "first_good" : "best";
 }
 
 void PlannerOptions::Validate() const {
@@ -226,14 +231,16 @@ PlanResult Plan(const PlanProblem& problem, const PlannerOptions& options,
   const auto start = std::chrono::steady_clock::now();
   options.Validate();
   problem.Validate();
-  const std::vector<Seed> seeds = MakeSeeds(problem, options.seeds);
-  std::vector<SeedOutcome> outcomes(seeds.size());
-  std::vector<Eigen::VectorXd> xs(seeds.size());
+  const double tol = options.sqp.constraint_tolerance;
   std::atomic<bool> stopped{false};
-  auto run = [&](std::size_t s) {
-    if (stopped) return;
+  auto run = [&](const Seed& seed, SeedOutcome* out, Eigen::VectorXd* x) {
+    out->name = seed.name;
+    *x = seed.x;
+    if (stopped) {
+      out->skipped = true;
+      return;
+    }
     auto qp = MakeDefaultQpSolver(options.sqp.qp);
-    xs[s] = seeds[s].x;
     IterationCallback cb = [&](const SqpIteration& it) {
       if (stopped) return false;
       if (callback && !callback(it)) {
@@ -242,36 +249,72 @@ PlanResult Plan(const PlanProblem& problem, const PlannerOptions& options,
       }
       return true;
     };
-    outcomes[s].name = seeds[s].name;
-    outcomes[s].summary = SolveSqp(problem, &xs[s], options.sqp, *qp, cb);
+    out->summary = SolveSqp(problem, x, options.sqp, *qp, cb);
     EvaluationRequest r;
     r.gradients = false;
     r.constraints = false;
-    const Evaluation e = Evaluate(problem, xs[s], r);
-    outcomes[s].cost = e.costs.Total();
-    outcomes[s].costs = e.costs;
-    outcomes[s].poured_m3 = e.poured_m3;
-    outcomes[s].into_target_m3 = e.into_target_m3;
+    const Evaluation e = Evaluate(problem, *x, r);
+    out->cost = e.costs.Total();
+    out->costs = e.costs;
+    out->poured_m3 = e.poured_m3;
+    out->into_target_m3 = e.into_target_m3;
   };
+  auto feasible = [&](const SeedOutcome& o) {
+    return !o.skipped && o.summary.IsSolutionUsable() && o.summary.final_violation <= tol;
+  };
+  // Good enough to stop at: converged, feasible, landing what it pours (and the request).
+  auto good = [&](const SeedOutcome& o) {
+    if (!feasible(o) || o.summary.status != SqpStatus::kConverged || !(o.poured_m3 > 0)) return false;
+    if (o.into_target_m3 < 0.99 * o.poured_m3) return false;
+    if (problem.options.goal == GoalMode::kAmount &&
+        std::abs(o.poured_m3 - problem.options.pour_volume_m3) > 0.02 * problem.fill_m3)
+      return false;
+    return true;
+  };
+  std::vector<Seed> seeds;
+  std::vector<SeedOutcome> outcomes;
+  std::vector<Eigen::VectorXd> xs;
   if (options.parallel) {
-    tbb::parallel_for(std::size_t{0}, seeds.size(), run);
+    seeds = MakeSeeds(problem, options.seeds);
+    outcomes.resize(seeds.size());
+    xs.resize(seeds.size());
+    tbb::parallel_for(std::size_t{0}, seeds.size(),
+                      [&](std::size_t s) { run(seeds[s], &outcomes[s], &xs[s]); });
   } else {
-    for (std::size_t s = 0; s < seeds.size(); ++s) run(s);
+    // Seeds made one at a time: a good first plan saves making the others.
+    for (int k = 0; k < kSeedCandidates && static_cast<int>(seeds.size()) < options.seeds; ++k) {
+      auto seed = MakeSeed(problem, k);
+      if (!seed) continue;
+      seeds.push_back(std::move(*seed));
+      outcomes.emplace_back();
+      xs.emplace_back();
+      run(seeds.back(), &outcomes.back(), &xs.back());
+      if (stopped || (options.policy == SeedPolicy::kFirstGood && good(outcomes.back()))) break;
+    }
   }
-  // The feasible plan of least cost; with none feasible, the least violation.
-  const double tol = options.sqp.constraint_tolerance;
+  // The first good plan (first_good), else the feasible plan of least cost, else the least
+  // violation: the same choice whether the seeds ran in parallel or not.
   std::size_t best = 0;
-  auto better = [&](std::size_t a, std::size_t b) {
-    const auto& A = outcomes[a].summary;
-    const auto& B = outcomes[b].summary;
-    const bool fa = A.IsSolutionUsable() && A.final_violation <= tol,
-               fb = B.IsSolutionUsable() && B.final_violation <= tol;
-    if (fa != fb) return fa;
-    if (!fa) return A.final_violation < B.final_violation;
-    return outcomes[a].cost < outcomes[b].cost;
-  };
-  for (std::size_t s = 1; s < seeds.size(); ++s)
-    if (better(s, best)) best = s;
+  bool chosen = false;
+  if (options.policy == SeedPolicy::kFirstGood) {
+    for (std::size_t s = 0; s < outcomes.size() && !chosen; ++s)
+      if (good(outcomes[s])) {
+        best = s;
+        chosen = true;
+      }
+    // Parallel runs went on past the first good seed; report them as not needed.
+    for (std::size_t s = best + 1; chosen && s < outcomes.size(); ++s) outcomes[s].skipped = true;
+  }
+  if (!chosen) {
+    auto better = [&](std::size_t a, std::size_t b) {
+      const bool fa = feasible(outcomes[a]), fb = feasible(outcomes[b]);
+      if (fa != fb) return fa;
+      if (!fa) return outcomes[a].summary.final_violation < outcomes[b].summary.final_violation;
+      return outcomes[a].cost < outcomes[b].cost;
+    };
+    for (std::size_t s = 1; s < outcomes.size(); ++s)
+      if (!outcomes[s].skipped && better(s, best)) best = s;
+  }
   PlanResult result;
   result.x = xs[best];
   result.seed = seeds[best].name;

@@ -378,6 +378,9 @@ class Sqp {
     qp.A.setFromTriplets(A.begin(), A.end());
     qp.l = l;
     qp.u = u;
+    qp.block_size = dofs;
+    qp.num_blocks = N - 1;
+    qp.block_bandwidth = 2;
     Eigen::VectorXd sol = Eigen::VectorXd::Zero(nv), y;
     const QpSummary qs = qp_.Solve(qp, &sol, &y);
     row->qp_iterations = qs.iterations;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/math.h"
@@ -25,7 +26,17 @@ struct Body {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world (obstacle) or in link (robot)
   double bounding_radius = 0.0;
   int link = -1;
+  // Obstacles: the world box that holds the shape (a tighter cull than the bounding sphere
+  // for large, flat obstacles such as the table).
+  Eigen::Vector3d box_min = Eigen::Vector3d::Zero(), box_max = Eigen::Vector3d::Zero();
 };
+
+// How far the ball (centre, radius) is from the obstacle's world box (0 when they overlap).
+double GapToBox(const Body& obstacle, const Eigen::Vector3d& centre, double radius) {
+  const Eigen::Vector3d outside =
+      (obstacle.box_min - centre).cwiseMax(centre - obstacle.box_max).cwiseMax(0.0);
+  return outside.norm() - radius;
+}
 
 double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
@@ -280,6 +291,18 @@ int CollisionWorld::Add(const std::string& name, const ShapeSpec& shape, const E
   b.geometry = MakeGeometry(shape, name);
   b.pose = pose;
   b.bounding_radius = shape.BoundingRadius();
+  b.geometry->computeLocalAABB();
+  const fcl::AABBd& local = b.geometry->aabb_local;
+  b.box_min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  b.box_max = -b.box_min;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d c((corner & 1) ? local.max_.x() : local.min_.x(),
+                            (corner & 2) ? local.max_.y() : local.min_.y(),
+                            (corner & 4) ? local.max_.z() : local.min_.z());
+    const Eigen::Vector3d w = pose * c;
+    b.box_min = b.box_min.cwiseMin(w);
+    b.box_max = b.box_max.cwiseMax(w);
+  }
   impl_->bodies.push_back(std::move(b));
   return static_cast<int>(impl_->bodies.size()) - 1;
 }
@@ -442,8 +465,9 @@ std::vector<SignedDistance> ComputeDistances(const RobotCollision& robot, const 
     poses[i] = data.link_poses[static_cast<std::size_t>(rb[i].link)] * rb[i].pose;
   for (std::size_t i = 0; i < rb.size(); ++i) {
     for (std::size_t o = 0; o < wb.size(); ++o) {
-      const double gap = (poses[i].translation() - wb[o].pose.translation()).norm() - rb[i].bounding_radius -
-                         wb[o].bounding_radius;
+      const double gap = std::max((poses[i].translation() - wb[o].pose.translation()).norm() -
+                                      rb[i].bounding_radius - wb[o].bounding_radius,
+                                  GapToBox(wb[o], poses[i].translation(), rb[i].bounding_radius));
       if (gap > options.cutoff) continue;
       SignedDistance d;
       d.robot_body = static_cast<int>(i);
@@ -485,7 +509,8 @@ std::vector<SignedDistance> BallDistances(const CollisionWorld& world, const Eig
   std::vector<SignedDistance> out;
   const auto& wb = world.impl().bodies;
   for (std::size_t o = 0; o < wb.size(); ++o) {
-    const double gap = (center - wb[o].pose.translation()).norm() - radius - wb[o].bounding_radius;
+    const double gap = std::max((center - wb[o].pose.translation()).norm() - radius - wb[o].bounding_radius,
+                                GapToBox(wb[o], center, radius));
     if (gap > cutoff) continue;
     SignedDistance d;
     d.obstacle = static_cast<int>(o);

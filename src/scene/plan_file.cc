@@ -53,6 +53,7 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   j["goal"] = planner::ToString(problem.options.goal);
   j["collision_penalty"] = planner::ToString(problem.options.penalty);
   j["seed"] = result.seed;
+  j["seed_policy"] = info.seed_policy;
   j["waypoints"] = problem.num_waypoints();
   j["duration_s"] = problem.options.duration_s;
   j["fill_m3"] = problem.fill_m3;
@@ -133,7 +134,7 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   Json seeds = Json::array();
   for (const auto& so : result.seeds) {
     seeds.push_back({{"seed", so.name},
-                     {"status", planner::ToString(so.summary.status)},
+                     {"status", so.skipped ? "not_needed" : planner::ToString(so.summary.status)},
                      {"iterations", so.summary.iterations.size()},
                      {"cost", so.cost},
                      {"costs",

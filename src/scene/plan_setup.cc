@@ -110,6 +110,8 @@ PlanSetup BuildPlanSetup(const Scene& scene) {
 
   PlanSetup setup{std::move(problem), {}, model_path, 0.0};
   setup.planner.seeds = scene.planner.seeds;
+  setup.planner.policy =
+      scene.planner.all_seeds ? planner::SeedPolicy::kBest : planner::SeedPolicy::kFirstGood;
   setup.planner.sqp.max_iterations = scene.planner.max_iterations;
   setup.planner.Validate();
   setup.setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -204,7 +204,8 @@ PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
   in.ExpectMap(node, "planner",
                {"waypoints", "duration_s", "theta_final_deg", "collision_margin_m", "collision_penalty",
                 "max_iterations", "goal", "pour", "seeds", "collision_substeps", "stream_clearance",
-                "stream_weighting", "joint_weights", "smoothness_weight", "stream_weight", "goal_weight"});
+                "stream_weighting", "joint_weights", "smoothness_weight", "stream_weight", "goal_weight",
+                "seed_policy"});
   PlannerSpec p;
   if (node["waypoints"]) {
     p.waypoints = in.Integer(node["waypoints"], "planner.waypoints");
@@ -291,6 +292,12 @@ PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
     if (!b.IsScalar() || !YAML::convert<bool>::decode(b, value))
       in.Fail(b, "planner.stream_clearance", "expected true or false");
     p.stream_clearance = value;
+  }
+  if (node["seed_policy"]) {
+    const std::string w = in.String(node["seed_policy"], "planner.seed_policy");
+    if (w != "first_good" && w != "best")
+      in.Fail(node["seed_policy"], "planner.seed_policy", "expected first_good or best, found '" + w + "'");
+    p.all_seeds = w == "best";
   }
   if (node["stream_weighting"]) {
     const std::string w = in.String(node["stream_weighting"], "planner.stream_weighting");

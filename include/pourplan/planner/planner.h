@@ -6,6 +6,7 @@
 /// (TBB) or not.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,13 +22,27 @@ struct Seed {
   Eigen::VectorXd x;  ///< size problem.num_variables()
 };
 
+/// The k-th candidate seed (0: the held start; 1 ..: IK seeds facing away from the base,
+/// then 35 and 70 deg to either side); none when its IK path fails or k is past the last.
+std::optional<Seed> MakeSeed(const PlanProblem& problem, int k);
+inline constexpr int kSeedCandidates = 6;
 /// The seeds for `problem`, `count` at most (the held start first). IK failures drop a seed.
 std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count);
 
+/// Which seed's plan is kept.
+enum class SeedPolicy {
+  kFirstGood,  ///< the first plan (in seed order) that converges feasible, lands at least 99 %
+               ///< of what it pours in the target and (amount) pours the request within 2 % of
+               ///< the fill; later seeds are not run. Else the best of all.
+  kBest,       ///< every seed runs; the feasible plan of least cost
+};
+const char* ToString(SeedPolicy policy);
+
 struct PlannerOptions {
   SqpOptions sqp;
-  int seeds = 3;          ///< initial trajectories tried, >= 1
-  bool parallel = false;  ///< run the seeds' SQPs in parallel with TBB
+  int seeds = 3;  ///< initial trajectories tried at most, >= 1
+  SeedPolicy policy = SeedPolicy::kFirstGood;
+  bool parallel = false;  ///< run the seeds' SQPs in parallel with TBB (the same plan)
   void Validate() const;
 };
 

@@ -29,6 +29,13 @@ struct QpProblem {
   Eigen::VectorXd q;              ///< n
   Eigen::SparseMatrix<double> A;  ///< m x n
   Eigen::VectorXd l, u;           ///< m each; l <= u, -inf / +inf for an absent bound
+  /// Optional structure (the planner's): the first block_size * num_blocks unknowns are
+  /// blocks that P and the rows of A couple only within `block_bandwidth` blocks of each
+  /// other; every later unknown is a slack of one penalty (in P only on its diagonal and
+  /// beside primaries, at most one per row). The interior-point backend then eliminates the
+  /// slacks and factorizes the banded rest; without it (0), or when the structure does not
+  /// hold, it uses a general sparse LDL^T.
+  int block_size = 0, num_blocks = 0, block_bandwidth = 2;
   /// Throws InputError naming the field when the sizes disagree, a value is NaN or l > u.
   void Validate() const;
 };
@@ -60,6 +67,9 @@ struct QpSummary {
   double dual_residual = 0.0;    ///< ||P x + q + A^T y||_inf
   double objective = 0.0;        ///< 1/2 x^T P x + q^T x
   double seconds = 0.0;
+  /// How the interior-point backend solved its Newton systems: "banded" (the structure
+  /// hints held) or "sparse_ldlt"; ADMM: "sparse_ldlt".
+  std::string linear_solver = "sparse_ldlt";
   std::string BriefReport() const;
 };
 

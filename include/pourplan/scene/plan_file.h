@@ -21,6 +21,7 @@ inline constexpr const char* kPlanFormat = "pourplan.plan/1";
 struct PlanFileInfo {
   std::string scene_file, model_file;
   double setup_seconds = 0.0;
+  std::string seed_policy = "first_good";
 };
 
 /// The plan as its file's JSON object.

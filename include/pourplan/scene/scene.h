@@ -89,6 +89,7 @@ struct PlannerSpec {
   PlannerGoal goal = PlannerGoal::kPaper;
   double pour_m3 = 0.0;                ///< planner.pour: {millilitres: X} or {fraction: f of the fill}
   int seeds = 3;                       ///< initial trajectories tried
+  bool all_seeds = false;              ///< planner.seed_policy: first_good (default) | best
   int collision_substeps = 1;          ///< states checked between two waypoints
   bool stream_clearance = true;        ///< the predicted arc keeps the margin
   bool weight_by_volume = false;       ///< planner.stream_weighting: area (default) | volume

@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 
+#include "ipopt_solvers.h"
 #include "pourplan/common/error.h"
 #include "pourplan/planner/qp_solver.h"
 
@@ -126,6 +127,51 @@ TEST(QpSolverTest, BackendsAgreeOnRandomPlannerShapedQps) {
     EXPECT_NEAR(si.objective, sa.objective, 1e-5 * std::max(1.0, std::abs(si.objective))) << seed;
     EXPECT_LT((xi - xa).lpNorm<Eigen::Infinity>(), 1e-3)
         << seed << ": " << si.BriefReport() << " / " << sa.BriefReport();
+  }
+}
+
+// The interior-point backend's banded path (slacks eliminated, banded Cholesky) and its
+// general sparse LDL^T agree, with and without penalty slacks of the L1 form.
+TEST(QpSolverTest, BandedPathMatchesTheGeneralPath) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    QpProblem p = PlannerShapedQp(25, 7, 15, seed);
+    // L1 slacks for the last 15 rows: t >= 0, t + a^T x >= l.
+    const int n = static_cast<int>(p.P.rows()), m = static_cast<int>(p.A.rows()), contacts = 15;
+    std::vector<Eigen::Triplet<double>> A, P;
+    for (int c = 0; c < p.A.outerSize(); ++c)
+      for (Sparse::InnerIterator it(p.A, c); it; ++it)
+        A.emplace_back(static_cast<int>(it.row()), c, it.value());
+    for (int c = 0; c < p.P.outerSize(); ++c)
+      for (Sparse::InnerIterator it(p.P, c); it; ++it)
+        P.emplace_back(static_cast<int>(it.row()), c, it.value());
+    Eigen::VectorXd q(n + contacts), l(m + contacts), u(m + contacts);
+    q << p.q, Eigen::VectorXd::Constant(contacts, 5.0);
+    l << p.l, Eigen::VectorXd::Zero(contacts);
+    u << p.u, Eigen::VectorXd::Constant(contacts, kInf);
+    for (int k = 0; k < contacts; ++k) {
+      A.emplace_back(m - contacts + k, n + k, 1.0);  // the contact row gains its slack
+      A.emplace_back(m + k, n + k, 1.0);             // t >= 0
+    }
+    QpProblem s;
+    s.P.resize(n + contacts, n + contacts);
+    s.P.setFromTriplets(P.begin(), P.end());
+    s.q = q;
+    s.A.resize(m + contacts, n + contacts);
+    s.A.setFromTriplets(A.begin(), A.end());
+    s.l = l;
+    s.u = u;
+    Eigen::VectorXd xg, xb, y;
+    const QpSummary general = MakeInteriorPointQpSolver()->Solve(s, &xg, &y);
+    s.block_size = 7;
+    s.num_blocks = 25;
+    s.block_bandwidth = 2;
+    const QpSummary banded = MakeInteriorPointQpSolver()->Solve(s, &xb, &y);
+    ASSERT_EQ(general.status, QpStatus::kSolved) << general.BriefReport();
+    ASSERT_EQ(banded.status, QpStatus::kSolved) << banded.BriefReport();
+    EXPECT_EQ(general.linear_solver, "sparse_ldlt");
+    EXPECT_EQ(banded.linear_solver, "banded");
+    EXPECT_EQ(general.iterations, banded.iterations) << seed;
+    EXPECT_LT((xg - xb).lpNorm<Eigen::Infinity>(), 1e-6) << seed;
   }
 }
 
