@@ -80,9 +80,12 @@ int RunPlan(const PlanArgs& a) {
                 status.c_str(), result.summary.message.c_str(), result.planning_seconds, result.seed.c_str(),
                 result.summary.iterations.size(), setup.setup_seconds);
     const auto& ev = result.evaluation;
-    std::printf("  predicted: %.1f ml of %.1f ml poured, %.1f ml (%.1f%%) landing in the target",
-                ev.poured_m3 * 1e6, setup.problem.fill_m3 * 1e6, ev.into_target_m3 * 1e6,
-                100.0 * ev.into_target_m3 / setup.problem.fill_m3);
+    std::printf(
+        "  predicted: %.1f ml of %.1f ml poured (%.1f ml while held %.1f s after the motion), %.1f ml "
+        "(%.1f%%) landing in the target",
+        ev.poured_m3 * 1e6, setup.problem.fill_m3 * 1e6, ev.poured_after_motion_m3 * 1e6,
+        setup.problem.options.hold_after_s, ev.into_target_m3 * 1e6,
+        100.0 * ev.into_target_m3 / setup.problem.fill_m3);
     if (setup.problem.options.goal == planner::GoalMode::kAmount)
       std::printf("; requested %.1f ml", setup.problem.options.pour_volume_m3 * 1e6);
     std::printf("\n  clearance %.1f mm (margin %.1f mm), largest joint speed %.0f%% of its limit\n",

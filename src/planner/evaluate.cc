@@ -88,11 +88,14 @@ Evaluation Evaluate(const PlanProblem& problem, const Eigen::VectorXd& x, const 
   t0 = Clock::now();
   // The liquid (the paper's line Inner): Eq. Pred along theta_0 .. theta_{N-1}, each step
   // turning about the point the cup really turns about.
-  std::vector<double> theta(N);
-  ev.pivot.assign(N, Eigen::Vector2d::Zero());
-  for (std::size_t i = 0; i < N; ++i) theta[i] = ev.tilt[i].theta;
+  // Then the hold after the motion: the cup at rest at its last pose.
+  const std::size_t steps = N + static_cast<std::size_t>(problem.hold_steps());
+  std::vector<double> theta(steps);
+  ev.pivot.assign(steps, Eigen::Vector2d::Zero());
+  for (std::size_t i = 0; i < steps; ++i)
+    theta[i] = ev.tilt[static_cast<std::size_t>(problem.WaypointOf(i))].theta;
   if (request.pivot_override != nullptr) {
-    POURPLAN_DEMAND(request.pivot_override->size() == N);
+    POURPLAN_DEMAND(request.pivot_override->size() == steps);
     ev.pivot = *request.pivot_override;
   } else {
     for (std::size_t i = 1; i < N; ++i) ev.pivot[i] = TurnPivot(ev.tilt[i - 1], ev.tilt[i], dt);
@@ -100,13 +103,15 @@ Evaluation Evaluate(const PlanProblem& problem, const Eigen::VectorXd& x, const 
   const double vol0 = std::min(problem.fill_m3, problem.tables.bounding_volume());
   ev.rollout = model::Rollout(problem.tables, problem.model, theta, dt, vol0, ev.pivot);
   ev.poured_m3 = vol0 - ev.rollout.back().vol;
+  ev.poured_after_motion_m3 = ev.rollout[N - 1].vol - ev.rollout.back().vol;
 
   ev.timing.rollout = since(t0);
   t0 = Clock::now();
   // Streams.
-  ev.streams.resize(N);
-  for (std::size_t i = 1; i < N; ++i) {
-    ev.streams[i] = PredictStream(problem, ev.rollout[i], ev.tilt[i], cup_jacobian[i], request.gradients);
+  ev.streams.resize(steps);
+  for (std::size_t i = 1; i < steps; ++i) {
+    const auto w = static_cast<std::size_t>(problem.WaypointOf(i));
+    ev.streams[i] = PredictStream(problem, ev.rollout[i], ev.tilt[w], cup_jacobian[w], request.gradients);
     if (ev.streams[i].inside) ev.into_target_m3 += ev.rollout[i].poured;
   }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -151,11 +152,9 @@ void AddStreamObjective(const PlanProblem& problem, const Evaluation& ev, CostAc
     if (!acc->gradients()) continue;
     const Eigen::VectorXd g =
         scale * (s.d_weight.transpose() * m2 + 2 * s.weight * s.d_miss.transpose() * s.miss);
-    acc->AddGradient(static_cast<int>(i), g);
-    if (s.weight > 0) {
-      acc->AddHessian(static_cast<int>(i), static_cast<int>(i),
-                      2 * scale * s.weight * s.d_miss.transpose() * s.d_miss);
-    }
+    const int w = problem.WaypointOf(i);
+    acc->AddGradient(w, g);
+    if (s.weight > 0) acc->AddHessian(w, w, 2 * scale * s.weight * s.d_miss.transpose() * s.d_miss);
   }
 }
 
@@ -203,9 +202,11 @@ void AddAmount(const PlanProblem& problem, Evaluation& ev, const std::vector<dou
   std::vector<std::pair<int, Eigen::VectorXd>> rows;
   for (int i = 1; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    shifted[ui] = theta[ui] + kStep;
+    // The last waypoint's tilt is also the tilt of every step of the hold after the motion.
+    const std::size_t until = i == n - 1 ? theta.size() : ui + 1;
+    for (std::size_t k = ui; k < until; ++k) shifted[k] = theta[k] + kStep;
     const auto steps = model::Rollout(problem.tables, problem.model, shifted, problem.dt(), vol0, ev.pivot);
-    shifted[ui] = theta[ui];
+    for (std::size_t k = ui; k < until; ++k) shifted[k] = theta[k];
     const double d_poured = ((vol0 - steps.back().vol) - ev.poured_m3) / kStep;
     if (d_poured == 0.0) continue;
     rows.emplace_back(i, (d_poured / fill) * ev.tilt[ui].d_theta_d_q);
@@ -343,15 +344,20 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
   for (std::size_t i = 1; i < ev.streams.size(); ++i) {
     const StreamPrediction& s = ev.streams[i];
     if (!s.pouring) continue;
-    const int wp = static_cast<int>(i);
+    const int wp = problem.WaypointOf(i);
+    const int step = static_cast<int>(i);
+    char when[64];
+    std::snprintf(when, sizeof when, "the hold %.2f s after the motion", (step - wp) * problem.dt());
+    const std::string where =
+        step < problem.num_waypoints() ? "waypoint " + std::to_string(wp) : std::string(when);
     const double f = std::min(1.0, ev.rollout[i].poured / (o.flow_share * problem.fill_m3));
     {
       LinearConstraint lc;
       lc.kind = ConstraintKind::kLanding;
       const double m = s.miss.norm();
       lc.value = f * (problem.target_radius - o.collision_margin_m - m);
-      lc.key = Key(lc.kind, wp, 0, -1, -1);
-      lc.what = "stream of waypoint " + std::to_string(wp) + " lands inside the target's rim";
+      lc.key = Key(lc.kind, step, 0, -1, -1);
+      lc.what = "stream of " + where + " lands inside the target's rim";
       if (s.d_miss.cols() > 0) {
         lc.waypoint_b = wp;
         lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (s.miss / m).transpose() * s.d_miss)
@@ -371,8 +377,8 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
         LinearConstraint lc;
         lc.kind = ConstraintKind::kStreamClearance;
         lc.value = f * c;
-        lc.key = Key(lc.kind, wp, j, -1, d.obstacle);
-        lc.what = "stream of waypoint " + std::to_string(wp) + " / " + problem.world.name(d.obstacle);
+        lc.key = Key(lc.kind, step, j, -1, d.obstacle);
+        lc.what = "stream of " + where + " / " + problem.world.name(d.obstacle);
         if (s.d_miss.cols() > 0) {
           const Eigen::Vector3d vel = s.velocity - Eigen::Vector3d(0, 0, kGravity * t);
           const Eigen::Matrix3Xd dp = s.d_exit + t * s.d_velocity + (vel * tau) * s.d_time;

@@ -25,6 +25,11 @@ Json PoseJson(const Eigen::Isometry3d& p) {
   return Json::array({t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()});
 }
 
+Json CostsJson(const planner::CostValues& c) {
+  return {{"smoothness", c.smoothness}, {"stream", c.stream}, {"goal", c.goal},
+          {"amount", c.amount},         {"stop", c.stop},     {"total", c.Total()}};
+}
+
 }  // namespace
 
 Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& result,
@@ -60,18 +65,13 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   if (problem.options.goal == planner::GoalMode::kAmount) j["requested_m3"] = problem.options.pour_volume_m3;
   j["poured_m3"] = ev.poured_m3;
   j["into_target_m3"] = ev.into_target_m3;
+  j["poured_after_motion_m3"] = ev.poured_after_motion_m3;
+  j["hold_after_s"] = problem.options.hold_after_s;
   j["predicted_share_in_target"] = problem.fill_m3 > 0 ? ev.into_target_m3 / problem.fill_m3 : 0.0;
   j["min_clearance_m"] = std::isfinite(ev.min_clearance_m) ? ev.min_clearance_m : 1.0;
   j["max_velocity_ratio"] = ev.max_velocity_ratio;
   j["max_joint_limit_excess_rad"] = std::max(0.0, ev.max_joint_excess);
-  Json costs;
-  costs["smoothness"] = ev.costs.smoothness;
-  costs["stream"] = ev.costs.stream;
-  costs["goal"] = ev.costs.goal;
-  costs["amount"] = ev.costs.amount;
-  costs["stop"] = ev.costs.stop;
-  costs["total"] = ev.costs.Total();
-  j["costs"] = costs;
+  j["costs"] = CostsJson(ev.costs);
   Json violated = Json::array();
   for (const auto& v : s.violated)
     violated.push_back({{"what", v.what}, {"kind", planner::ToString(v.kind)}, {"violation_m", v.violation}});
@@ -137,12 +137,7 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
                      {"status", so.skipped ? "not_needed" : planner::ToString(so.summary.status)},
                      {"iterations", so.summary.iterations.size()},
                      {"cost", so.cost},
-                     {"costs",
-                      {{"smoothness", so.costs.smoothness},
-                       {"stream", so.costs.stream},
-                       {"goal", so.costs.goal},
-                       {"amount", so.costs.amount},
-                       {"stop", so.costs.stop}}},
+                     {"costs", CostsJson(so.costs)},
                      {"poured_m3", so.poured_m3},
                      {"into_target_m3", so.into_target_m3},
                      {"violation_m", so.summary.final_violation},

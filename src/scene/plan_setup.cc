@@ -51,6 +51,7 @@ planner::PlanOptions OptionsFrom(const Scene& s) {
   if (p.smoothness_weight) o.smoothness_weight = *p.smoothness_weight;
   if (p.stream_weight) o.stream_weight = *p.stream_weight;
   if (p.goal_weight) o.goal_weight = *p.goal_weight;
+  o.hold_after_s = p.hold_after_s ? *p.hold_after_s : std::min(s.validation.settle_s, 60.0);
   return o;
 }
 

@@ -205,7 +205,7 @@ PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
                {"waypoints", "duration_s", "theta_final_deg", "collision_margin_m", "collision_penalty",
                 "max_iterations", "goal", "pour", "seeds", "collision_substeps", "stream_clearance",
                 "stream_weighting", "joint_weights", "smoothness_weight", "stream_weight", "goal_weight",
-                "seed_policy"});
+                "seed_policy", "hold_after_s"});
   PlannerSpec p;
   if (node["waypoints"]) {
     p.waypoints = in.Integer(node["waypoints"], "planner.waypoints");
@@ -321,6 +321,13 @@ PlannerSpec ReadPlanner(const YamlReader& in, const YAML::Node& node) {
       in.Fail(node[key], full, "expected a weight in [0, 1e12], found " + FormatNumber(w));
     *out = w;
   };
+  if (node["hold_after_s"]) {
+    const double h = in.Number(node["hold_after_s"], "planner.hold_after_s");
+    if (!(h >= 0 && h <= 60))
+      in.Fail(node["hold_after_s"], "planner.hold_after_s",
+              "expected a time in [0, 60] s, found " + FormatNumber(h));
+    p.hold_after_s = h;
+  }
   weight("smoothness_weight", &p.smoothness_weight);
   weight("stream_weight", &p.stream_weight);
   weight("goal_weight", &p.goal_weight);

@@ -74,16 +74,19 @@ struct TimingBreakdown {
 };
 
 struct Evaluation {
-  std::vector<Eigen::VectorXd> q;             ///< N waypoints
-  std::vector<robot::ContainerTilt> tilt;     ///< per waypoint (the cup's pose, theta, phi)
-  std::vector<model::RolloutStep> rollout;    ///< per waypoint (step i ends at waypoint i)
+  std::vector<Eigen::VectorXd> q;          ///< N waypoints
+  std::vector<robot::ContainerTilt> tilt;  ///< per waypoint (the cup's pose, theta, phi)
+  /// Per rollout step: N (step i ends at waypoint i), then hold_steps() with the cup held at
+  /// the last waypoint's pose (PlanProblem::WaypointOf maps a step to its waypoint).
+  std::vector<model::RolloutStep> rollout;
   std::vector<Eigen::Vector2d> pivot;         ///< the point each step turns about, container frame
-  std::vector<StreamPrediction> streams;      ///< per waypoint
+  std::vector<StreamPrediction> streams;      ///< per rollout step
   std::vector<LinearConstraint> constraints;  ///< all with c < margin band (see options)
   CostValues costs;
-  double poured_m3 = 0.0;       ///< vol0 - vol_N
-  double into_target_m3 = 0.0;  ///< poured by steps whose stream lands inside the opening
-  double theta_stop = 0.0;      ///< kAmount: the tilt the cup must end below [rad]
+  double poured_m3 = 0.0;               ///< vol0 - the volume left after the hold
+  double poured_after_motion_m3 = 0.0;  ///< of it, poured while the cup is held after the motion
+  double into_target_m3 = 0.0;          ///< poured by steps whose stream lands inside the opening
+  double theta_stop = 0.0;              ///< kAmount: the tilt the cup must end below [rad]
   /// kAmount with gradients: d poured / d q_i [m^3/rad] per waypoint that moves it.
   std::vector<std::pair<int, Eigen::VectorXd>> d_poured_d_q;
   double min_clearance_m = 0.0;  ///< smallest signed distance over waypoints and sub-steps (cutoff-limited)

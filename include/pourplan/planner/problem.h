@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,10 @@ struct PlanOptions {
   /// A step counts as pouring (its stream is checked) when it pours more than this share
   /// of the fill.
   double pouring_share = 1e-4;
+  /// After the motion the cup is held at its last pose this long [s] (the validation's
+  /// settle time): the liquid it pours then is rolled out too, its streams weigh in C_obj and
+  /// must land like the others, and the amount goal counts it.
+  double hold_after_s = 1.5;
   /// A step's stream constraints are scaled by min(1, poured / (flow_share fill)): full weight
   /// once the step pours this share of the fill.
   double flow_share = 0.01;
@@ -115,6 +121,10 @@ struct PlanProblem {
   /// Unknowns: (N - 1) num_dofs.
   int num_variables() const { return (options.waypoints - 1) * robot.num_dofs(); }
   double dt() const { return options.duration_s / (options.waypoints - 1); }
+  /// Rollout steps after the motion (the cup held): ceil(hold_after_s / dt).
+  int hold_steps() const { return static_cast<int>(std::ceil(options.hold_after_s / dt() - 1e-9)); }
+  /// The waypoint a rollout step's pose is that of (steps past the motion: the last).
+  int WaypointOf(std::size_t step) const { return std::min(static_cast<int>(step), options.waypoints - 1); }
   /// Fills `constant_pair`: bodies no dof moves, and bodies only turned about vertical axes
   /// against horizontal slabs (the table), never change their distance.
   void FindConstantPairs(const std::vector<bool>& obstacle_is_horizontal_slab);

@@ -87,14 +87,16 @@ struct PlannerSpec {
   int max_iterations = 100;
   /// paper: the guiding term to theta_final; amount: pour `pour_m3`, then stop the flow.
   PlannerGoal goal = PlannerGoal::kPaper;
-  double pour_m3 = 0.0;                ///< planner.pour: {millilitres: X} or {fraction: f of the fill}
-  int seeds = 3;                       ///< initial trajectories tried
-  bool all_seeds = false;              ///< planner.seed_policy: first_good (default) | best
-  int collision_substeps = 1;          ///< states checked between two waypoints
-  bool stream_clearance = true;        ///< the predicted arc keeps the margin
-  bool weight_by_volume = false;       ///< planner.stream_weighting: area (default) | volume
-  std::vector<double> joint_weights;   ///< per-joint factors of the smoothness term (empty: 1)
+  double pour_m3 = 0.0;               ///< planner.pour: {millilitres: X} or {fraction: f of the fill}
+  int seeds = 3;                      ///< initial trajectories tried
+  bool all_seeds = false;             ///< planner.seed_policy: first_good (default) | best
+  int collision_substeps = 1;         ///< states checked between two waypoints
+  bool stream_clearance = true;       ///< the predicted arc keeps the margin
+  bool weight_by_volume = false;      ///< planner.stream_weighting: area (default) | volume
+  std::vector<double> joint_weights;  ///< per-joint factors of the smoothness term (empty: 1)
   std::optional<double> smoothness_weight, stream_weight, goal_weight;  ///< planner defaults when unset
+  /// The hold after the motion the planner rolls out [s]; unset: validation.settle_s.
+  std::optional<double> hold_after_s;
 };
 
 struct ValidationSpec {

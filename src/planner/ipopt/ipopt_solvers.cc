@@ -176,7 +176,7 @@ class PlanNlp : public Ipopt::TNLP {
     states_ = (N - 1) * (subs_ + 1);
     velocity_rows_ = (N - 1) * dofs;
     collision_rows_ = states_ * static_cast<int>(pairs_.size());
-    landing_rows_ = N - 1;
+    landing_rows_ = N - 1 + p.hold_steps();  // one per rollout step, the hold's included
     m_ = velocity_rows_ + collision_rows_ + landing_rows_;
   }
   int rows() const { return m_; }
@@ -269,10 +269,10 @@ class PlanNlp : public Ipopt::TNLP {
             cols[k++] = (blk - 1) * dofs + j;
           }
       }
-      for (int wp = 1; wp < p_.num_waypoints(); ++wp, ++r)
+      for (int step = 1; step <= landing_rows_; ++step, ++r)
         for (int j = 0; j < dofs; ++j) {
           rows[k] = r;
-          cols[k++] = (wp - 1) * dofs + j;
+          cols[k++] = (p_.WaypointOf(static_cast<std::size_t>(step)) - 1) * dofs + j;
         }
       return true;
     }

@@ -28,6 +28,15 @@ Eigen::VectorXd Perturbed(const PlanProblem& p, const Eigen::VectorXd& x, int wa
   return y;
 }
 
+// Evaluations without gradients, the liquid's pivots held at those of `ev` (P fixed).
+EvaluationRequest HoldingP(const Evaluation& ev, bool constraints) {
+  EvaluationRequest r;
+  r.gradients = false;
+  r.constraints = constraints;
+  r.pivot_override = &ev.pivot;
+  return r;
+}
+
 // A pouring trajectory: the first IK seed (it tilts the cup to 90 deg over the target).
 Eigen::VectorXd PouringSeed(const PlanProblem& p) {
   const auto seeds = MakeSeeds(p, 2);
@@ -40,10 +49,7 @@ TEST(DerivativeTest, StreamPartialsMatchFiniteDifferences) {
   const PlanProblem& p = setup.problem;
   const Eigen::VectorXd x = PouringSeed(p);
   const Evaluation ev = Evaluate(p, x);
-  EvaluationRequest fixed;
-  fixed.gradients = false;
-  fixed.constraints = false;
-  fixed.pivot_override = &ev.pivot;
+  const EvaluationRequest fixed = HoldingP(ev, false);
   int checked = 0;
   double worst_miss = 0.0, worst_exit = 0.0, worst_vel = 0.0, worst_weight = 0.0;
   for (int i = 1; i < p.num_waypoints(); ++i) {
@@ -74,14 +80,13 @@ TEST(DerivativeTest, StreamPartialsMatchFiniteDifferences) {
 // The smooth costs' gradient with respect to the last waypoint (no later state to hold) and,
 // for the smoothness alone, every waypoint.
 TEST(DerivativeTest, CostGradientMatchesFiniteDifferences) {
-  const scene::PlanSetup setup = DemoSetup();
+  // No hold after the motion: its steps' volumes hang on the last waypoint (P is not fixed there).
+  const scene::PlanSetup setup =
+      DemoSetup([](std::string t) { return Replace(t, "planner:\n", "planner:\n  hold_after_s: 0\n"); });
   const PlanProblem& p = setup.problem;
   const Eigen::VectorXd x = PouringSeed(p);
   const Evaluation ev = Evaluate(p, x);
-  EvaluationRequest fixed;
-  fixed.gradients = false;
-  fixed.constraints = false;
-  fixed.pivot_override = &ev.pivot;
+  const EvaluationRequest fixed = HoldingP(ev, false);
   const int last = p.num_waypoints() - 1;
   double worst = 0.0, scale = 0.0;
   for (int j = 0; j < p.num_dofs(); ++j) {
@@ -128,10 +133,7 @@ TEST(DerivativeTest, AmountGradientIsTheWholeDerivative) {
   const Eigen::VectorXd x = seeds.back().x;
   const Evaluation ev = Evaluate(p, x);
   ASSERT_GT(ev.poured_m3, 0.0);
-  EvaluationRequest fixed;
-  fixed.gradients = false;
-  fixed.constraints = false;
-  fixed.pivot_override = &ev.pivot;
+  const EvaluationRequest fixed = HoldingP(ev, false);
   double worst = 0.0, scale = 0.0;
   int nonzero = 0;
   for (int i = 1; i < p.num_waypoints(); ++i) {
@@ -153,13 +155,14 @@ TEST(DerivativeTest, AmountGradientIsTheWholeDerivative) {
 }
 
 TEST(DerivativeTest, CollisionAndStreamConstraintGradientsMatchFiniteDifferences) {
-  const scene::PlanSetup setup = DemoSetup();
+  // No hold after the motion (the hold's streams are the same formulas at the last pose, but
+  // their volumes hang on the last waypoint, so P is not fixed there).
+  const scene::PlanSetup setup =
+      DemoSetup([](std::string t) { return Replace(t, "planner:\n", "planner:\n  hold_after_s: 0\n"); });
   const PlanProblem& p = setup.problem;
   const Eigen::VectorXd x = PouringSeed(p);
   const Evaluation ev = Evaluate(p, x);
-  EvaluationRequest fixed;
-  fixed.gradients = false;
-  fixed.pivot_override = &ev.pivot;
+  const EvaluationRequest fixed = HoldingP(ev, true);
   std::map<ConstraintKind, int> checked;
   double worst = 0.0;
   std::string worst_what;
