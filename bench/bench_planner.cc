@@ -71,13 +71,11 @@ void Plan(benchmark::State& state, bool block) {
 
 // The same problem given whole to Ipopt (limited-memory quasi-Newton, our exact first
 // derivatives, every (state, body, obstacle) pair a row), from the same seed as the SQP's
-// run beside it: seed 0 the held start, 1 the first IK seed.
+// run beside it: seed 0 the first IK seed, 5 the held start (planner::MakeSeed).
 void Ipopt(benchmark::State& state, bool sqp) {
   const int seed = static_cast<int>(state.range(0));
   scene::PlanSetup& setup = Setup(true, 100);
-  const auto seeds = planner::MakeSeeds(setup.problem, 2);
-  const Eigen::VectorXd x0 =
-      seeds[static_cast<std::size_t>(std::min<int>(seed, static_cast<int>(seeds.size()) - 1))].x;
+  const Eigen::VectorXd x0 = planner::MakeSeed(setup.problem, seed)->x;
   double cost = 0.0, violation = 0.0, poured = 0.0, into = 0.0;
   int iterations = 0;
   for (auto _ : state) {

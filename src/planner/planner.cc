@@ -157,11 +157,14 @@ std::vector<Eigen::VectorXd> ApproachPath(const PlanProblem& problem, const Eige
 
 std::optional<Seed> MakeSeed(const PlanProblem& problem, int k) {
   const int n = problem.num_waypoints();
-  if (k == 0)
+  // The held start last: it is the paper's initial trajectory, but from it the planner must
+  // find the whole pour itself (with the hold after the motion it mostly settles on not
+  // pouring at all); the IK seeds start from a pour.
+  if (k == kSeedCandidates - 1)
     return Seed{"start",
                 Unknowns(std::vector<Eigen::VectorXd>(static_cast<std::size_t>(n), problem.q_start))};
   constexpr double kSides[] = {0.0, 35.0, -35.0, 70.0, -70.0};
-  if (k < 0 || k > 5) return std::nullopt;
+  if (k < 0 || k >= kSeedCandidates - 1) return std::nullopt;
   robot::KinematicsData kin;
   robot::ForwardKinematics(problem.robot, problem.q_start, kin, problem.base_pose);
   const auto tilt0 = robot::ComputeContainerTilt(problem.robot, kin, problem.ee_link, problem.grasp);
@@ -175,7 +178,7 @@ std::optional<Seed> MakeSeed(const PlanProblem& problem, int k) {
   const double pre = DegToRad(20);
   const bool amount = problem.options.goal == GoalMode::kAmount;
   const double peak_max = amount ? DegToRad(150) : problem.options.theta_final_rad;
-  const double phi = phi0 + DegToRad(kSides[k - 1]);
+  const double phi = phi0 + DegToRad(kSides[k]);
   const auto approach = ApproachPath(problem, tilt0.pose, CupPose(problem, upright, pre, phi));
   if (approach.empty()) return std::nullopt;
   // The tilt about the lip, from the approach's tilt to the largest peak, in 2.5 deg steps.
@@ -282,7 +285,10 @@ PlanResult Plan(const PlanProblem& problem, const PlannerOptions& options,
                       [&](std::size_t s) { run(seeds[s], &outcomes[s], &xs[s]); });
   } else {
     // Seeds made one at a time: a good first plan saves making the others.
+    // IK seeds first (as many as leave a place for the held start), then the held start.
     for (int k = 0; k < kSeedCandidates && static_cast<int>(seeds.size()) < options.seeds; ++k) {
+      if (k < kSeedCandidates - 1 && static_cast<int>(seeds.size()) >= options.seeds - 1)
+        k = kSeedCandidates - 1;
       auto seed = MakeSeed(problem, k);
       if (!seed) continue;
       seeds.push_back(std::move(*seed));

@@ -39,9 +39,9 @@ EvaluationRequest HoldingP(const Evaluation& ev, bool constraints) {
 
 // A pouring trajectory: the first IK seed (it tilts the cup to 90 deg over the target).
 Eigen::VectorXd PouringSeed(const PlanProblem& p) {
-  const auto seeds = MakeSeeds(p, 2);
-  EXPECT_EQ(seeds.size(), 2u);
-  return seeds.back().x;
+  const auto seed = MakeSeed(p, 0);
+  EXPECT_TRUE(seed.has_value());
+  return seed ? seed->x : Eigen::VectorXd::Zero(p.num_variables());
 }
 
 TEST(DerivativeTest, StreamPartialsMatchFiniteDifferences) {
@@ -128,9 +128,9 @@ TEST(DerivativeTest, AmountGradientIsTheWholeDerivative) {
                                  "  smoothness_weight: 0\n");
                 }).problem);
   p.options.stop_weight = 0.0;
-  const auto seeds = MakeSeeds(p, 2);
-  ASSERT_EQ(seeds.size(), 2u);
-  const Eigen::VectorXd x = seeds.back().x;
+  const auto seed = MakeSeed(p, 0);
+  ASSERT_TRUE(seed.has_value());
+  const Eigen::VectorXd x = seed->x;
   const Evaluation ev = Evaluate(p, x);
   ASSERT_GT(ev.poured_m3, 0.0);
   const EvaluationRequest fixed = HoldingP(ev, false);
@@ -221,7 +221,7 @@ TEST(DerivativeTest, GaussNewtonHessianIsSymmetricPositiveSemiDefinite) {
                     if (std::string(goal) == "paper") return t;
                     return Replace(t, "planner:\n", "planner:\n  goal: amount\n  pour: {millilitres: 120}\n");
                   }).problem);
-    const Eigen::VectorXd x = MakeSeeds(p, 2).back().x;
+    const Eigen::VectorXd x = PouringSeed(p);
     const Evaluation ev = Evaluate(p, x);
     const Eigen::MatrixXd H = Eigen::MatrixXd(ev.hessian);
     EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, H.cwiseAbs().maxCoeff()))
