@@ -71,7 +71,7 @@ void Plan(benchmark::State& state, bool block) {
 
 // The same problem given whole to Ipopt (limited-memory quasi-Newton, our exact first
 // derivatives, every (state, body, obstacle) pair a row), from the same seed as the SQP's
-// run beside it: seed 0 the first IK seed, 5 the held start (planner::MakeSeed).
+// run beside it: seeds 0 and 1, the first two IK seeds (planner::MakeSeed).
 void Ipopt(benchmark::State& state, bool sqp) {
   const int seed = static_cast<int>(state.range(0));
   scene::PlanSetup& setup = Setup(true, 100);
