@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace pourplan::planner {
 
@@ -101,24 +100,31 @@ bool BandedKkt::Factorize(const Eigen::VectorXd& w, double reg) {
         if (a >= b) At(a, b) += wr * ga * gb;
   }
   // Each slack: its pivot k_ss and coupling k_xs, then the Schur complement k_xs k_xs^T / k_ss.
-  std::map<int, double> kx;
   for (int s = 0; s < ns; ++s) {
     double kss = p_slack_diag_[static_cast<std::size_t>(s)] + reg;
-    kx.clear();
-    for (const auto& [v, p] : p_slack_x_[static_cast<std::size_t>(s)]) kx[v] += p;
+    // k_xs over a slack's few primaries (a row's or two): a short list, reused.
+    auto& c = kxs_[static_cast<std::size_t>(s)];
+    c.clear();
+    auto add = [&c](int v, double value) {
+      for (auto& [u, x] : c)
+        if (u == v) {
+          x += value;
+          return;
+        }
+      c.emplace_back(v, value);
+    };
+    for (const auto& [v, p] : p_slack_x_[static_cast<std::size_t>(s)]) add(v, p);
     for (int r : slack_rows_[static_cast<std::size_t>(s)]) {
       const Row& row = rows_[static_cast<std::size_t>(r)];
       const double wr = w[r];
       kss += wr * row.slack_coef * row.slack_coef;
-      for (const auto& [a, ga] : row.x) kx[a] += wr * row.slack_coef * ga;
+      for (const auto& [a, ga] : row.x) add(a, wr * row.slack_coef * ga);
       for (const auto& [a, ga] : row.x)
         for (const auto& [b, gb] : row.x)
           if (a >= b) At(a, b) += wr * ga * gb;
     }
     if (!(kss > 0)) return false;
     kss_[static_cast<std::size_t>(s)] = kss;
-    auto& c = kxs_[static_cast<std::size_t>(s)];
-    c.assign(kx.begin(), kx.end());
     for (const auto& [a, ka] : c)
       for (const auto& [b, kb] : c)
         if (a >= b) At(a, b) -= ka * kb / kss;

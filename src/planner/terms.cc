@@ -30,6 +30,12 @@ void CostAccumulator::AddHessian(int a, int b, const Eigen::MatrixXd& H) {
       if (H(r, c) != 0.0) triplets_.emplace_back((a - 1) * dofs_ + r, (b - 1) * dofs_ + c, H(r, c));
 }
 
+void CostAccumulator::AddHessianDiagonal(int a, int b, const Eigen::VectorXd& d) {
+  if (a <= 0 || b <= 0) return;
+  for (int r = 0; r < dofs_; ++r)
+    if (d[r] != 0.0) triplets_.emplace_back((a - 1) * dofs_ + r, (b - 1) * dofs_ + r, d[r]);
+}
+
 Eigen::SparseMatrix<double> CostAccumulator::Hessian() const {
   Eigen::SparseMatrix<double> H(n_, n_);
   H.setFromTriplets(triplets_.begin(), triplets_.end());
@@ -61,7 +67,7 @@ void AddSmoothness(const PlanProblem& problem, const Evaluation& ev, CostAccumul
     if (!acc->gradients()) continue;
     for (const auto& [k, c] : s) {
       acc->AddGradient(k, c * w.cwiseProduct(r));
-      for (const auto& [l, d] : s) acc->AddHessian(k, l, Eigen::MatrixXd((c * d) * w.asDiagonal()));
+      for (const auto& [l, d] : s) acc->AddHessianDiagonal(k, l, (c * d) * w);
     }
   }
 }

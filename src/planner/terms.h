@@ -21,6 +21,8 @@ class CostAccumulator {
   void AddGradient(int waypoint, const Eigen::VectorXd& g);
   /// Adds the block H to the Hessian at (waypoint a, waypoint b) (and nothing for 0).
   void AddHessian(int a, int b, const Eigen::MatrixXd& H);
+  /// Adds diag(d) at (waypoint a, waypoint b).
+  void AddHessianDiagonal(int a, int b, const Eigen::VectorXd& d);
   Eigen::SparseMatrix<double> Hessian() const;
 
   CostValues costs;
