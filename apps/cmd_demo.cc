@@ -197,6 +197,7 @@ int RunDemo(const DemoArgs& a) {
     const planner::PlanResult plan = planner::Plan(setup.problem, setup.planner);
     scene::PlanFileInfo info;
     info.scene_file = scene_file.string();
+    info.scene = &s;
     info.model_file = setup.model_file.string();
     info.setup_seconds = setup.setup_seconds;
     info.seed_policy = planner::ToString(setup.planner.policy);

@@ -23,8 +23,6 @@ void AddPending(CLI::App& app, Action* action, const char* name, const char* des
 }  // namespace
 
 void RegisterPending(CLI::App& app, Action* action) {
-  AddPending(app, action, "validate", "Replay a plan in the full simulator and report the liquid landed",
-             "validation needs the full simulator and the planner (docs/roadmap.md)");
   AddPending(app, action, "bench", "Run the benchmarks and save their JSON",
              "use the google-benchmark programs in bench/ for now: 'make bench' (docs/roadmap.md)");
 }

@@ -63,6 +63,7 @@ int RunPlan(const PlanArgs& a) {
   if (tty && !a.verbose) std::fprintf(stderr, "\r%70s\r", "");
   scene::PlanFileInfo info;
   info.scene_file = a.scene;
+  info.scene = &s;
   info.model_file = setup.model_file.string();
   info.setup_seconds = setup.setup_seconds;
   info.seed_policy = planner::ToString(setup.planner.policy);

@@ -24,6 +24,7 @@ void RegisterDemo(CLI::App& app, Action* action);
 void RegisterRobot(CLI::App& app, Action* action);
 void RegisterSimulate(CLI::App& app, Action* action);
 void RegisterPlan(CLI::App& app, Action* action);
+void RegisterValidate(CLI::App& app, Action* action);
 void RegisterPending(CLI::App& app, Action* action);
 /// `command_line` is the whole command as typed (recorded in model files).
 void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_line);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   RegisterRobot(app, &action);
   RegisterSimulate(app, &action);
   RegisterPlan(app, &action);
+  RegisterValidate(app, &action);
   RegisterPending(app, &action);
   std::string command_line = "pourplan";
   for (int i = 1; i < argc; ++i) {

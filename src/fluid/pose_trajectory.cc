@@ -1,6 +1,7 @@
 #include "pourplan/fluid/pose_trajectory.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "pourplan/common/error.h"
 
@@ -14,7 +15,17 @@ PoseTrajectory PoseTrajectory::Constant(const Eigen::Isometry3d& pose) {
   return t;
 }
 
+PoseTrajectory PoseTrajectory::Continuous(double t0, double t1, StateFunction state) {
+  if (!(t1 > t0) || !std::isfinite(t0) || !std::isfinite(t1) || !state)
+    throw InputError("pose trajectory: expected a motion over an interval t1 > t0 with a state function");
+  PoseTrajectory t;
+  t.times_ = {t0, t1};
+  t.state_ = std::move(state);
+  return t;
+}
+
 bool PoseTrajectory::IsConstant() const {
+  if (state_) return false;
   for (std::size_t i = 1; i < times_.size(); ++i) {
     if (positions_[i] != positions_[0] || !(rotations_[i].coeffs() == rotations_[0].coeffs())) return false;
   }
@@ -51,6 +62,11 @@ std::size_t PoseTrajectory::Segment(double t) const {
 
 Eigen::Isometry3d PoseTrajectory::Pose(double t) const {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (state_) {
+    Eigen::Vector3d v, w;
+    state_(std::clamp(t, times_.front(), times_.back()), &pose, &v, &w);
+    return pose;
+  }
   if (times_.size() == 1 || t <= times_.front()) {
     pose.translation() = positions_.front();
     pose.linear() = rotations_.front().toRotationMatrix();
@@ -71,6 +87,12 @@ Eigen::Isometry3d PoseTrajectory::Pose(double t) const {
 void PoseTrajectory::Twist(double t, Eigen::Vector3d* linear, Eigen::Vector3d* angular) const {
   linear->setZero();
   angular->setZero();
+  if (state_) {
+    if (t < times_.front() || t >= times_.back()) return;
+    Eigen::Isometry3d pose;
+    state_(t, &pose, linear, angular);
+    return;
+  }
   if (times_.size() == 1 || t < times_.front() || t >= times_.back()) return;
   const std::size_t k = Segment(t);
   const double dt = times_[k + 1] - times_[k];

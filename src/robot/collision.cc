@@ -320,6 +320,10 @@ int CollisionWorld::size() const {
 const std::string& CollisionWorld::name(int i) const {
   return impl_->bodies.at(static_cast<std::size_t>(i)).name;
 }
+Eigen::AlignedBox3d CollisionWorld::Bounds(int i) const {
+  const Body& b = impl_->bodies.at(static_cast<std::size_t>(i));
+  return Eigen::AlignedBox3d(b.box_min, b.box_max);
+}
 
 // ---------------------------------------------------------------------------------------------
 struct RobotCollision::Impl {

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "pourplan/common/error.h"
+#include "pourplan/common/file_io.h"
+#include "pourplan/common/hash.h"
 #include "pourplan/planner/trajectory.h"
 #include "pourplan/robot/kinematics.h"
 
@@ -30,7 +32,52 @@ Json CostsJson(const planner::CostValues& c) {
           {"amount", c.amount},         {"stop", c.stop},     {"total", c.Total()}};
 }
 
+void AppendPose(std::string& out, const Pose& p) {
+  for (int k = 0; k < 3; ++k) AppendCanonical(out, p.xyz[k]);
+  for (int k = 0; k < 3; ++k) AppendCanonical(out, p.rpy[k]);
+}
+
 }  // namespace
+
+Json SceneCheckJson(const Scene& scene) {
+  std::string robot, source, target, obstacles, liquid;
+  std::string urdf_bytes;
+  try {
+    urdf_bytes = ReadFile(scene.robot.urdf);
+  } catch (const std::exception&) {
+    urdf_bytes = scene.robot.urdf.string();
+  }
+  robot = ToHex(Fnv1a64(urdf_bytes)) + "|" + scene.robot.base_link + "|" + scene.robot.end_effector_link + "|";
+  AppendPose(robot, scene.robot.base_pose);
+  for (double q : scene.robot.start_joints) AppendCanonical(robot, q);
+  source = scene.source.container->content_hash() + "|";
+  AppendPose(source, scene.source.grasp);
+  AppendCanonical(source, scene.source.fill_volume_m3);
+  target = scene.target.container->content_hash() + "|";
+  AppendPose(target, scene.target.pose);
+  if (scene.table) {
+    obstacles += "table|";
+    AppendCanonical(obstacles, scene.table->height);
+    for (int k = 0; k < 2; ++k) AppendCanonical(obstacles, scene.table->center[k]);
+    for (int k = 0; k < 2; ++k) AppendCanonical(obstacles, scene.table->size[k]);
+  }
+  for (const Obstacle& o : scene.obstacles) {
+    obstacles += std::string("|") + ToString(o.type) + "|";
+    for (int k = 0; k < 3; ++k) AppendCanonical(obstacles, o.size[k]);
+    AppendCanonical(obstacles, o.radius);
+    AppendCanonical(obstacles, o.length);
+    for (const auto& v : o.vertices)
+      for (int k = 0; k < 3; ++k) AppendCanonical(obstacles, v[k]);
+    AppendPose(obstacles, o.pose);
+  }
+  AppendCanonical(liquid, scene.liquid.density);
+  AppendCanonical(liquid, scene.liquid.viscosity);
+  return {{"robot", ToHex(Fnv1a64(robot))},
+          {"source", ToHex(Fnv1a64(source))},
+          {"target", ToHex(Fnv1a64(target))},
+          {"obstacles", ToHex(Fnv1a64(obstacles))},
+          {"liquid", ToHex(Fnv1a64(liquid))}};
+}
 
 Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& result,
                 const PlanFileInfo& info) {
@@ -53,6 +100,7 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   j["planning_seconds"] = result.planning_seconds;
   j["setup_seconds"] = info.setup_seconds;
   j["scene"] = info.scene_file;
+  if (info.scene) j["scene_check"] = SceneCheckJson(*info.scene);
   j["model_file"] = info.model_file;
   j["model_form"] = model::ToString(problem.model.form);
   j["goal"] = planner::ToString(problem.options.goal);
@@ -115,6 +163,13 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   pred["landing_m"] = landing;
   pred["poured_m3"] = ev.poured_m3;
   pred["into_target_m3"] = ev.into_target_m3;
+  // The hold after the motion: the cup held at its last pose for hold_after_s.
+  Json hold_t = Json::array(), hold_vol = Json::array();
+  for (std::size_t i = ev.q.size(); i < ev.rollout.size(); ++i) {
+    hold_t.push_back(static_cast<double>(i) * problem.dt());
+    hold_vol.push_back(ev.rollout[i].vol);
+  }
+  pred["after_motion"] = {{"times_s", hold_t}, {"volume_m3", hold_vol}};
   j["predicted"] = pred;
   Json its = Json::array();
   for (const auto& it : s.iterations) {
@@ -133,6 +188,9 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   j["iterations"] = its;
   Json seeds = Json::array();
   for (const auto& so : result.seeds) {
+    Json seed_violated = Json::array();
+    for (const auto& v : so.summary.violated)
+      seed_violated.push_back({{"what", v.what}, {"kind", planner::ToString(v.kind)}, {"violation_m", v.violation}});
     seeds.push_back({{"seed", so.name},
                      {"status", so.skipped ? "not_needed" : planner::ToString(so.summary.status)},
                      {"iterations", so.summary.iterations.size()},
@@ -141,6 +199,7 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
                      {"poured_m3", so.poured_m3},
                      {"into_target_m3", so.into_target_m3},
                      {"violation_m", so.summary.final_violation},
+                     {"violated", seed_violated},
                      {"seconds", so.summary.total_seconds}});
   }
   j["seeds"] = seeds;
@@ -238,6 +297,57 @@ LoadedPlan LoadPlanFile(const std::filesystem::path& path) {
       q[static_cast<Eigen::Index>(k)] = r[k];
     }
     p.positions_rad.push_back(q);
+  }
+  // The joint trajectory is a spline over uniformly spaced waypoints from t = 0.
+  const double dt = p.times_s[1] - p.times_s[0];
+  for (std::size_t i = 0; i < p.times_s.size(); ++i) {
+    if (std::abs(p.times_s[i] - static_cast<double>(i) * dt) > 1e-6 * (1 + p.times_s.back()))
+      fail("times_s[" + std::to_string(i) + "]",
+           "expected uniformly spaced times from 0 (i * " + std::to_string(dt) + " s)");
+  }
+  auto number = [&](const Json& v, const std::string& key) {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) fail(key, "expected a finite number");
+    return v.get<double>();
+  };
+  if (j.contains("fill_m3")) {
+    p.fill_m3 = number(j["fill_m3"], "fill_m3");
+    if (!(p.fill_m3 > 0)) fail("fill_m3", "expected a volume > 0");
+  }
+  if (j.contains("predicted_share_in_target"))
+    p.predicted_share_in_target = number(j["predicted_share_in_target"], "predicted_share_in_target");
+  if (j.contains("predicted")) {
+    const Json& pr = j["predicted"];
+    if (!pr.is_object()) fail("predicted", "expected an object");
+    if (pr.contains("volume_m3")) {
+      const Json& v = pr["volume_m3"];
+      if (!v.is_array() || v.size() != p.times_s.size())
+        fail("predicted.volume_m3", "expected one volume per time");
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        p.predicted_times_s.push_back(p.times_s[i]);
+        p.predicted_volume_m3.push_back(number(v[i], "predicted.volume_m3"));
+      }
+      if (pr.contains("after_motion")) {
+        const Json& h = pr["after_motion"];
+        if (!h.is_object() || !h.contains("times_s") || !h.contains("volume_m3") || !h["times_s"].is_array() ||
+            !h["volume_m3"].is_array() || h["times_s"].size() != h["volume_m3"].size())
+          fail("predicted.after_motion", "expected times_s and volume_m3 of equal sizes");
+        for (std::size_t i = 0; i < h["times_s"].size(); ++i) {
+          const double t = number(h["times_s"][i], "predicted.after_motion.times_s");
+          if (!(t > p.predicted_times_s.back())) fail("predicted.after_motion.times_s", "expected increasing times");
+          p.predicted_times_s.push_back(t);
+          p.predicted_volume_m3.push_back(number(h["volume_m3"][i], "predicted.after_motion.volume_m3"));
+        }
+      }
+    }
+  }
+  if (j.contains("scene_check")) {
+    if (!j["scene_check"].is_object()) fail("scene_check", "expected an object of hashes");
+    p.scene_check = j["scene_check"];
+  }
+  if (j.contains("iterations") && j["iterations"].is_array()) {
+    for (const auto& it : j["iterations"])
+      if (it.is_object() && it.contains("merit") && it["merit"].is_number())
+        p.iteration_merit.push_back(it["merit"].get<double>());
   }
   return p;
 }

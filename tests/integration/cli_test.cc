@@ -136,7 +136,7 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 }
 
 TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
-  for (const char* sub : {"validate", "bench"}) {
+  for (const char* sub : {"bench"}) {
     const CliRun r = Pourplan(sub);
     EXPECT_EQ(r.code, 3) << sub;
     EXPECT_NE(r.err.find("not built yet"), std::string::npos) << sub << ": " << r.err;
@@ -369,6 +369,85 @@ TEST_F(CliTest, PlanBadInputAndInfeasibleScenes) {
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["status"], "infeasible");
   EXPECT_FALSE(j["violated"].empty());
+}
+
+// A plan replayed in the full simulator on a coarse grid: the report's shares sum to one,
+// its time series holds the simulated and the predicted volume, bad plans are refused.
+TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
+  const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
+  CliRun r = Pourplan("plan '" + scene + "' -o plan.json");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  r = Pourplan("validate '" + scene + "' plan.json -o report.json --dx 0.012 --settle-seconds 0.3 "
+               "--max-settle-seconds 0.3");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("pourplan validate: quality "), std::string::npos) << r.out;
+  std::ifstream in(dir_ / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "pourplan.validation/1");
+  for (const char* key : {"quality", "fraction_in_target", "fraction_spilled", "fraction_in_source", "fraction_in_flight",
+                          "validation_seconds", "dx_m", "particles_total", "max_volume_error", "spilled", "series"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const double sum = j["fraction_in_target"].get<double>() + j["fraction_spilled"].get<double>() +
+                     j["fraction_in_source"].get<double>() + j["fraction_in_flight"].get<double>();
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  EXPECT_GE(j["quality"].get<double>(), 0.0);
+  EXPECT_LE(j["quality"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["dx_m"].get<double>(), 0.012);
+  // Even this coarse grid puts most of the demo's water in the bowl.
+  EXPECT_GT(j["quality"].get<double>(), 0.5);
+  const auto& series = j["series"];
+  ASSERT_GT(series["times_s"].size(), 100u);
+  EXPECT_EQ(series["simulated_in_source"].size(), series["times_s"].size());
+  EXPECT_EQ(series["predicted_in_source"].size(), series["times_s"].size());
+  EXPECT_TRUE(series["predicted_in_source"][0].is_number());
+  EXPECT_LE(j["max_volume_error"].get<double>(), 1.0);
+  EXPECT_GT(j["max_volume_error"].get<double>(), 0.0);
+  // --json: the report without its time series.
+  r = Pourplan("validate '" + scene + "' plan.json --dx 0.02 --settle-seconds 0 --max-settle-seconds 0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto brief = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(brief.contains("quality"));
+  EXPECT_FALSE(brief.contains("series"));
+}
+
+TEST_F(CliTest, ValidateBadInput) {
+  const std::string data = POURPLAN_DATA_DIR;
+  const std::string scene = data + "/scenes/demo.yaml";
+  CliRun r = Pourplan("plan '" + scene + "' -o plan.json");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  auto refused = [&](const std::string& args, const std::string& message) {
+    const CliRun x = Pourplan("validate " + args + " -o report.json");
+    EXPECT_EQ(x.code, 2) << args << ": " << x.out << x.err;
+    EXPECT_EQ(Lines(x.err), 1) << x.err;
+    EXPECT_NE(x.err.find(message), std::string::npos) << args << ": " << x.err;
+    EXPECT_FALSE(fs::exists(dir_ / "report.json")) << args;
+  };
+  Write("broken.json", "{\"format\": \"pourplan.plan/1\", ");
+  refused("'" + scene + "' broken.json", "broken.json: expected a JSON plan file, found malformed JSON");
+  Write("other.json", "{\"format\": \"something/2\"}");
+  refused("'" + scene + "' other.json", "other.json: format: expected \"pourplan.plan/1\"");
+  refused("'" + scene + "' missing.json", "missing.json: cannot open the plan file");
+  // A plan for another scene: the same arm and start, the bowl moved.
+  std::ifstream in(scene);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string rel : {"../robots/", "../containers/"})
+    for (auto at = text.find(rel); at != std::string::npos; at = text.find(rel, at))
+      text.replace(at, rel.size(), data + "/" + rel.substr(3));
+  const std::string from = "pose: {xyz: [0.55, 0.25, 0.0]";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "pose: {xyz: [0.55, 0.30, 0.0]");
+  const fs::path moved = Write("moved.yaml", text);
+  refused("'" + moved.string() + "' plan.json", "plan.json: scene_check.target: the plan was made for a scene whose target differs");
+  refused("'" + scene + "' plan.json --dx nan", "--dx: expected a finite number, found nan");
+  refused("'" + scene + "' plan.json --dx 1e-9", "--dx: expected a cell size in [0.001, 0.05] m, found 1e-09");
+  refused("'" + scene + "' plan.json --settle-seconds inf", "--settle-seconds: expected a finite number, found inf");
+  // The report may not overwrite the plan.
+  const CliRun same = Pourplan("validate '" + scene + "' plan.json -o plan.json");
+  EXPECT_EQ(same.code, 2);
+  EXPECT_NE(same.err.find("found an input of this run"), std::string::npos) << same.err;
+  std::ifstream plan(dir_ / "plan.json");
+  EXPECT_EQ(nlohmann::json::parse(plan)["format"], "pourplan.plan/1");
 }
 
 TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {

@@ -58,6 +58,8 @@ class CollisionWorld {
 
   int size() const;
   const std::string& name(int i) const;
+  /// Obstacle i's axis-aligned bounding box in the world [m].
+  Eigen::AlignedBox3d Bounds(int i) const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }
