@@ -144,6 +144,99 @@ struct Simulator::Impl {
   std::vector<double> correction[3];  // scratch of CorrectDensity: displacement on the faces
   int seeded_per_cell = 8;
 
+  // ---- the active box ----------------------------------------------------------------------
+  // Cells [act_lo, act_hi) along each axis: every live particle lies inside with ActiveMargin()
+  // cells to spare. Outside it every field keeps its default (no liquid, no velocity, the
+  // fixed solids' faces and distances, no moving solid), so a step's work follows the
+  // liquid's extent, not the domain's (a plan's box covers the cup's whole path and the
+  // target; the liquid fills a few percent of it). No stage reads outside the box: particle
+  // stencils reach 2 cells, the extrapolation 3 faces, the next advection cfl cells.
+  struct Range3 {
+    int lo[3], hi[3];  // half-open
+    bool Contains(int i, int j, int k) const {
+      return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2];
+    }
+    bool Empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
+  };
+  int act_lo[3] = {0, 0, 0}, act_hi[3] = {0, 0, 0};
+  int ActiveMargin() const { return 6 + static_cast<int>(std::ceil(options.cfl)); }
+  Range3 CellRange() const { return {{act_lo[0], act_lo[1], act_lo[2]}, {act_hi[0], act_hi[1], act_hi[2]}}; }
+  // Faces of component a bounding the box's cells; nodes at the box's cell corners.
+  Range3 FaceRange(int a) const {
+    Range3 r = CellRange();
+    if (!r.Empty()) r.hi[a] += 1;
+    return r;
+  }
+  Range3 NodeRange() const {
+    Range3 r = CellRange();
+    if (!r.Empty())
+      for (int d = 0; d < 3; ++d) r.hi[d] += 1;
+    return r;
+  }
+  // f(i, j, k) over r in index order (k, then j, then i).
+  template <typename F>
+  static void ForEach(const Range3& r, F&& f) {
+    if (r.Empty()) return;
+    for (int k = r.lo[2]; k < r.hi[2]; ++k)
+      for (int j = r.lo[1]; j < r.hi[1]; ++j)
+        for (int i = r.lo[0]; i < r.hi[0]; ++i) f(i, j, k);
+  }
+  // The box around the live particles (after advection); what leaves it returns to defaults.
+  void UpdateActiveBox() {
+    int lo[3] = {grid.nx, grid.ny, grid.nz}, hi[3] = {0, 0, 0};
+    const int n[3] = {grid.nx, grid.ny, grid.nz};
+    bool any = false;
+    for (std::size_t p = 0; p < x.size(); ++p) {
+      if (!alive[p]) continue;
+      any = true;
+      const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx;
+      for (int d = 0; d < 3; ++d) {
+        const int c = std::clamp(static_cast<int>(std::floor(g[d])), 0, n[d] - 1);
+        lo[d] = std::min(lo[d], c);
+        hi[d] = std::max(hi[d], c + 1);
+      }
+    }
+    const int margin = ActiveMargin();
+    for (int d = 0; d < 3; ++d) {
+      if (!any) {
+        lo[d] = hi[d] = 0;
+        continue;
+      }
+      lo[d] = std::max(0, lo[d] - margin);
+      hi[d] = std::min(n[d], hi[d] + margin);
+    }
+    if (std::equal(lo, lo + 3, act_lo) && std::equal(hi, hi + 3, act_hi)) return;
+    const Range3 old_cells = CellRange(), old_nodes = NodeRange();
+    Range3 old_faces[3] = {FaceRange(0), FaceRange(1), FaceRange(2)};
+    std::copy(lo, lo + 3, act_lo);
+    std::copy(hi, hi + 3, act_hi);
+    const Range3 new_cells = CellRange(), new_nodes = NodeRange();
+    ForEach(old_cells, [&](int i, int j, int k) {
+      if (new_cells.Contains(i, j, k)) return;
+      const std::size_t c = grid.CellIndex(i, j, k);
+      grid.liquid_phi[c] = 3 * grid.dx;
+      if (c < cell_count.size()) cell_count[c] = 0;
+    });
+    ForEach(old_nodes, [&](int i, int j, int k) {
+      if (new_nodes.Contains(i, j, k)) return;
+      const std::size_t nd = grid.NodeIndex(i, j, k);
+      grid.node_solid_phi[nd] = static_node_phi[nd];
+      if (nd < moving_node_phi.size()) moving_node_phi[nd] = kFar;
+    });
+    for (int a = 0; a < 3; ++a) {
+      const Range3 new_faces = FaceRange(a);
+      ForEach(old_faces[a], [&](int i, int j, int k) {
+        if (new_faces.Contains(i, j, k)) return;
+        const std::size_t f = grid.FaceIndex(a, i, j, k);
+        grid.face[a][f] = 0.0;
+        grid.face_old[a][f] = 0.0;
+        grid.face_valid[a][f] = 0;
+        grid.face_weight[a][f] = static_face_weight[a][f];
+        grid.face_solid[a][f] = 0.0;
+      });
+    }
+  }
+
   // ---- helpers ---------------------------------------------------------------------------
   // Trilinear interpolation of a node field (clamped to the grid). For a distance field f with
   // exact values near surfaces and lower bounds of |f| elsewhere, f(p) >= value - 0.87 dx.
@@ -330,21 +423,33 @@ struct Simulator::Impl {
         (s->IsStatic() ? static_solids : moving_solids).push_back(s.get());
         all_solid_list.push_back(s.get());
       }
-      NodeDistances(static_solids, t, &static_node_phi);
+      const Range3 all{{0, 0, 0}, {grid.nx + 1, grid.ny + 1, grid.nz + 1}};
+      static_node_phi.assign(grid.node_solid_phi.size(), kFar);
+      NodeDistances(static_solids, t, all, &static_node_phi);
+      moving_node_phi.assign(grid.node_solid_phi.size(), kFar);
       // The faces as the fixed solids alone make them.
       grid.node_solid_phi = static_node_phi;
       for (int a = 0; a < 3; ++a) {
         static_face_weight[a].assign(grid.FaceCount(a), 1.0);
-        ComputeFaces(a, static_solids, t, nullptr, &static_face_weight[a], nullptr);
+        Range3 faces = all;
+        for (int d = 0; d < 3; ++d) faces.hi[d] = grid.FaceDim(a, d);
+        ComputeFaces(a, static_solids, t, faces, nullptr, &static_face_weight[a], nullptr);
       }
       static_done = true;
     }
-    NodeDistances(moving_solids, t, &moving_node_phi);
-    tbb::parallel_for(std::size_t{0}, grid.node_solid_phi.size(), [&](std::size_t n) {
-      grid.node_solid_phi[n] = std::min(static_node_phi[n], moving_node_phi[n]);
-    });
+    const Range3 nodes = NodeRange();
+    NodeDistances(moving_solids, t, nodes, &moving_node_phi);
+    if (!nodes.Empty()) {
+      tbb::parallel_for(nodes.lo[2], nodes.hi[2], [&](int k) {
+        for (int j = nodes.lo[1]; j < nodes.hi[1]; ++j)
+          for (int i = nodes.lo[0]; i < nodes.hi[0]; ++i) {
+            const std::size_t n = grid.NodeIndex(i, j, k);
+            grid.node_solid_phi[n] = std::min(static_node_phi[n], moving_node_phi[n]);
+          }
+      });
+    }
     for (int a = 0; a < 3; ++a)
-      ComputeFaces(a, all_solid_list, t, &moving_node_phi, &grid.face_weight[a], &grid.face_solid[a]);
+      ComputeFaces(a, all_solid_list, t, FaceRange(a), &moving_node_phi, &grid.face_weight[a], &grid.face_solid[a]);
     solids_time = t;
   }
   // True when a moving solid comes within 2 dx of a corner of face (a; i, j, k).
@@ -365,18 +470,22 @@ struct Simulator::Impl {
   // exceeds its half-diagonal by 2 dx, every node of the block lies more than 2 dx from the
   // surface on the same side, and gets that bound (the distance is 1-Lipschitz) instead of
   // an exact value. Consumers only use exact values within a cell of the surface.
-  void NodeDistances(const std::vector<const Solid*>& list, double t, std::vector<double>* out) {
-    out->resize(grid.node_solid_phi.size());
+  void NodeDistances(const std::vector<const Solid*>& list, double t, const Range3& nodes,
+                     std::vector<double>* out) {
+    out->resize(grid.node_solid_phi.size(), kFar);
+    if (nodes.Empty()) return;
     std::vector<Eigen::Vector3d> centres(list.size());
     std::vector<double> radii(list.size());
     for (std::size_t s = 0; s < list.size(); ++s) list[s]->Bounds(t, &centres[s], &radii[s]);
     constexpr int kB = 4;
     const double half_diagonal = std::sqrt(3.0) * 0.5 * (kB - 1) * grid.dx;
-    const int bx = (grid.nx + kB) / kB, by = (grid.ny + kB) / kB, bz = (grid.nz + kB) / kB;
+    const int* lo = nodes.lo;
+    const int bx = (nodes.hi[0] - lo[0] + kB - 1) / kB, by = (nodes.hi[1] - lo[1] + kB - 1) / kB,
+              bz = (nodes.hi[2] - lo[2] + kB - 1) / kB;
     tbb::parallel_for(0, bx * by * bz, [&](int b) {
-      const int i0 = kB * (b % bx), j0 = kB * ((b / bx) % by), k0 = kB * (b / (bx * by));
-      const int i1 = std::min(grid.nx, i0 + kB - 1), j1 = std::min(grid.ny, j0 + kB - 1),
-                k1 = std::min(grid.nz, k0 + kB - 1);
+      const int i0 = lo[0] + kB * (b % bx), j0 = lo[1] + kB * ((b / bx) % by), k0 = lo[2] + kB * (b / (bx * by));
+      const int i1 = std::min(nodes.hi[0] - 1, i0 + kB - 1), j1 = std::min(nodes.hi[1] - 1, j0 + kB - 1),
+                k1 = std::min(nodes.hi[2] - 1, k0 + kB - 1);
       const Eigen::Vector3d mid = 0.5 * (grid.NodePosition(i0, j0, k0) + grid.NodePosition(i1, j1, k1));
       // Which solids can come near this block, and the far bound for the others.
       double far = kFar;
@@ -411,9 +520,10 @@ struct Simulator::Impl {
   // component a, from grid.node_solid_phi and the solids in `list`. With `moving_phi`, faces
   // whose four corners all lie 2 dx or more from every moving solid take the fixed solids'
   // kept result instead (no moving solid can reach their cell-centre segment).
-  void ComputeFaces(int a, const std::vector<const Solid*>& list, double t,
+  void ComputeFaces(int a, const std::vector<const Solid*>& list, double t, const Range3& faces,
                     const std::vector<double>* moving_phi, std::vector<double>* weight,
                     std::vector<double>* velocity) {
+    if (faces.Empty()) return;
     double thinnest = grid.dx;
     for (const Solid* solid : list) thinnest = std::min(thinnest, solid->Thinnest());
     const double thin_step = 0.25 * thinnest;
@@ -433,9 +543,9 @@ struct Simulator::Impl {
       return best;
     };
     const int b = (a + 1) % 3, c = (a + 2) % 3;
-    tbb::parallel_for(0, grid.FaceDim(a, 2), [&](int k) {
-      for (int j = 0; j < grid.FaceDim(a, 1); ++j)
-        for (int i = 0; i < grid.FaceDim(a, 0); ++i) {
+    tbb::parallel_for(faces.lo[2], faces.hi[2], [&](int k) {
+      for (int j = faces.lo[1]; j < faces.hi[1]; ++j)
+        for (int i = faces.lo[0]; i < faces.hi[0]; ++i) {
           const int n[3] = {i, j, k};
           auto corner = [&](const std::vector<double>& phi, int db, int dc) {
             int m[3] = {n[0], n[1], n[2]};
@@ -498,8 +608,13 @@ struct Simulator::Impl {
     tbb::parallel_for(0, 3, [&](int a) {
       std::vector<double>& sum = grid.face[a];
       std::vector<double>& weight = transfer_weight[a];
-      std::fill(sum.begin(), sum.end(), 0.0);
-      weight.assign(grid.FaceCount(a), 0.0);
+      weight.resize(grid.FaceCount(a), 0.0);
+      const Range3 faces = FaceRange(a);
+      ForEach(faces, [&](int i, int j, int k) {
+        const std::size_t f = grid.FaceIndex(a, i, j, k);
+        sum[f] = 0.0;
+        weight[f] = 0.0;
+      });
       const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1), fz = grid.FaceDim(a, 2);
       for (std::size_t p = 0; p < x.size(); ++p) {
         if (!alive[p]) continue;
@@ -535,23 +650,29 @@ struct Simulator::Impl {
         }
       }
       std::vector<char>& valid = grid.face_valid[a];
-      for (std::size_t f = 0; f < sum.size(); ++f) {
+      ForEach(faces, [&](int i, int j, int k) {
+        const std::size_t f = grid.FaceIndex(a, i, j, k);
         valid[f] = weight[f] > 1e-9;
         sum[f] = valid[f] ? sum[f] / weight[f] : 0.0;
-      }
+      });
     });
     Extrapolate(2);
-    for (int a = 0; a < 3; ++a) grid.face_old[a] = grid.face[a];
+    for (int a = 0; a < 3; ++a)
+      ForEach(FaceRange(a), [&](int i, int j, int k) {
+        const std::size_t f = grid.FaceIndex(a, i, j, k);
+        grid.face_old[a][f] = grid.face[a][f];
+      });
   }
 
   void ApplyBodyForces(double dt) {
-    for (double& w : grid.face[2]) w -= kGravity * dt;
+    ForEach(FaceRange(2), [&](int i, int j, int k) { grid.face[2][grid.FaceIndex(2, i, j, k)] -= kGravity * dt; });
   }
 
   // Viscous stress, implicitly (backward Euler), in the stress form: viscosity_solver.h.
   int ApplyViscosity(double dt) {
     const ViscosityResult r =
-        viscosity.Apply(grid, dt, options.viscosity / options.density, options.viscosity_implicit, 1e-6, 500);
+        viscosity.Apply(grid, dt, options.viscosity / options.density, options.viscosity_implicit, 1e-6, 500,
+                        act_lo, act_hi);
     return r.iterations;
   }
 
@@ -560,8 +681,12 @@ struct Simulator::Impl {
   // liquid to the air outside the container through the wall cells.
   void ComputeLiquidPhi() {
     const double r = 1.01 * grid.dx * std::sqrt(3.0) / 2.0;
-    std::fill(grid.liquid_phi.begin(), grid.liquid_phi.end(), 3 * grid.dx);
-    cell_count.assign(grid.liquid_phi.size(), 0);
+    cell_count.resize(grid.liquid_phi.size(), 0);
+    ForEach(CellRange(), [&](int i, int j, int k) {
+      const std::size_t c = grid.CellIndex(i, j, k);
+      grid.liquid_phi[c] = 3 * grid.dx;
+      cell_count[c] = 0;
+    });
     for (std::size_t p = 0; p < x.size(); ++p) {
       if (!alive[p]) continue;
       const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx - Eigen::Vector3d(0.5, 0.5, 0.5);
@@ -590,9 +715,9 @@ struct Simulator::Impl {
   // spread of the counts) or fewer than kDensityRatioMinCells cells are interior.
   double DensityRatio() const {
     long long sum = 0, sum_sq = 0, cells = 0;
-    for (int k = 1; k + 1 < grid.nz; ++k)
-      for (int j = 1; j + 1 < grid.ny; ++j)
-        for (int i = 1; i + 1 < grid.nx; ++i) {
+    for (int k = std::max(1, act_lo[2]); k < std::min(grid.nz - 1, act_hi[2]); ++k)
+      for (int j = std::max(1, act_lo[1]); j < std::min(grid.ny - 1, act_hi[1]); ++j)
+        for (int i = std::max(1, act_lo[0]); i < std::min(grid.nx - 1, act_hi[0]); ++i) {
           const std::size_t c = grid.CellIndex(i, j, k);
           if (cell_count[c] == 0) continue;
           if (cell_count[c - 1] == 0 || cell_count[c + 1] == 0) continue;
@@ -628,12 +753,14 @@ struct Simulator::Impl {
     // Liquid cells in lexicographic order (the order MIC(0) assumes); the unknowns are those
     // with at least one open face.
     std::vector<int>& row = project_row;
-    row.assign(grid.liquid_phi.size(), -1);
+    row.resize(grid.liquid_phi.size(), -1);
     std::vector<std::size_t>& wet = project_wet;
     wet.clear();
-    for (std::size_t c = 0; c < grid.liquid_phi.size(); ++c) {
+    ForEach(CellRange(), [&](int i, int j, int k) {
+      const std::size_t c = grid.CellIndex(i, j, k);
+      row[c] = -1;
       if (grid.liquid_phi[c] < 0) wet.push_back(c);
-    }
+    });
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     auto cell_ijk = [&](std::size_t c, int* i, int* j, int* k) {
       *i = static_cast<int>(c % sy);
@@ -691,7 +818,8 @@ struct Simulator::Impl {
     });
     std::vector<double>& pressure = project_solution;
     const PcgResult result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
-    for (int a = 0; a < 3; ++a) std::fill(grid.face_valid[a].begin(), grid.face_valid[a].end(), 0);
+    for (int a = 0; a < 3; ++a)
+      ForEach(FaceRange(a), [&](int i, int j, int k) { grid.face_valid[a][grid.FaceIndex(a, i, j, k)] = 0; });
     project_factor = scale * dx;
     SubtractGradient(pressure, project_factor, grid.face, true);
     project_sys = std::move(sys);
@@ -774,7 +902,10 @@ struct Simulator::Impl {
       sys.rhs[static_cast<std::size_t>(row)] = k * (surface ? std::max(0.0, excess) : std::max(-0.5, excess));
     }
     const PcgResult result = SolvePcg(sys, 1e-3, 200, &correction_solution);
-    for (int a = 0; a < 3; ++a) correction[a].assign(grid.FaceCount(a), 0.0);
+    for (int a = 0; a < 3; ++a) {
+      correction[a].resize(grid.FaceCount(a), 0.0);
+      ForEach(FaceRange(a), [&](int i, int j, int kk) { correction[a][grid.FaceIndex(a, i, j, kk)] = 0.0; });
+    }
     SubtractGradient(correction_solution, project_factor, correction, false);
     const double limit = 0.5 * grid.dx;
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
@@ -803,20 +934,24 @@ struct Simulator::Impl {
       stamp.resize(face.size(), 0);
       std::vector<std::size_t> frontier, candidates;
       std::vector<double> values;
-      for (std::size_t f = 0; f < valid.size(); ++f) {
+      const Range3 box = FaceRange(a);
+      ForEach(box, [&](int i, int j, int k) {
+        const std::size_t f = grid.FaceIndex(a, i, j, k);
         if (valid[f]) frontier.push_back(f);
-      }
+      });
+      (void)nz;
       const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = static_cast<std::size_t>(nx) * ny;
       const std::size_t slab = sz;
+      // Within the active box (which ends more than `layers` faces from any particle).
       auto neighbours = [&](std::size_t f, auto&& visit) {
         const int i = static_cast<int>(f % sy), j = static_cast<int>((f / sy) % ny),
                   k = static_cast<int>(f / slab);
-        if (i > 0) visit(f - sx);
-        if (i + 1 < nx) visit(f + sx);
-        if (j > 0) visit(f - sy);
-        if (j + 1 < ny) visit(f + sy);
-        if (k > 0) visit(f - sz);
-        if (k + 1 < nz) visit(f + sz);
+        if (i > box.lo[0]) visit(f - sx);
+        if (i + 1 < box.hi[0]) visit(f + sx);
+        if (j > box.lo[1]) visit(f - sy);
+        if (j + 1 < box.hi[1]) visit(f + sy);
+        if (k > box.lo[2]) visit(f - sz);
+        if (k + 1 < box.hi[2]) visit(f + sz);
       };
       for (int layer = 0; layer < layers; ++layer) {
         ++stamp_generation[a];
@@ -868,14 +1003,15 @@ struct Simulator::Impl {
       std::vector<std::pair<std::size_t, double>>& out = constrained[a];
       out.clear();
       const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1);
-      for (std::size_t f = 0; f < grid.face[a].size(); ++f) {
-        if (grid.face_weight[a][f] > 0) continue;
+      ForEach(FaceRange(a), [&](int i, int j, int k) {
+        const std::size_t f = grid.FaceIndex(a, i, j, k);
+        if (grid.face_weight[a][f] > 0) return;
         if (!grid.face_valid[a][f] || !options.free_slip) {
           out.emplace_back(f, grid.face_solid[a][f]);
-          continue;
+          return;
         }
         out.emplace_back(f, 0.0);
-      }
+      });
       tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t q) {
         const std::size_t f = out[q].first;
         if (!grid.face_valid[a][f] || !options.free_slip) return;
@@ -990,6 +1126,10 @@ Simulator::Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d&
   if (m.target) m.solids.push_back(m.target);
   for (auto& o : obstacles) m.solids.push_back(std::move(o));
   m.time = m.source ? m.source->motion().start_time() : 0.0;
+  // The whole grid is active until the first step has particles to bound.
+  m.act_hi[0] = nx;
+  m.act_hi[1] = ny;
+  m.act_hi[2] = nz;
   m.UpdateSolids(m.time);
 }
 
@@ -1042,6 +1182,7 @@ StepReport Simulator::Step(double max_dt) {
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   auto t0 = Clock::now();
   m.AdvectParticles(dt);
+  m.UpdateActiveBox();
   report.seconds_advect = since(t0);
   m.time += dt;
   t0 = Clock::now();

@@ -5,7 +5,7 @@
 namespace pourplan::fluid {
 
 ViscosityResult ViscositySolver::Apply(MacGrid& grid, double dt, double nu, bool implicit, double tolerance,
-                                       int max_iterations) {
+                                       int max_iterations, const int* box_lo, const int* box_hi) {
   ViscosityResult result;
   if (!(nu > 0)) return result;
   const int n[3] = {grid.nx, grid.ny, grid.nz};
@@ -25,12 +25,15 @@ ViscosityResult ViscositySolver::Apply(MacGrid& grid, double dt, double nu, bool
   rows_.clear();
   edges_.clear();
   // Diagonal strain rows, one per liquid cell and axis: e_aa = u_a(c + e_a) - u_a(c).
-  const std::size_t cells = grid.liquid_phi.size();
-  const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
-  for (std::size_t ci = 0; ci < cells; ++ci) {
-    if (grid.liquid_phi[ci] >= 0) continue;
-    const int c[3] = {static_cast<int>(ci % sy), static_cast<int>((ci / sy) % static_cast<std::size_t>(grid.ny)),
-                      static_cast<int>(ci / sz)};
+  const int lo[3] = {box_lo ? box_lo[0] : 0, box_lo ? box_lo[1] : 0, box_lo ? box_lo[2] : 0};
+  const int up[3] = {box_hi ? box_hi[0] : n[0], box_hi ? box_hi[1] : n[1], box_hi ? box_hi[2] : n[2]};
+  wet_.clear();
+  for (int k = lo[2]; k < up[2]; ++k)
+    for (int j = lo[1]; j < up[1]; ++j)
+      for (int i = lo[0]; i < up[0]; ++i)
+        if (grid.liquid_phi[grid.CellIndex(i, j, k)] < 0) wet_.push_back({i, j, k});
+  for (const auto& cell : wet_) {
+    const int c[3] = {cell[0], cell[1], cell[2]};
     for (int a = 0; a < 3; ++a) {
       int hi[3] = {c[0], c[1], c[2]};
       hi[a] += 1;

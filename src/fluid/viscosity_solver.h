@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <array>
 #include <vector>
 
 #include "mac_grid.h"
@@ -35,7 +36,9 @@ class ViscositySolver {
   /// One step of length dt [s] with kinematic viscosity nu [m^2/s] on grid.face, using
   /// grid.liquid_phi, face_weight and face_solid. `implicit` false: one explicit (forward
   /// Euler) step instead, for tests; unstable when dt nu / dx^2 is large.
-  ViscosityResult Apply(MacGrid& grid, double dt, double nu, bool implicit, double tolerance, int max_iterations);
+  /// `box_lo`, `box_hi` (optional): the cells [box_lo, box_hi) that may hold liquid (the simulator's active box).
+  ViscosityResult Apply(MacGrid& grid, double dt, double nu, bool implicit, double tolerance, int max_iterations,
+                        const int* box_lo = nullptr, const int* box_hi = nullptr);
 
  private:
   struct Term {
@@ -51,6 +54,7 @@ class ViscositySolver {
   std::vector<Row> rows_;
   std::vector<int> unknown_[3];  // unknown of each face, or -1 (kept between steps, reset after use)
   std::vector<std::pair<int, std::size_t>> faces_;  // (component, face) of each unknown
+  std::vector<std::array<int, 3>> wet_;  // liquid cells of the last Apply
   std::vector<std::uint64_t> edges_;
 };
 

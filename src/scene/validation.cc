@@ -243,6 +243,10 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
     const double next_stop = std::min({next_record, sim.time() < settle_end - 1e-9 ? settle_end : hard_end, hard_end});
     const fluid::StepReport step = sim.Step(std::max(1e-6, next_stop - sim.time()));
     ++r.steps;
+    r.seconds_advect += step.seconds_advect;
+    r.seconds_solids += step.seconds_solids;
+    r.seconds_transfer += step.seconds_transfer;
+    r.seconds_pressure += step.seconds_pressure;
     if (!step.pressure_converged) ++r.pressure_unconverged_steps;
     if (!std::isnan(step.density_ratio))
       r.max_volume_drift = std::max(r.max_volume_drift, std::abs(1.0 / step.density_ratio - 1.0));
@@ -338,6 +342,12 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file, 
   j["steps"] = r.steps;
   j["pressure_unconverged_steps"] = r.pressure_unconverged_steps;
   j["max_volume_drift"] = r.max_volume_drift;
+  j["seconds_by_stage"] = {{"advect", r.seconds_advect},
+                           {"solids", r.seconds_solids},
+                           {"transfer", r.seconds_transfer},
+                           {"pressure", r.seconds_pressure},
+                           {"other", r.validation_seconds - r.seconds_advect - r.seconds_solids -
+                                         r.seconds_transfer - r.seconds_pressure}};
   j["domain_m"] = {{"min", {r.domain.min().x(), r.domain.min().y(), r.domain.min().z()}},
                    {"max", {r.domain.max().x(), r.domain.max().y(), r.domain.max().z()}}};
   Json spilled = Json::array();
