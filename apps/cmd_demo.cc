@@ -1,4 +1,6 @@
-// pourplan demo: the main job on the built-in scene, as far as the pipeline is built.
+// pourplan demo: the main job on the built-in scene: tables, the arm, a plan, its validation.
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +11,9 @@
 #include <vector>
 
 #include "commands.h"
+#include "interrupt.h"
+#include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/math.h"
 #include "pourplan/fluid/simulator.h"
@@ -22,6 +27,8 @@
 #include "pourplan/scene/model_file.h"
 #include "pourplan/scene/plan_file.h"
 #include "pourplan/scene/plan_setup.h"
+#include "pourplan/scene/report_html.h"
+#include "pourplan/scene/validation.h"
 #include "pourplan/scene/pose_file.h"
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/scene_world.h"
@@ -34,9 +41,13 @@ namespace fs = std::filesystem;
 struct DemoArgs {
   std::string scene;
   std::string out_dir = "pourplan-demo";
+  double dx = 0.0;
+  bool dx_given = false;
 };
 
 int RunDemo(const DemoArgs& a) {
+  if (a.dx_given && !(std::isfinite(a.dx) && a.dx >= 0.001 && a.dx <= 0.05))
+    throw InputError("--dx: expected a cell size in [0.001, 0.05] m, found " + FormatNumber(a.dx));
   const fs::path scene_file = a.scene.empty() ? scene::DataDir() / "scenes" / "demo.yaml" : fs::path(a.scene);
   const scene::Scene s = scene::LoadSceneFile(scene_file);
   const auto& source = *s.source.container;
@@ -56,7 +67,7 @@ int RunDemo(const DemoArgs& a) {
   const auto tables = geometry::ContainerTables::Build(source, {}, &summary);
   const fs::path table_file = fs::path(a.out_dir) / (source.name() + ".tables.json");
   tables.Save(table_file);
-  std::printf("\n[1/5] container tables: %s\n", summary.BriefReport().c_str());
+  std::printf("\n[1/4] container tables: %s\n", summary.BriefReport().c_str());
   // The tilt at which the fill first reaches the opening: the start of the pour.
   double onset_deg = 180.0;
   for (int i = 0; i < tables.theta_samples(); ++i) {
@@ -98,98 +109,11 @@ int RunDemo(const DemoArgs& a) {
   }
   const Eigen::Vector3d cup = tilt.pose.translation();
   std::printf(
-      "\n[2/5] robot: %s, %d joints; at the start the cup is at (%.3f, %.3f, %.3f) m, tilted %.1f deg\n",
+      "\n[2/4] robot: %s, %d joints; at the start the cup is at (%.3f, %.3f, %.3f) m, tilted %.1f deg\n",
       arm.name().c_str(), arm.num_dofs(), cup.x(), cup.y(), cup.z(), RadToDeg(tilt.theta));
   if (closest != nullptr) {
     std::printf("  closest pair: %s and %s, %.1f mm apart\n", bodies.name(closest->robot_body).c_str(),
                 world.name(closest->obstacle).c_str(), closest->distance * 1e3);
-  }
-  // The full simulator on the source cup alone: tilt it about its lip and see at which tilt
-  // the liquid starts to leave, against the tables' onset.
-  {
-    constexpr double kDx = 0.006, kTo = 90.0, kSeconds = 2.0;
-    const fluid::TiltMotion motion =
-        fluid::MakeTiltMotion(source, DegToRad(kTo), kSeconds, fluid::TiltPivot::kLip, kDx);
-    fluid::SimulatorOptions options;
-    options.dx = kDx;
-    options.density = s.liquid.density;
-    auto held_cup = std::make_shared<fluid::ContainerSolid>("source", source, motion.trajectory);
-    fluid::Simulator sim(options, motion.domain, held_cup, nullptr, {});
-    const double seeded = sim.FillSource(s.source.fill_volume_m3);
-    const int total = sim.Count().total;
-    double sim_onset = -1.0;
-    int steps = 0;
-    const auto start = std::chrono::steady_clock::now();
-    fluid::StepReport r;
-    // In frames of 1/60 s (the identification's samples): the volume left in the cup at the
-    // end of each, for the reduced model's prediction of the same pour below.
-    constexpr int kFrames = static_cast<int>(kSeconds * 60 + 0.5);
-    std::vector<double> frame_theta, frame_volume;
-    for (int frame = 1; frame <= kFrames; ++frame) {
-      const double frame_end = frame / 60.0;
-      while (sim.time() < frame_end - 1e-9) {
-        r = sim.Step(frame_end - sim.time());
-        ++steps;
-        // Onset: the first 0.5 % of the liquid has left the cup.
-        if (sim_onset < 0 && r.counts.in_source < 0.995 * total) {
-          sim_onset = RadToDeg(fluid::TiltAngleAt(sim.time(), DegToRad(kTo), kSeconds));
-        }
-      }
-      frame_theta.push_back(fluid::TiltAngleAt(frame_end, DegToRad(kTo), kSeconds));
-      frame_volume.push_back(seeded * static_cast<double>(r.counts.in_source) / total);
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf(
-        "\n[3/5] full simulator (FLIP, dx %.0f mm, %d particles, %.0f ml): tilted about the lip to %.0f deg "
-        "in %.1f s\n",
-        kDx * 1e3, total, seeded * 1e6, kTo, kSeconds);
-    std::printf(
-        "  outflow began at %.0f deg (tables: %.0f deg); %.0f%% poured by %.0f deg; %d steps in %.1f s\n",
-        sim_onset, onset_deg, 100.0 * (1.0 - static_cast<double>(r.counts.in_source) / total), kTo, steps,
-        wall);
-    // The same pour predicted by the identified reduced model (Eq. Pred on the same tilt,
-    // turned about the same lip), against the simulator's volume frame by frame.
-    model::Liquid liquid;
-    liquid.density = s.liquid.density;
-    liquid.viscosity = s.liquid.viscosity;
-    const auto found = scene::FindShippedModel(source, liquid);
-    if (!found) {
-      std::printf(
-          "\n[4/5] reduced model: no identified model of %s with this liquid in %s (make one with "
-          "pourplan identify)\n",
-          source.name().c_str(), (scene::DataDir() / "models").string().c_str());
-    } else {
-      const model::ModelCoefficients& m = found->second.Selected();
-      const auto model_start = std::chrono::steady_clock::now();
-      const std::vector<Eigen::Vector2d> lip(frame_theta.size(),
-                                             Eigen::Vector2d(source.lip_radius(), source.height()));
-      const double vol0 = std::min(seeded, tables.bounding_volume());
-      const auto steps_m = model::Rollout(tables, m, frame_theta, 1.0 / 60, vol0, lip);
-      const double model_wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - model_start).count();
-      double model_onset = -1.0, worst = 0.0, worst_t = 0.0;
-      for (std::size_t i = 0; i < steps_m.size(); ++i) {
-        if (model_onset < 0 && steps_m[i].vol < 0.995 * vol0) model_onset = RadToDeg(frame_theta[i]);
-        const double e = std::abs(steps_m[i].vol - frame_volume[i]) / seeded;
-        if (e > worst) {
-          worst = e;
-          worst_t = (static_cast<double>(i) + 1) / 60;
-        }
-      }
-      std::printf("\n[4/5] reduced model (%s form of %s): the same pour in %.2f ms\n",
-                  model::ToString(m.form), found->first.filename().string().c_str(), model_wall * 1e3);
-      if (model_onset < 0) {
-        std::printf("  outflow never began (simulator: %.0f deg)", sim_onset);
-      } else {
-        std::printf("  outflow began at %.0f deg (simulator: %.0f deg)", model_onset, sim_onset);
-      }
-      std::printf("; %.0f%% poured by %.0f deg (simulator: %.0f%%)\n",
-                  100.0 * (1.0 - steps_m.back().vol / vol0), kTo,
-                  100.0 * (1.0 - frame_volume.back() / seeded));
-      std::printf(
-          "  largest difference in the volume poured: %.1f%% of the fill, at %.2f s (fitted at dx %.0f mm)\n",
-          100.0 * worst, worst_t, found->second.dx * 1e3);
-    }
   }
   // The planner (the paper's Algorithm 1) on the scene, with the same reduced model.
   {
@@ -209,7 +133,7 @@ int RunDemo(const DemoArgs& a) {
                         "the demo plan's cup poses");
     const auto& ev = plan.evaluation;
     std::printf(
-        "\n[5/5] SQP planner (%s penalty, %d waypoints over %.1f s): %s in %.3f s, %zu iterations (seed "
+        "\n[3/4] SQP planner (%s penalty, %d waypoints over %.1f s): %s in %.3f s, %zu iterations (seed "
         "'%s')\n",
         planner::ToString(setup.problem.options.penalty), setup.problem.num_waypoints(),
         setup.problem.options.duration_s, j["status"].get<std::string>().c_str(), plan.planning_seconds,
@@ -221,14 +145,39 @@ int RunDemo(const DemoArgs& a) {
     std::printf("  clearance %.1f mm (margin %.1f mm); largest joint speed %.0f%% of its limit\n",
                 ev.min_clearance_m * 1e3, setup.problem.options.collision_margin_m * 1e3,
                 100 * ev.max_velocity_ratio);
-    std::printf("  wrote %s and %s (simulate scene --poses replays it)\n", plan_file.string().c_str(),
-                pose_file.string().c_str());
+    std::printf("  wrote %s and %s\n", plan_file.string().c_str(), pose_file.string().c_str());
+
+    // Validation: the plan replayed in the full simulator.
+    const scene::LoadedPlan loaded = scene::ParsePlan(j, plan_file.string());
+    scene::ValidationOptions o;
+    o.dx_m = a.dx_given ? a.dx : s.validation.dx_m;
+    o.settle_s = s.validation.settle_s;
+    o.max_settle_s = std::max(o.settle_s, 5.0);
+    InstallInterruptHandler();
+    const bool tty = isatty(2);
+    const scene::ValidationReport r = scene::ValidatePlan(s, loaded, o, [&](const fluid::StepReport& step, double end) {
+      if (tty)
+        std::fprintf(stderr, "\r  simulating: t %.2f / %.2f s, in the cup %4.1f%%, in the target %4.1f%%   ",
+                     step.time, end, 100.0 * step.counts.in_source / std::max(1, step.counts.total),
+                     100.0 * step.counts.in_target / std::max(1, step.counts.total));
+      return !Interrupted();
+    });
+    if (tty) std::fprintf(stderr, "\r%80s\r", "");
+    const fs::path report_file = fs::path(a.out_dir) / "report.json", html_file = fs::path(a.out_dir) / "report.html";
+    WriteFileAtomically(report_file, scene::ValidationToJson(r, scene_file.string(), plan_file.string()).dump(1) + "\n");
+    WriteFileAtomically(html_file, scene::ValidationHtmlReport(s, loaded, r, plan.planning_seconds));
+    std::printf("\n[4/4] validation in the full simulator (FLIP, dx %.1f mm, %d particles): %.1f s simulated in %.1f s\n",
+                r.dx_m * 1e3, r.particles_total, r.simulated_seconds, r.validation_seconds);
+    std::printf("  quality %.1f%% in the target (predicted %.1f%%), spilled %.1f%%, left in the cup %.1f%%, in flight %.1f%%\n",
+                100 * r.fraction_in_target, 100 * r.predicted_in_target, 100 * r.fraction_spilled,
+                100 * r.fraction_in_source, 100 * r.fraction_in_flight);
+    std::printf("  the cup's volume, predicted against simulated: largest difference %.1f%% of the fill\n",
+                100 * r.max_volume_error);
+    std::printf("  wrote %s and %s (open it in a browser)\n", report_file.string().c_str(), html_file.string().c_str());
+    std::printf("\nplanning %.3f s, validation %.1f s, quality %.1f%%, spilled %.1f%%\n", plan.planning_seconds,
+                r.validation_seconds, 100 * r.fraction_in_target, 100 * r.fraction_spilled);
+    if (Interrupted()) return kExitInterrupted;
   }
-  std::printf(
-      "\nThe demo grows with the pipeline: today it loads the scene, builds the source's tables,\n"
-      "checks the arm against the world, pours the cup in the simulator, predicts the same pour\n"
-      "with the identified reduced model and plans the pour; validation of the plan in the full\n"
-      "simulator is next (docs/roadmap.md).\n");
   return kExitOk;
 }
 
@@ -239,6 +188,8 @@ void RegisterDemo(CLI::App& app, Action* action) {
   CLI::App* demo = app.add_subcommand("demo", "Run the pipeline on the built-in demo scene");
   demo->add_option("--scene", args->scene, "Scene file [default: the built-in data/scenes/demo.yaml]");
   demo->add_option("--out", args->out_dir, "Folder for the outputs")->capture_default_str();
+  demo->add_option("--dx", args->dx, "Validation cell size [m] (default: the scene's validation.dx_m)")
+      ->each([args](const std::string&) { args->dx_given = true; });
   demo->callback([action, args] { *action = [args] { return RunDemo(*args); }; });
 }
 

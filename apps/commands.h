@@ -13,7 +13,6 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,   ///< a numerical outcome the user asked about failed (e.g. no convergence)
   kExitBadInput = 2,  ///< bad input: a file, key, value or option
-  kExitNotBuilt = 3,  ///< the subcommand is not built yet
   kExitInterrupted = 130,
 };
 
@@ -25,7 +24,7 @@ void RegisterRobot(CLI::App& app, Action* action);
 void RegisterSimulate(CLI::App& app, Action* action);
 void RegisterPlan(CLI::App& app, Action* action);
 void RegisterValidate(CLI::App& app, Action* action);
-void RegisterPending(CLI::App& app, Action* action);
+void RegisterBench(CLI::App& app, Action* action);
 /// `command_line` is the whole command as typed (recorded in model files).
 void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_line);
 

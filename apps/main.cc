@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   RegisterSimulate(app, &action);
   RegisterPlan(app, &action);
   RegisterValidate(app, &action);
-  RegisterPending(app, &action);
+  RegisterBench(app, &action);
   std::string command_line = "pourplan";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];

@@ -34,5 +34,5 @@ planner:
   collision_margin_m: 0.01
   collision_penalty: l1
 validation:
-  dx_m: 0.004
+  dx_m: 0.006       # the demo validates at 6 mm: about 45 s here (docs/validation.md)
   settle_s: 1.5

@@ -61,21 +61,88 @@ Eigen::VectorXd SeedFromLegs(const PlanProblem& problem, const std::vector<Leg>&
   return Unknowns(q);
 }
 
-// The cup at tilt theta facing phi with its lowest lip point `height` above the target's
-// opening and `back` short of its centre (the stream carries it forward); tilting it keeps
+// Where a seed pours from: the cup's lowest lip point `height` above the target's opening
+// and `back` short of its centre along the pouring direction.
+struct Stance {
+  double height, back;
+};
+
+// The cup at tilt theta facing phi with its lowest lip point at the stance; tilting it keeps
 // that lip point in place (a turn about the lip).
 Eigen::Isometry3d CupPose(const PlanProblem& problem, const Eigen::Matrix3d& upright, double theta,
-                          double phi) {
-  constexpr double kHeight = 0.08, kBack = 0.03;
+                          double phi, const Stance& stance) {
   const Eigen::Vector3d facing(std::cos(phi), std::sin(phi), 0.0);
   const Eigen::Vector3d hinge(-std::sin(phi), std::cos(phi), 0.0);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = Eigen::AngleAxisd(theta, hinge).toRotationMatrix() * upright;
   const Eigen::Vector3d axis = pose.linear().col(2);
   const Eigen::Vector3d lip_dir(std::cos(theta) * facing.x(), std::cos(theta) * facing.y(), -std::sin(theta));
-  const Eigen::Vector3d lip = problem.target_opening + Eigen::Vector3d(0, 0, kHeight) - kBack * facing;
+  const Eigen::Vector3d lip =
+      problem.target_opening + Eigen::Vector3d(0, 0, stance.height) - stance.back * facing;
   pose.translation() = lip - problem.tables.height() * axis - problem.tables.lip_radius() * lip_dir;
   return pose;
+}
+
+// The smallest signed distance [m] from the bodies on the cup's link (the cup, the hand) at
+// the cup pose `cup` to every obstacle, `cutoff` when none is closer: the rest of the arm is
+// left out (its links moved far away), so no IK is needed.
+class CupClearance {
+ public:
+  explicit CupClearance(const PlanProblem& problem) : problem_(problem) {
+    robot::ForwardKinematics(problem.robot, problem.q_start, kin_, problem.base_pose);
+    for (auto& pose : kin_.link_poses) pose.translation() += Eigen::Vector3d(0, 0, 1e3);
+    grasp_inverse_ = problem.grasp.inverse();
+  }
+  double operator()(const Eigen::Isometry3d& cup, double cutoff) {
+    kin_.link_poses[static_cast<std::size_t>(problem_.ee_link)] = cup * grasp_inverse_;
+    robot::DistanceOptions options;
+    options.cutoff = cutoff;
+    double d = cutoff;
+    for (const auto& s : robot::ComputeDistances(problem_.bodies, kin_, problem_.world, options))
+      if (problem_.bodies.link(s.robot_body) == problem_.ee_link) d = std::min(d, s.distance);
+    return d;
+  }
+
+ private:
+  const PlanProblem& problem_;
+  robot::KinematicsData kin_;
+  Eigen::Isometry3d grasp_inverse_;
+};
+
+// The stances along a tilt from `pre` to `peak` (one per `kTiltSample`, from the first): at
+// each tilt the nominal stance where the cup there clears every obstacle by `clearance`,
+// else the lip backed off along the pouring direction (the cup's far rim swings towards the
+// target as it tilts past 90 deg) by the least that does, raised in steps where backing off
+// alone does not. A lip can also come closer than nominal where the obstacles leave room
+// (under an overhang at small tilts), down to `closest`.
+constexpr double kTiltSample = DegToRad(5.0);
+std::vector<Stance> StancesAlongTilt(const PlanProblem& problem, const Eigen::Matrix3d& upright, double phi,
+                                     double pre, double peak, const Stance& nominal, double closest,
+                                     double clearance, bool* all_clear) {
+  CupClearance cup(problem);
+  const int samples = std::max(1, static_cast<int>(std::ceil((peak - pre) / kTiltSample - 1e-9)));
+  std::vector<Stance> out;
+  *all_clear = true;
+  constexpr double kStep = 0.005, kMaxBack = 0.25, kRise = 0.02, kMaxRise = 0.10;
+  for (int k = 0; k <= samples; ++k) {
+    const double theta = std::min(peak, pre + k * kTiltSample);
+    auto clear = [&](const Stance& s) { return cup(CupPose(problem, upright, theta, phi, s), clearance) >= clearance; };
+    Stance found = nominal;
+    bool ok = false;
+    for (double rise = 0.0; rise <= kMaxRise + 1e-9 && !ok; rise += kRise) {
+      for (double back = closest; back <= nominal.back + kMaxBack + 1e-9; back += kStep) {
+        const Stance s{nominal.height + rise, back};
+        if (clear(s)) {
+          found = s;
+          ok = true;
+          break;
+        }
+      }
+    }
+    if (!ok) *all_clear = false;
+    out.push_back(found);
+  }
+  return out;
 }
 
 // IK for the cup near `seed`: its origin at the pose's and its axis along the pose's, the
@@ -141,30 +208,55 @@ std::vector<Eigen::VectorXd> IkPath(const PlanProblem& problem, const Eigen::Vec
   return path;
 }
 
-// From the start pose to `goal`: position straight, orientation slerped.
+// From the start pose to `goal`: orientation slerped, the position along `via` (straight
+// lines through the points, traversed at a speed proportional to their lengths).
 std::vector<Eigen::VectorXd> ApproachPath(const PlanProblem& problem, const Eigen::Isometry3d& start,
-                                          const Eigen::Isometry3d& goal) {
+                                          const Eigen::Isometry3d& goal, std::vector<Eigen::Vector3d> via) {
+  via.insert(via.begin(), start.translation());
+  via.push_back(goal.translation());
+  std::vector<double> at{0.0};
+  for (std::size_t k = 1; k < via.size(); ++k) at.push_back(at.back() + (via[k] - via[k - 1]).norm());
+  const double length = std::max(at.back(), 1e-9);
   const Eigen::Quaterniond qa(start.linear()), qb(goal.linear());
-  return IkPath(problem, problem.q_start, 24, [&](double s) {
+  const int steps = 24 * static_cast<int>(via.size() - 1);
+  return IkPath(problem, problem.q_start, steps, [&](double s) {
     Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
     p.linear() = qa.slerp(s, qb).toRotationMatrix();
-    p.translation() = (1 - s) * start.translation() + s * goal.translation();
+    const double d = s * length;
+    std::size_t k = 1;
+    while (k + 1 < via.size() && at[k] < d) ++k;
+    const double f = std::clamp((d - at[k - 1]) / std::max(at[k] - at[k - 1], 1e-12), 0.0, 1.0);
+    p.translation() = (1 - f) * via[k - 1] + f * via[k];
     return p;
   });
 }
 
+// The height [m] the cup's base must pass at to clear every obstacle whose box lies under
+// the straight line between `a` and `b` (seen from above), with `clearance` to spare; -inf
+// when none does.
+double TravelHeight(const PlanProblem& problem, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                    double clearance) {
+  double top = -kInf;
+  for (int i = 0; i < problem.world.size(); ++i) {
+    if (problem.world.name(i) == "table") continue;
+    const Eigen::AlignedBox3d box = problem.world.Bounds(i);
+    for (int k = 0; k <= 32; ++k) {
+      const Eigen::Vector3d p = a + (b - a) * (k / 32.0);
+      if (p.x() > box.min().x() - clearance && p.x() < box.max().x() + clearance &&
+          p.y() > box.min().y() - clearance && p.y() < box.max().y() + clearance) {
+        top = std::max(top, box.max().z() + clearance);
+        break;
+      }
+    }
+  }
+  return top;
+}
+
 }  // namespace
 
-std::optional<Seed> MakeSeed(const PlanProblem& problem, int k) {
-  const int n = problem.num_waypoints();
-  // The held start last: it is the paper's initial trajectory, but from it the planner must
-  // find the whole pour itself (with the hold after the motion it mostly settles on not
-  // pouring at all); the IK seeds start from a pour.
-  if (k == kSeedCandidates - 1)
-    return Seed{"start",
-                Unknowns(std::vector<Eigen::VectorXd>(static_cast<std::size_t>(n), problem.q_start))};
+// The k-th IK seed (k = 0 ..), or with `plain` the unadjusted reference seed.
+std::optional<Seed> IkSeed(const PlanProblem& problem, int k, bool plain) {
   constexpr double kSides[] = {0.0, 35.0, -35.0, 70.0, -70.0};
-  if (k < 0 || k >= kSeedCandidates - 1) return std::nullopt;
   robot::KinematicsData kin;
   robot::ForwardKinematics(problem.robot, problem.q_start, kin, problem.base_pose);
   const auto tilt0 = robot::ComputeContainerTilt(problem.robot, kin, problem.ee_link, problem.grasp);
@@ -178,17 +270,112 @@ std::optional<Seed> MakeSeed(const PlanProblem& problem, int k) {
   const double pre = DegToRad(20);
   const bool amount = problem.options.goal == GoalMode::kAmount;
   const double peak_max = amount ? DegToRad(150) : problem.options.theta_final_rad;
-  const double phi = phi0 + DegToRad(kSides[k]);
-  const auto approach = ApproachPath(problem, tilt0.pose, CupPose(problem, upright, pre, phi));
-  if (approach.empty()) return std::nullopt;
-  // The tilt about the lip, from the approach's tilt to the largest peak, in 2.5 deg steps.
-  const int tilt_steps = std::max(1, static_cast<int>(std::ceil((peak_max - pre) / DegToRad(2.5))));
-  const auto tilt = IkPath(problem, approach.back(), tilt_steps, [&](double s) {
-    return CupPose(problem, upright, pre + s * (peak_max - pre), phi);
-  });
-  if (tilt.empty()) return std::nullopt;
-  char name[64];
-  std::snprintf(name, sizeof name, "ik phi=%.0fdeg", RadToDeg(phi));
+  // Where obstacles keep the cup from the target's opening, the pouring direction in which
+  // the lip comes closest to the opening's centre with the cup clear of them at 90 deg and
+  // at the peak (the side of an obstacle nearest the centre) goes first; the others follow.
+  std::vector<double> phis;
+  {
+    CupClearance cup(problem);
+    const double clearance = problem.options.collision_margin_m + 0.003;
+    const double probe[] = {std::min(DegToRad(90), peak_max), peak_max};
+    auto closest_back = [&](double phi_try) {
+      double worst = 0.0;
+      for (double theta : probe) {
+        double back = 0.03;
+        const double height = 0.035;
+        while (back < 0.4 && cup(CupPose(problem, upright, theta, phi_try, {height, back}), clearance) < clearance)
+          back += 0.005;
+        worst = std::max(worst, back);
+      }
+      return worst;
+    };
+    double best_phi = phi0, best_back = plain ? 0.0 : closest_back(phi0);
+    if (best_back > 0.03 + 1e-9) {
+      for (int d = -70; d <= 70; d += 5) {
+        const double b = closest_back(phi0 + DegToRad(d));
+        if (b < best_back - 1e-9) {
+          best_back = b;
+          best_phi = phi0 + DegToRad(d);
+        }
+      }
+    }
+    phis.push_back(best_phi);
+    for (double side : kSides) {
+      const double candidate = phi0 + DegToRad(side);
+      bool near = false;
+      for (double p : phis) near = near || std::abs(p - candidate) < DegToRad(10);
+      if (!near) phis.push_back(candidate);
+    }
+  }
+  if (!plain && k >= static_cast<int>(phis.size())) return std::nullopt;
+  const double phi = plain ? phi0 : phis[static_cast<std::size_t>(k)];
+  // Stances, in order of preference: the lip over the opening (the stream's start inside the
+  // rim), and low beside it, for when an obstacle keeps the cup from the space above the
+  // target (the stream's arc carries the liquid in). Along the tilt each is moved back (and
+  // up) where the cup there would not clear the obstacles (StancesAlongTilt). Approaches:
+  // straight, and lifted over the obstacles in the way (up, across at the travel height,
+  // down). Each pair is scored by how much its seed violates (collisions, the streams'
+  // landing and clearance, summed); the first that violates nothing is the seed, else the
+  // least violating.
+  struct NamedStance {
+    const char* name;
+    Stance stance;
+  };
+  const NamedStance stances[] = {{"over", {0.08, 0.03}}, {"beside", {0.035, problem.target_radius + 0.015}}};
+  const double margin = problem.options.collision_margin_m;
+  EvaluationRequest check;
+  check.gradients = false;
+  std::vector<Eigen::VectorXd> approach, tilt;
+  std::string stance_name;
+  double best_score = kInf;
+  for (const NamedStance& named : stances) {
+    if (plain && &named != &stances[0]) break;
+    bool all_clear = false;
+    const std::vector<Stance> along =
+        plain ? std::vector<Stance>{named.stance}
+              : StancesAlongTilt(problem, upright, phi, pre, peak_max, named.stance,
+                                 std::min(named.stance.back, 0.03), margin + 0.003, &all_clear);
+    auto stance_at = [&](double theta) {
+      const double u = std::clamp((theta - pre) / kTiltSample, 0.0, static_cast<double>(along.size() - 1));
+      const auto j = std::min(static_cast<std::size_t>(u), along.size() - 1);
+      const auto j1 = std::min(j + 1, along.size() - 1);
+      const double f = u - static_cast<double>(j);
+      return Stance{(1 - f) * along[j].height + f * along[j1].height, (1 - f) * along[j].back + f * along[j1].back};
+    };
+    const Eigen::Isometry3d goal = CupPose(problem, upright, pre, phi, along.front());
+    std::vector<std::vector<Eigen::Vector3d>> routes{{}};
+    const double travel = TravelHeight(problem, tilt0.pose.translation(), goal.translation(), margin + 0.05);
+    if (!plain && travel > std::min(tilt0.pose.translation().z(), goal.translation().z())) {
+      const double z = std::max(travel, tilt0.pose.translation().z());
+      const Eigen::Vector3d a = tilt0.pose.translation(), b = goal.translation();
+      routes.push_back({Eigen::Vector3d(a.x(), a.y(), z), Eigen::Vector3d(b.x(), b.y(), z)});
+    }
+    for (std::size_t r = 0; r < routes.size(); ++r) {
+      auto ap = ApproachPath(problem, tilt0.pose, goal, routes[r]);
+      if (ap.empty()) continue;
+      // The tilt about the lip, from the approach's tilt to the largest peak, in 2.5 deg steps.
+      const int tilt_steps = std::max(1, static_cast<int>(std::ceil((peak_max - pre) / DegToRad(2.5))));
+      auto tp = IkPath(problem, ap.back(), tilt_steps, [&](double s) {
+        const double theta = pre + s * (peak_max - pre);
+        return CupPose(problem, upright, theta, phi, stance_at(theta));
+      });
+      if (tp.empty()) continue;
+      const Evaluation ev = Evaluate(problem, SeedFromLegs(problem, {{ap, 0.0, 0.4}, {tp, 0.45, 0.9}}), check);
+      double score = 0.0;
+      for (const LinearConstraint& c : ev.constraints) score += std::max(0.0, -c.value);
+      if (score < best_score) {
+        best_score = score;
+        approach = std::move(ap);
+        tilt = std::move(tp);
+        stance_name = std::string(named.name) + (r > 0 ? ", lifted" : "") + (plain ? ", plain" : "");
+      }
+      if (best_score <= 0) break;
+    }
+    if (best_score <= 0) break;
+  }
+  if (approach.empty() || tilt.empty()) return std::nullopt;
+  char name[96];
+  std::snprintf(name, sizeof name, "ik phi=%.0fdeg %s", RadToDeg(phi), stance_name.c_str());
   if (!amount) return Seed{name, SeedFromLegs(problem, {{approach, 0.0, 0.4}, {tilt, 0.45, 0.9}})};
   // Amount: tilt to the peak that pours about the requested volume (the reduced model
   // rolled out along each candidate), hold, come back to the approach's tilt.
@@ -210,6 +397,21 @@ std::optional<Seed> MakeSeed(const PlanProblem& problem, int k) {
   }
   if (best.size() == 0) return std::nullopt;
   return Seed{name, best};
+}
+
+std::optional<Seed> MakeSeed(const PlanProblem& problem, int k) {
+  // The held start last: it is the paper's initial trajectory, but from it the planner must
+  // find the whole pour itself (with the hold after the motion it mostly settles on not
+  // pouring at all); the IK seeds start from a pour.
+  if (k == kSeedCandidates - 1)
+    return Seed{"start", Unknowns(std::vector<Eigen::VectorXd>(static_cast<std::size_t>(problem.num_waypoints()),
+                                                               problem.q_start))};
+  if (k < 0 || k >= kSeedCandidates - 1) return std::nullopt;
+  return IkSeed(problem, k, false);
+}
+
+std::optional<Seed> MakeReferenceSeed(const PlanProblem& problem) {
+  return IkSeed(problem, 0, true);
 }
 
 std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count) {

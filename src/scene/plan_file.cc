@@ -1,6 +1,7 @@
 #include "pourplan/scene/plan_file.h"
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -260,8 +261,12 @@ LoadedPlan LoadPlanFile(const std::filesystem::path& path) {
     throw InputError(path.string() + ": expected a JSON plan file, found malformed JSON (" +
                      std::string(e.what()) + ")");
   }
+  return ParsePlan(j, path.string());
+}
+
+LoadedPlan ParsePlan(const nlohmann::ordered_json& j, const std::string& where) {
   auto fail = [&](const std::string& key, const std::string& what) {
-    throw InputError(path.string() + ": " + key + ": " + what);
+    throw InputError(where + ": " + key + ": " + what);
   };
   if (!j.is_object() || !j.contains("format") || !j["format"].is_string() || j["format"] != kPlanFormat)
     fail("format", std::string("expected \"") + kPlanFormat + "\"");
@@ -325,6 +330,16 @@ LoadedPlan LoadPlanFile(const std::filesystem::path& path) {
       for (std::size_t i = 0; i < v.size(); ++i) {
         p.predicted_times_s.push_back(p.times_s[i]);
         p.predicted_volume_m3.push_back(number(v[i], "predicted.volume_m3"));
+      }
+      if (pr.contains("theta_rad") && pr["theta_rad"].is_array() && pr["theta_rad"].size() == p.times_s.size())
+        for (const auto& t : pr["theta_rad"]) p.predicted_theta_rad.push_back(number(t, "predicted.theta_rad"));
+      if (pr.contains("landing_m") && pr["landing_m"].is_array() && pr["landing_m"].size() == p.times_s.size()) {
+        for (const auto& l : pr["landing_m"]) {
+          Eigen::Vector3d x = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+          if (l.is_array() && l.size() == 3)
+            for (int d = 0; d < 3; ++d) x[d] = number(l[static_cast<std::size_t>(d)], "predicted.landing_m");
+          p.predicted_landing_m.push_back(x);
+        }
       }
       if (pr.contains("after_motion")) {
         const Json& h = pr["after_motion"];

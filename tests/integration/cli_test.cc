@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -135,15 +136,18 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
   EXPECT_EQ(Lines(usage.err), 1) << usage.err;
 }
 
-TEST_F(CliTest, PendingSubcommandsSaySoAndAnswerHelp) {
-  for (const char* sub : {"bench"}) {
-    const CliRun r = Pourplan(sub);
-    EXPECT_EQ(r.code, 3) << sub;
-    EXPECT_NE(r.err.find("not built yet"), std::string::npos) << sub << ": " << r.err;
+TEST_F(CliTest, EverySubcommandAnswersHelp) {
+  for (const char* sub : {"tables", "demo", "robot", "simulate", "plan", "validate", "bench", "bench paper", "identify"}) {
     const CliRun h = Pourplan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
   }
+  // A bench without its benchmark, or a bad --dx, is a usage error before any work.
+  EXPECT_EQ(Pourplan("bench").code, 2);
+  const CliRun dx = Pourplan("bench paper --dx 0 -o out");
+  EXPECT_EQ(dx.code, 2);
+  EXPECT_NE(dx.err.find("--dx: expected a cell size in [0.001, 0.05] m, found 0"), std::string::npos) << dx.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
   EXPECT_EQ(Pourplan("--help").code, 0);
   EXPECT_EQ(Pourplan("").code, 2);
 }
@@ -450,23 +454,31 @@ TEST_F(CliTest, ValidateBadInput) {
   EXPECT_EQ(nlohmann::json::parse(plan)["format"], "pourplan.plan/1");
 }
 
-TEST_F(CliTest, DemoRunsOnTheBuiltinScene) {
-  const CliRun r = Pourplan("demo --out demo");
-  ASSERT_EQ(r.code, 0) << r.err;
+TEST_F(CliTest, DemoPlansAndValidatesOnTheBuiltinScene) {
+  // A coarse grid keeps the test short; `make run` uses the scene's own dx.
+  const CliRun r = Pourplan("demo --out demo --dx 0.012");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("scene 'demo'"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder.tables.json"));
-  EXPECT_TRUE(fs::exists(dir_ / "demo" / "cylinder_area.svg"));
-  // The shipped reduced model of the cylinder with water predicts the simulated pour: its
-  // largest difference in the volume poured is a few percent of the fill (2.6 % measured;
-  // the model was fitted at dx 5 mm, the demo simulates at 6 mm).
-  EXPECT_NE(r.out.find("[4/5] reduced model (lagged form of cylinder_water.yaml)"), std::string::npos)
-      << r.out;
-  const std::string key = "largest difference in the volume poured: ";
-  const auto at = r.out.find(key);
-  ASSERT_NE(at, std::string::npos) << r.out;
-  const double percent = std::stod(r.out.substr(at + key.size()));
-  EXPECT_GT(percent, 0.0);
-  EXPECT_LT(percent, 8.0);
+  for (const char* file : {"cylinder.tables.json", "cylinder_area.svg", "plan.json", "report.json", "report.html"})
+    EXPECT_TRUE(fs::exists(dir_ / "demo" / file)) << file;
+  EXPECT_NE(r.out.find("[3/4] SQP planner"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[4/4] validation in the full simulator"), std::string::npos) << r.out;
+  std::ifstream in(dir_ / "demo" / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "pourplan.validation/1");
+  // Even at 12 mm the plan lands most of the water, and the reduced model's volume in the cup
+  // follows the simulated one.
+  EXPECT_GT(j["quality"].get<double>(), 0.8);
+  EXPECT_LT(j["max_volume_error"].get<double>(), 0.12);
+  const std::string html = Slurp(dir_ / "demo" / "report.html");
+  EXPECT_NE(html.find("<!DOCTYPE html>"), std::string::npos);
+  EXPECT_GE(static_cast<int>(std::count(html.begin(), html.end(), '\n')), 10);
+  EXPECT_NE(html.find("SQP merit per iteration"), std::string::npos);
+  EXPECT_NE(html.find("Where the liquid enters the target"), std::string::npos);
+  EXPECT_NE(r.out.find("planning "), std::string::npos);
+  const CliRun bad = Pourplan("demo --out demo2 --dx -1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "demo2"));
 }
 
 TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {

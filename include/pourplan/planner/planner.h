@@ -22,9 +22,16 @@ struct Seed {
   Eigen::VectorXd x;  ///< size problem.num_variables()
 };
 
-/// The k-th candidate seed (0: the held start; 1 ..: IK seeds facing away from the base,
-/// then 35 and 70 deg to either side); none when its IK path fails or k is past the last.
+/// The k-th candidate seed: k = 0 .. 4 IK seeds (the cup brought to the target and tilted
+/// about its lip; the first pours in the direction where obstacles let the lip come closest
+/// to the opening, the others away from the base and 35 and 70 deg to either side; each
+/// stance moved back or up along the tilt where the cup would touch an obstacle, the approach
+/// lifted over obstacles in its way), k = kSeedCandidates - 1 the held start. None when its
+/// IK path fails or k is out of range.
 std::optional<Seed> MakeSeed(const PlanProblem& problem, int k);
+/// The unadjusted IK seed (the lip 8 cm over the opening facing away from the base, the
+/// straight approach): a pouring trajectory for tests and studies; it may collide.
+std::optional<Seed> MakeReferenceSeed(const PlanProblem& problem);
 inline constexpr int kSeedCandidates = 6;
 /// The seeds for `problem`, `count` at most (the held start first). IK failures drop a seed.
 std::vector<Seed> MakeSeeds(const PlanProblem& problem, int count);

@@ -54,6 +54,10 @@ struct LoadedPlan {
   /// The reduced model's vol(t) along the plan and through the hold after it (empty when the
   /// file has none).
   std::vector<double> predicted_times_s, predicted_volume_m3;
+  /// Per waypoint: the cup's tilt [rad] and where its predicted stream lands (world [m]; NaN
+  /// where it pours nothing). Empty when the file has none.
+  std::vector<double> predicted_theta_rad;
+  std::vector<Eigen::Vector3d> predicted_landing_m;
   nlohmann::ordered_json scene_check;  ///< null when the file has none
   /// The plan's SQP cost per iteration (for reports; empty when the file has none).
   std::vector<double> iteration_merit;
@@ -61,5 +65,7 @@ struct LoadedPlan {
 /// Reads a plan file. Throws InputError "FILE: KEY: expected ..., found ..." for a file that
 /// is not JSON, another format, or arrays of mismatched sizes or non-finite values.
 LoadedPlan LoadPlanFile(const std::filesystem::path& path);
+/// The same from a plan's JSON object (`where` names it in errors).
+LoadedPlan ParsePlan(const nlohmann::ordered_json& plan, const std::string& where);
 
 }  // namespace pourplan::scene

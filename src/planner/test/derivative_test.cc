@@ -39,7 +39,7 @@ EvaluationRequest HoldingP(const Evaluation& ev, bool constraints) {
 
 // A pouring trajectory: the first IK seed (it tilts the cup to 90 deg over the target).
 Eigen::VectorXd PouringSeed(const PlanProblem& p) {
-  const auto seed = MakeSeed(p, 0);
+  const auto seed = MakeReferenceSeed(p);
   EXPECT_TRUE(seed.has_value());
   return seed ? seed->x : Eigen::VectorXd::Zero(p.num_variables());
 }
@@ -128,7 +128,7 @@ TEST(DerivativeTest, AmountGradientIsTheWholeDerivative) {
                                  "  smoothness_weight: 0\n");
                 }).problem);
   p.options.stop_weight = 0.0;
-  const auto seed = MakeSeed(p, 0);
+  const auto seed = MakeReferenceSeed(p);
   ASSERT_TRUE(seed.has_value());
   const Eigen::VectorXd x = seed->x;
   const Evaluation ev = Evaluate(p, x);

@@ -94,8 +94,10 @@ TEST(PlanTest, AmountModePoursTheRequestWithinTwoPercentThenStops) {
     const double fill = setup.problem.fill_m3;
     EXPECT_NEAR(r.evaluation.poured_m3, ml * 1e-6, 0.02 * fill) << ml;
     EXPECT_NEAR(r.evaluation.into_target_m3, r.evaluation.poured_m3, 0.01 * fill) << ml;
-    // The cup ends at a tilt where what is left stays in: the last steps pour nothing.
-    EXPECT_LE(r.evaluation.tilt.back().theta, r.evaluation.theta_stop + 1e-3) << ml;
+    // The cup ends at a tilt where what is left stays in: the last steps pour nothing. The
+    // stop term is a quadratic penalty, so the tilt may settle a little past its target (which
+    // is itself stop_margin, 15 deg, below the tilt that holds what is left): within 0.5 deg.
+    EXPECT_LE(r.evaluation.tilt.back().theta, r.evaluation.theta_stop + DegToRad(0.5)) << ml;
     const auto& steps = r.evaluation.rollout;
     for (std::size_t i = steps.size() - 5; i < steps.size(); ++i)
       EXPECT_EQ(steps[i].poured, 0.0) << ml << " step " << i;

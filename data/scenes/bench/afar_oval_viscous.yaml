@@ -1,0 +1,39 @@
+# Benchmark scene (a), pouring from afar (docs/validation.md): a keep-out box hangs over the
+# bowl, from 9 cm above its rim (less than the cup's 9.5 cm outer diameter at its belly, so
+# it cannot pass under even lying on its side), so the cup cannot be brought above the
+# target's opening; the plan must pour from beside it and let the stream's arc carry the
+# liquid in.
+# Source: the oval cup, half full of liquid with viscosity 0.01 Pa s (the shipped model
+# data/models/oval_viscous.yaml). Schema: docs/scene.md. Paths are relative to this file.
+version: 1
+name: afar_oval_viscous
+robot:
+  urdf: ../../robots/panda_like.urdf
+  base_link: panda_link0
+  end_effector: panda_flange
+  start_joints: [0.0, -0.4, 0.0, -2.2, 0.0, 3.37, 0.785]
+source:
+  container: oval
+  grasp: {xyz: [-0.0424264, 0.0424264, 0.055], rpy: [0.0, 1.5707963, -0.7853982]}
+  fill: {fraction: 0.5}
+target:
+  container: bowl
+  pose: {xyz: [0.50, 0.30, 0.0]}
+liquid:
+  density: 1000.0
+  viscosity: 0.01
+table:
+  height: 0.0
+  center: [0.4, 0.0]
+  size: [1.2, 1.2]
+obstacles:
+  # Over the bowl's opening (radius 0.10 m), a square box, 0.16 to 0.60 m above the table.
+  - {name: keep_out, type: box, size: [0.20, 0.20, 0.44], pose: {xyz: [0.50, 0.30, 0.38]}}
+planner:
+  waypoints: 100
+  duration_s: 8.0
+  theta_final_deg: 120.0
+  collision_margin_m: 0.01
+validation:
+  dx_m: 0.005
+  settle_s: 1.5
