@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "pourplan/common/format.h"
 #include "pourplan/planner/planner.h"
 #include "pourplan/scene/container_file.h"
+#include "pourplan/scene/full_sim_planner.h"
 #include "pourplan/scene/plan_file.h"
 #include "pourplan/scene/plan_setup.h"
 #include "pourplan/scene/scene.h"
@@ -37,6 +39,9 @@ struct BenchArgs {
   double dx = std::nan("");
   bool dx_given = false;
   bool no_convergence = false;
+  std::string full_sim;  // the row planned the ICAPS'16 way too (empty: the convergence row)
+  bool no_full_sim = false;
+  int full_sim_iterations = 4;
   bool json = false;
 };
 
@@ -139,7 +144,14 @@ std::string Seconds(double s) {
   return b;
 }
 
-std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& convergence, const std::string& when) {
+struct FullSimRow {
+  std::string name;
+  double reduced_planning_s = 0.0, reduced_quality = 0.0;
+  scene::FullSimPlanResult result;
+};
+
+std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& convergence, const FullSimRow* full,
+                     const std::string& when) {
   std::string md = "# pourplan bench paper\n\nMeasured " + when +
                    " on this machine by `pourplan bench paper` (plans with the shipped models, validation in the "
                    "full simulator; docs/validation.md).\n\n";
@@ -176,6 +188,24 @@ std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& conve
     }
     std::snprintf(line, sizeof line, "\nQuality differs by %.1f points between dx and dx / 2.\n",
                   100 * std::abs(a.report.quality() - b.report.quality()));
+    md += line;
+  }
+  if (full != nullptr) {
+    const auto& f = full->result;
+    char line[512];
+    md += "\nThe paper's headline claim: the same planner with P from the full simulator in each outer iteration "
+          "(ICAPS'16: P fixed in the inner loop), same seed, same dx, same run.\n\n"
+          "| scene | planner | outer iterations | SQP iterations | planning | of which simulation | quality |\n"
+          "|---|---|---|---|---|---|---|\n";
+    std::snprintf(line, sizeof line, "| %s | reduced model (this paper) | - | - | %s | - | %s |\n", full->name.c_str(),
+                  Seconds(full->reduced_planning_s).c_str(), Percent(full->reduced_quality).c_str());
+    md += line;
+    std::snprintf(line, sizeof line, "| %s | full simulator (ICAPS'16) | %d%s | %d | %s | %s | %s |\n", full->name.c_str(),
+                  f.outer_iterations, f.converged ? "" : " (limit)", f.sqp_iterations, Seconds(f.planning_seconds).c_str(),
+                  Seconds(f.simulation_seconds).c_str(), Percent(f.validation.quality()).c_str());
+    md += line;
+    std::snprintf(line, sizeof line, "\nPlanning with the reduced model is %.0f times faster.\n",
+                  f.planning_seconds / std::max(full->reduced_planning_s, 1e-9));
     md += line;
   }
   return md;
@@ -224,6 +254,39 @@ int RunBench(const BenchArgs& a) {
                   100 * std::abs(half.report.quality() - pick->report.quality()), pick->report.dx_m * 1e3,
                   half.report.validation_seconds);
   }
+  // The paper's claim measured: the ICAPS'16 planner on one row, beside the reduced one.
+  std::optional<FullSimRow> full;
+  if (!a.no_full_sim && !Interrupted() && !rows.empty()) {
+    const Row* pick = &rows.front();
+    const std::string want = a.full_sim.empty() ? a.convergence : a.full_sim;
+    for (const Row& r : rows)
+      if (!want.empty() && r.name == want) pick = &r;
+    const scene::Scene s = scene::LoadSceneFile(pick->scene_file);
+    const scene::PlanSetup setup = scene::BuildPlanSetup(s);
+    scene::FullSimPlanOptions fo;
+    fo.max_outer_iterations = a.full_sim_iterations;
+    fo.simulation.dx_m = pick->report.dx_m;
+    fo.simulation.settle_s = s.validation.settle_s;
+    fo.simulation.max_settle_s = std::max(fo.simulation.settle_s, 5.0);
+    FullSimRow f;
+    f.name = pick->name;
+    f.reduced_planning_s = pick->planning_s;
+    f.reduced_quality = pick->report.quality();
+    f.result = scene::PlanWithFullSimulator(s, setup, fo, [&](const fluid::StepReport& step, double end) {
+      if (tty)
+        std::fprintf(stderr, "\r  %-24s full-simulator planner: simulating t %.2f / %.2f s   ", pick->name.c_str(),
+                     step.time, end);
+      return !Interrupted();
+    });
+    if (tty) std::fprintf(stderr, "\r%90s\r", "");
+    if (!a.json)
+      std::printf("%-24s full-simulator planner (ICAPS'16): %d outer iterations in %.0f s, quality %.1f %%; "
+                  "%.0f x the reduced planner's %.3f s\n",
+                  f.name.c_str(), f.result.outer_iterations, f.result.planning_seconds,
+                  100 * f.result.validation.quality(), f.result.planning_seconds / std::max(f.reduced_planning_s, 1e-9),
+                  f.reduced_planning_s);
+    full = std::move(f);
+  }
   const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char when[32];
   std::strftime(when, sizeof when, "%Y-%m-%d", std::gmtime(&now));
@@ -245,6 +308,24 @@ int RunBench(const BenchArgs& a) {
                         {"difference_points", 100 * std::abs(convergence[0].report.quality() -
                                                              convergence[1].report.quality())}};
   }
+  if (full) {
+    const auto& f = full->result;
+    Json q = Json::array();
+    for (double v : f.quality_per_iteration) q.push_back(v);
+    j["full_simulator_planner"] = {{"row", full->name},
+                                   {"seed", f.seed},
+                                   {"outer_iterations", f.outer_iterations},
+                                   {"converged", f.converged},
+                                   {"sqp_iterations", f.sqp_iterations},
+                                   {"planning_seconds", f.planning_seconds},
+                                   {"simulation_seconds", f.simulation_seconds},
+                                   {"quality", f.validation.quality()},
+                                   {"quality_per_iteration", q},
+                                   {"dx_m", f.validation.dx_m},
+                                   {"reduced_planning_seconds", full->reduced_planning_s},
+                                   {"reduced_quality", full->reduced_quality},
+                                   {"speedup", f.planning_seconds / std::max(full->reduced_planning_s, 1e-9)}};
+  }
   Json paper = Json::array();
   for (const PaperRow& p : kPaper)
     paper.push_back({{"benchmark", p.benchmark},
@@ -255,7 +336,7 @@ int RunBench(const BenchArgs& a) {
   j["paper_table_1"] = paper;
   const fs::path json_file = fs::path(a.out) / "paper.json", md_file = fs::path(a.out) / "paper.md";
   WriteFileAtomically(json_file, j.dump(1) + "\n");
-  WriteFileAtomically(md_file, Markdown(rows, convergence, when));
+  WriteFileAtomically(md_file, Markdown(rows, convergence, full ? &*full : nullptr, when));
   if (a.json) {
     std::printf("%s\n", j.dump(1).c_str());
   } else {
@@ -280,6 +361,11 @@ void RegisterBench(CLI::App& app, Action* action) {
   paper->add_option("--convergence-row", args->convergence,
                     "The scene validated again at dx / 2 (default: the first)");
   paper->add_flag("--no-convergence", args->no_convergence, "Skip the dx / 2 run");
+  paper->add_option("--full-sim-row", args->full_sim,
+                    "The scene also planned with P from the full simulator, ICAPS'16 (default: the convergence row)");
+  paper->add_option("--full-sim-iterations", args->full_sim_iterations, "Its outer iterations at most")
+      ->capture_default_str();
+  paper->add_flag("--no-full-sim", args->no_full_sim, "Skip the full-simulator planner");
   paper->add_flag("--json", args->json, "Print the JSON instead of text");
   paper->callback([action, args] { *action = [args] { return RunBench(*args); }; });
 }

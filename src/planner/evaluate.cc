@@ -101,7 +101,12 @@ Evaluation Evaluate(const PlanProblem& problem, const Eigen::VectorXd& x, const 
     for (std::size_t i = 1; i < N; ++i) ev.pivot[i] = TurnPivot(ev.tilt[i - 1], ev.tilt[i], dt);
   }
   const double vol0 = std::min(problem.fill_m3, problem.tables.bounding_volume());
-  ev.rollout = model::Rollout(problem.tables, problem.model, theta, dt, vol0, ev.pivot);
+  if (request.rollout_override != nullptr) {
+    POURPLAN_DEMAND(request.rollout_override->size() == steps);
+    ev.rollout = *request.rollout_override;
+  } else {
+    ev.rollout = model::Rollout(problem.tables, problem.model, theta, dt, vol0, ev.pivot);
+  }
   ev.poured_m3 = vol0 - ev.rollout.back().vol;
   ev.poured_after_motion_m3 = ev.rollout[N - 1].vol - ev.rollout.back().vol;
 

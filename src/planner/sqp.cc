@@ -204,7 +204,9 @@ class Sqp {
 
   Evaluation EvaluateAt(const Eigen::VectorXd& x) {
     const auto t = Clock::now();
-    Evaluation ev = Evaluate(problem_, x);
+    EvaluationRequest request;
+    request.rollout_override = options_.fixed_rollout;
+    Evaluation ev = Evaluate(problem_, x, request);
     summary_.evaluation_seconds += std::chrono::duration<double>(Clock::now() - t).count();
     summary_.timing.Add(ev.timing);
     ++summary_.evaluations;

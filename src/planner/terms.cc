@@ -371,6 +371,21 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
       }
       out->push_back(std::move(lc));
     }
+    if (o.drip_landing) {
+      LinearConstraint lc;
+      lc.kind = ConstraintKind::kLanding;
+      const Eigen::Vector2d miss = (s.exit - problem.target_opening).head<2>();
+      const double m = miss.norm();
+      lc.value = f * (problem.target_radius - o.collision_margin_m - m);
+      lc.key = Key(lc.kind, step, 1, -1, -1);
+      lc.what = "slow edge of the stream of " + where + " (dropping from the opening) lands inside the target's rim";
+      if (s.d_exit.cols() > 0) {
+        lc.waypoint_b = wp;
+        lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_exit.topRows<2>())
+                              : Eigen::VectorXd::Zero(problem.num_dofs());
+      }
+      out->push_back(std::move(lc));
+    }
     const int samples = o.stream_samples;
     const double radius = std::max(1e-3, std::sqrt(std::max(ev.rollout[i].area, 0.0) / kPi));
     for (int j = 1; j < samples; ++j) {

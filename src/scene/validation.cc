@@ -196,6 +196,8 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
 
   const Classifier classify(sim, world, options.dx_m);
   std::vector<char> was_in_target(n, 0);
+  double outflow_speed_sum = 0.0;  // since the last sample: sum of v_out x left_source
+  int outflow_count = 0;
   auto airborne_share = [&](double t) {
     int airborne = 0;
     for (std::size_t i = 0; i < n; ++i) airborne += classify.Classify(i, t) == 3;
@@ -212,6 +214,9 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
     s.airborne = airborne_share(t);
     const Eigen::Vector3d axis = world.source->StateAt(t).pose.linear().col(2);
     s.theta_rad = std::acos(std::clamp(axis.z(), -1.0, 1.0));
+    s.v_out = outflow_count > 0 ? outflow_speed_sum / outflow_count : 0.0;
+    outflow_speed_sum = 0.0;
+    outflow_count = 0;
     r.series.push_back(s);
     const Eigen::Isometry3d target_inverse = world.target->StateAt(t).inverse;
     for (std::size_t i = 0; i < n; i += static_cast<std::size_t>(r.landing_stride)) {
@@ -243,6 +248,8 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
     const double next_stop = std::min({next_record, sim.time() < settle_end - 1e-9 ? settle_end : hard_end, hard_end});
     const fluid::StepReport step = sim.Step(std::max(1e-6, next_stop - sim.time()));
     ++r.steps;
+    outflow_speed_sum += step.v_out * step.left_source;
+    outflow_count += step.left_source;
     r.seconds_advect += step.seconds_advect;
     r.seconds_solids += step.seconds_solids;
     r.seconds_transfer += step.seconds_transfer;
@@ -355,7 +362,7 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file, 
     spilled.push_back({{"where", s.where}, {"particles", s.particles}, {"fraction", s.fraction}});
   j["spilled"] = spilled;
   Json t = Json::array(), sim = Json::array(), pred = Json::array(), tgt = Json::array(), air = Json::array(),
-       theta = Json::array();
+       theta = Json::array(), v_out = Json::array();
   for (const ValidationSample& s : r.series) {
     t.push_back(s.t);
     sim.push_back(s.simulated_in_source);
@@ -363,9 +370,11 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file, 
     tgt.push_back(s.in_target);
     air.push_back(s.airborne);
     theta.push_back(s.theta_rad);
+    v_out.push_back(s.v_out);
   }
   j["series"] = {{"times_s", t},          {"simulated_in_source", sim}, {"predicted_in_source", pred},
-                 {"in_target", tgt},      {"airborne", air},            {"theta_rad", theta}};
+                 {"in_target", tgt},      {"airborne", air},            {"theta_rad", theta},
+                 {"v_out_m_s", v_out}};
   Json landing = Json::array();
   for (const auto& p : r.landing_xy) landing.push_back({p.x(), p.y()});
   j["landing"] = {{"stride", r.landing_stride}, {"xy_m", landing}};

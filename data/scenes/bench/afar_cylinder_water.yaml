@@ -1,7 +1,7 @@
 # Benchmark scene (a), pouring from afar (docs/validation.md): a keep-out box hangs over the
-# bowl, from 8 cm above its rim (less than the cup's 8.6 cm outer diameter, so it cannot pass
-# under even lying on its side), so the cup cannot be brought above the target's opening;
-# the plan must pour from beside it and let the stream's arc carry the liquid in.
+# middle of the bowl, 10 x 10 cm, from 10 cm above its rim up, so the cup (8.6 cm wide or more,
+# 11-12 cm tall) cannot be brought above the target's opening: the plan pours from its edge,
+# the lip over the rim's inner ring, and the stream's arc carries the liquid in under the box.
 # Source: the cylinder cup, half full of liquid with viscosity 0.001 Pa s (the shipped model
 # data/models/cylinder_water.yaml). Schema: docs/scene.md. Paths are relative to this file.
 version: 1
@@ -26,8 +26,8 @@ table:
   center: [0.4, 0.0]
   size: [1.2, 1.2]
 obstacles:
-  # Over the bowl's opening (radius 0.10 m), a square box, 0.15 to 0.60 m above the table.
-  - {name: keep_out, type: box, size: [0.20, 0.20, 0.45], pose: {xyz: [0.50, 0.30, 0.375]}}
+  # Over the middle of the bowl's opening (radius 0.10 m), 0.17 to 0.60 m above the table.
+  - {name: keep_out, type: box, size: [0.10, 0.10, 0.43], pose: {xyz: [0.50, 0.30, 0.385]}}
 planner:
   waypoints: 100
   duration_s: 8.0

@@ -1,8 +1,7 @@
 # Benchmark scene (a), pouring from afar (docs/validation.md): a keep-out box hangs over the
-# bowl, from 9 cm above its rim (less than the cup's 9.5 cm outer diameter at its belly, so
-# it cannot pass under even lying on its side), so the cup cannot be brought above the
-# target's opening; the plan must pour from beside it and let the stream's arc carry the
-# liquid in.
+# middle of the bowl, 10 x 10 cm, from 10 cm above its rim up, so the cup (8.6 cm wide or more,
+# 11-12 cm tall) cannot be brought above the target's opening: the plan pours from its edge,
+# the lip over the rim's inner ring, and the stream's arc carries the liquid in under the box.
 # Source: the oval cup, half full of liquid with viscosity 0.001 Pa s (the shipped model
 # data/models/oval_water.yaml). Schema: docs/scene.md. Paths are relative to this file.
 version: 1
@@ -27,8 +26,8 @@ table:
   center: [0.4, 0.0]
   size: [1.2, 1.2]
 obstacles:
-  # Over the bowl's opening (radius 0.10 m), a square box, 0.16 to 0.60 m above the table.
-  - {name: keep_out, type: box, size: [0.20, 0.20, 0.44], pose: {xyz: [0.50, 0.30, 0.38]}}
+  # Over the middle of the bowl's opening (radius 0.10 m), 0.17 to 0.60 m above the table.
+  - {name: keep_out, type: box, size: [0.10, 0.10, 0.43], pose: {xyz: [0.50, 0.30, 0.385]}}
 planner:
   waypoints: 100
   duration_s: 8.0

@@ -108,6 +108,11 @@ struct EvaluationRequest {
   /// Holds each step's turning pivot (one per waypoint) instead of computing it from the
   /// motion: the gradients treat the pivot as part of the fixed liquid state P.
   const std::vector<Eigen::Vector2d>* pivot_override = nullptr;
+  /// Holds the liquid's whole rollout (N + hold_steps() steps) instead of the reduced model's:
+  /// the liquid state P given from outside, as the ICAPS'16 planner takes it from a full
+  /// simulation. Streams, costs and constraints use it; nothing in it depends on x (its
+  /// partials are taken as zero).
+  const std::vector<model::RolloutStep>* rollout_override = nullptr;
 };
 
 /// Evaluates the trajectory x (size problem.num_variables()).

@@ -72,6 +72,11 @@ struct PlanOptions {
   int collision_substeps = 1;  ///< states checked between two waypoints, >= 0
   PenaltyForm penalty = PenaltyForm::kL1;
   bool stream_clearance = true;  ///< keep the predicted arc the margin from obstacles and rim
+  /// With stream_clearance: the stream's slow edge lands inside the rim too. The liquid leaving
+  /// near the free surface, and all of it as the head falls at the end of a pour, leaves
+  /// slowly and drops almost straight down from the opening: the exit point itself must be
+  /// over the target's opening (the margin inside the rim), not only the mean stream's landing.
+  bool drip_landing = true;
   int stream_samples = 6;        ///< arc points checked per pouring step, >= 2
   /// A step counts as pouring (its stream is checked) when it pours more than this share
   /// of the fill.

@@ -35,6 +35,9 @@ struct SqpOptions {
   double initial_al_penalty = 3e4;     ///< augmented Lagrangian mu [1/m^2]
   double penalty_increase = 10.0;
   QpOptions qp;
+  /// When set, every evaluation holds this rollout as the liquid state P (EvaluationRequest::
+  /// rollout_override): the ICAPS'16 variant, P from a full simulation per outer iteration.
+  const std::vector<model::RolloutStep>* fixed_rollout = nullptr;
   /// Throws InputError naming the field when out of range.
   void Validate() const;
 };

@@ -48,6 +48,8 @@ struct ValidationSample {
   double in_target = 0.0;
   double airborne = 0.0;  ///< outside both containers, not resting on anything
   double theta_rad = 0.0;  ///< the cup's tilt
+  /// Mean speed [m/s] of the particles that left the cup since the last sample (0: none left).
+  double v_out = 0.0;
 };
 
 /// Liquid outside both containers at the end, by where it is.

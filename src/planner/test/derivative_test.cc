@@ -170,6 +170,11 @@ TEST(DerivativeTest, CollisionAndStreamConstraintGradientsMatchFiniteDifferences
   const std::size_t stride = std::max<std::size_t>(1, ev.constraints.size() / 16);
   for (std::size_t c = 0; c < ev.constraints.size(); c += stride) {
     const LinearConstraint& con = ev.constraints[c];
+    // A stream constraint is scaled by its step's flow factor f = min(1, poured / (flow_share
+    // fill)), which the linearization holds fixed by design: check those where f = 1.
+    if ((con.kind == ConstraintKind::kLanding || con.kind == ConstraintKind::kStreamClearance) &&
+        ev.rollout[static_cast<std::size_t>(con.waypoint_b)].poured < p.options.flow_share * p.fill_m3)
+      continue;
     for (int side = 0; side < 2; ++side) {
       const int w = side == 0 ? con.waypoint_a : con.waypoint_b;
       if (w < 1) continue;

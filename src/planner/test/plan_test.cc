@@ -38,6 +38,11 @@ void ExpectLandsInside(const PlanProblem& problem, const PlanResult& r) {
     ++pouring;
     EXPECT_TRUE(s.inside) << "step " << i << " misses by " << s.miss.transpose();
     EXPECT_LT(s.miss.head<2>().norm(), problem.target_radius) << i;
+    // Its slow edge too: the liquid leaving near the free surface drops from the opening.
+    const double f = std::min(1.0, r.evaluation.rollout[i].poured / (problem.options.flow_share * problem.fill_m3));
+    if (f >= 1.0) {
+      EXPECT_LT((s.exit - problem.target_opening).head<2>().norm(), problem.target_radius) << "exit of step " << i;
+    }
   }
   EXPECT_GT(pouring, 5);
   EXPECT_GT(r.evaluation.poured_m3, 0.3 * problem.fill_m3);
