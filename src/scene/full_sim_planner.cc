@@ -105,6 +105,10 @@ FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& set
   };
   ValidationReport current = simulate(r.x);
   r.quality_per_iteration.push_back(current.quality());
+  // Every iterate is simulated in full, so the best one seen is known: it is the result (the
+  // fixed-P inner loop can move the motion away from the simulated P it was given).
+  Eigen::VectorXd best_x = r.x;
+  ValidationReport best = current;
   planner::SqpOptions sqp = setup.planner.sqp;
   for (int outer = 1; outer <= options.max_outer_iterations && !r.interrupted; ++outer) {
     // The inner loop: the motion optimized with the simulated P held fixed.
@@ -115,15 +119,26 @@ FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& set
     r.sqp_iterations += static_cast<int>(summary.iterations.size());
     r.outer_iterations = outer;
     // The outer loop: P again from a full simulation of the new motion.
-    const double before = current.quality();
+    const ValidationReport before = current;
     current = simulate(r.x);
     r.quality_per_iteration.push_back(current.quality());
-    if (std::abs(current.quality() - before) < options.quality_tolerance) {
+    if (current.quality() > best.quality()) {
+      best = current;
+      best_x = r.x;
+    }
+    // Converged when P itself stopped changing (the volume in the cup along the motion, both
+    // sampled on the same clock) and with it the quality.
+    double change = 0.0;
+    for (std::size_t k = 0; k < std::min(before.series.size(), current.series.size()); ++k)
+      change = std::max(change, std::abs(before.series[k].simulated_in_source - current.series[k].simulated_in_source));
+    if (std::abs(current.quality() - before.quality()) < options.quality_tolerance &&
+        change < options.volume_tolerance) {
       r.converged = true;
       break;
     }
   }
-  r.validation = current;
+  r.x = best_x;
+  r.validation = best;
   r.planning_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return r;
 }

@@ -34,5 +34,5 @@ planner:
   theta_final_deg: 120.0
   collision_margin_m: 0.01
 validation:
-  dx_m: 0.005
+  dx_m: 0.006
   settle_s: 1.5

@@ -5,7 +5,7 @@
 /// Each outer iteration simulates the current trajectory in full, holds that P (the volume in
 /// the cup, the outflow speed, the flooded opening, step by step) fixed while the SQP
 /// optimizes the motion ("streamlines fixed inside the inner loop"), and simulates again,
-/// until the simulated quality stops changing. The reduced planner replaces every one of those
+/// until P and the simulated quality stop changing. The reduced planner replaces every one of those
 /// simulations with the reduced model's rollout.
 
 #include <functional>
@@ -22,12 +22,15 @@ struct FullSimPlanOptions {
   int max_outer_iterations = 4;  ///< simulations that update P, >= 1
   /// Converged when the simulated quality changes by less than this between outer iterations.
   double quality_tolerance = 0.01;
+  /// ... and the simulated share of the fill in the cup changes by less than this at every
+  /// time along the motion (P converged).
+  double volume_tolerance = 0.02;
   ValidationOptions simulation;  ///< each outer iteration's full simulation (dx, settling)
   void Validate() const;
 };
 
 struct FullSimPlanResult {
-  Eigen::VectorXd x;  ///< the final trajectory (planner::Waypoints layout)
+  Eigen::VectorXd x;  ///< the best simulated iterate (planner::Waypoints layout)
   std::string seed;
   int outer_iterations = 0;
   int sqp_iterations = 0;
@@ -36,7 +39,7 @@ struct FullSimPlanResult {
   std::vector<double> quality_per_iteration;  ///< the simulated quality of each iterate
   bool converged = false;
   bool interrupted = false;
-  ValidationReport validation;  ///< the full simulation of the final trajectory
+  ValidationReport validation;  ///< the full simulation of x
 };
 
 /// The liquid state P along `x` as the simulation in `report` measured it: the model's
