@@ -9,6 +9,20 @@
 #include "pourplan/common/error.h"
 
 namespace pourplan {
+
+std::string XmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 namespace {
 
 // Viridis at 9 evenly spaced stops (matplotlib's published values, rounded).
@@ -35,19 +49,6 @@ std::string Colour(double t) {
   return buf;
 }
 
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string Num(double v) {
   char buf[32];
@@ -111,7 +112,7 @@ std::string RenderHeatMapSvg(const HeatMap& map) {
        Fixed(total_h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s += "<text x=\"" + Fixed(left + width / 2) + "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" +
-       Escape(map.title) + "</text>\n<g shape-rendering=\"crispEdges\">\n";
+       XmlEscape(map.title) + "</text>\n<g shape-rendering=\"crispEdges\">\n";
   for (int iy = 0; iy < map.ny; ++iy) {
     for (int ix = 0; ix < map.nx; ++ix) {
       const double v = map.values[static_cast<std::size_t>(iy) * map.nx + ix];
@@ -137,9 +138,9 @@ std::string RenderHeatMapSvg(const HeatMap& map) {
          "\" text-anchor=\"end\">" + Num(t) + "</text>\n";
   }
   s += "<text x=\"" + Fixed(left + width / 2) + "\" y=\"" + Fixed(top + height + 40) +
-       "\" text-anchor=\"middle\">" + Escape(map.x_label) + "</text>\n";
+       "\" text-anchor=\"middle\">" + XmlEscape(map.x_label) + "</text>\n";
   s += "<text transform=\"translate(20," + Fixed(top + height / 2) +
-       ") rotate(-90)\" text-anchor=\"middle\">" + Escape(map.y_label) + "</text>\n";
+       ") rotate(-90)\" text-anchor=\"middle\">" + XmlEscape(map.y_label) + "</text>\n";
   // Colour bar.
   const int bar_steps = 64;
   for (int i = 0; i < bar_steps; ++i) {
@@ -156,7 +157,7 @@ std::string RenderHeatMapSvg(const HeatMap& map) {
     }
   }
   s += "<text transform=\"translate(" + Fixed(bar_x + 95) + "," + Fixed(top + height / 2) +
-       ") rotate(-90)\" text-anchor=\"middle\">" + Escape(map.value_label) + "</text>\n";
+       ") rotate(-90)\" text-anchor=\"middle\">" + XmlEscape(map.value_label) + "</text>\n";
   s += "</svg>\n";
   return s;
 }
@@ -190,7 +191,7 @@ std::string RenderLinePlotSvg(const LinePlot& plot) {
                     "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
                     "fill=\"white\"/>\n";
   svg += "<text x=\"" + Num(kLeft + pw / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" +
-         Escape(plot.title) + "</text>\n";
+         XmlEscape(plot.title) + "</text>\n";
   svg += "<rect x=\"" + Num(kLeft) + "\" y=\"" + Num(kTop) + "\" width=\"" + Num(pw) + "\" height=\"" +
          Num(ph) + "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double t : Ticks(x0, x1)) {
@@ -204,9 +205,9 @@ std::string RenderLinePlotSvg(const LinePlot& plot) {
            Fixed(py(t) + 4) + "\" text-anchor=\"end\">" + Num(t) + "</text>\n";
   }
   svg += "<text x=\"" + Num(kLeft + pw / 2) + "\" y=\"" + Num(kH - 15) + "\" text-anchor=\"middle\">" +
-         Escape(plot.x_label) + "</text>\n";
+         XmlEscape(plot.x_label) + "</text>\n";
   svg += "<text transform=\"translate(20," + Num(kTop + ph / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
-         Escape(plot.y_label) + "</text>\n";
+         XmlEscape(plot.y_label) + "</text>\n";
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const PlotSeries& s = plot.series[k];
     const std::string colour = kColours[k % 6];
@@ -233,7 +234,7 @@ std::string RenderLinePlotSvg(const LinePlot& plot) {
     const double ly = kTop + 14 + 20 * static_cast<double>(k);
     svg += "<rect x=\"" + Num(kLeft + pw + 12) + "\" y=\"" + Num(ly - 8) +
            "\" width=\"14\" height=\"8\" fill=\"" + colour + "\"/><text x=\"" + Num(kLeft + pw + 32) +
-           "\" y=\"" + Num(ly) + "\">" + Escape(s.label) + "</text>\n";
+           "\" y=\"" + Num(ly) + "\">" + XmlEscape(s.label) + "</text>\n";
   }
   return svg + "</svg>\n";
 }

@@ -357,17 +357,24 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
     const std::string where =
         step < problem.num_waypoints() ? "waypoint " + std::to_string(wp) : std::string(when);
     const double f = std::min(1.0, ev.rollout[i].poured / (o.flow_share * problem.fill_m3));
+    // The stream is a jet of the flooded opening's cross-section, not a line: all of it lands
+    // inside.
+    const double radius = std::max(1e-3, std::sqrt(std::max(ev.rollout[i].area, 0.0) / kPi));
     {
       LinearConstraint lc;
       lc.kind = ConstraintKind::kLanding;
       const double m = s.miss.norm();
-      lc.value = f * (problem.target_radius - o.collision_margin_m - m);
+      lc.value = f * (problem.target_radius - o.collision_margin_m - radius - m);
       lc.key = Key(lc.kind, step, 0, -1, -1);
       lc.what = "stream of " + where + " lands inside the target's rim";
       if (s.d_miss.cols() > 0) {
         lc.waypoint_b = wp;
         lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (s.miss / m).transpose() * s.d_miss)
                               : Eigen::VectorXd::Zero(problem.num_dofs());
+        // The jet's radius through this step's tilt: dr/dA = 1 / (2 pi r).
+        if (radius > 1e-3)
+          lc.grad_b -= f * ev.rollout[i].d_area_d_theta / (2 * kPi * radius) *
+                       ev.tilt[static_cast<std::size_t>(wp)].d_theta_d_q;
       }
       out->push_back(std::move(lc));
     }
@@ -387,7 +394,6 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
       out->push_back(std::move(lc));
     }
     const int samples = o.stream_samples;
-    const double radius = std::max(1e-3, std::sqrt(std::max(ev.rollout[i].area, 0.0) / kPi));
     for (int j = 1; j < samples; ++j) {
       const double tau = static_cast<double>(j) / samples, t = tau * s.time;
       const Eigen::Vector3d point = s.exit + s.velocity * t - Eigen::Vector3d(0, 0, 0.5 * kGravity * t * t);

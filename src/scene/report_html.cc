@@ -8,20 +8,6 @@
 namespace pourplan::scene {
 namespace {
 
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 // An SVG document without its XML declaration, to sit inline in the page.
 std::string Inline(const std::string& svg) {
   const auto at = svg.find("<svg");
@@ -29,7 +15,7 @@ std::string Inline(const std::string& svg) {
 }
 
 std::string Figure(const std::string& svg, const std::string& caption) {
-  return "<figure>" + Inline(svg) + "<figcaption>" + Escape(caption) + "</figcaption></figure>\n";
+  return "<figure>" + Inline(svg) + "<figcaption>" + XmlEscape(caption) + "</figcaption></figure>\n";
 }
 
 }  // namespace
@@ -113,7 +99,7 @@ std::string ValidationHtmlReport(const Scene& scene, const LoadedPlan& plan, con
   std::string spill;
   for (const auto& s : r.spilled) {
     char row[200];
-    std::snprintf(row, sizeof row, "<tr><td>%s</td><td>%.2f %%</td></tr>", Escape(s.where).c_str(), 100 * s.fraction);
+    std::snprintf(row, sizeof row, "<tr><td>%s</td><td>%.2f %%</td></tr>", XmlEscape(s.where).c_str(), 100 * s.fraction);
     spill += row;
   }
   char head[2048];
@@ -131,12 +117,12 @@ std::string ValidationHtmlReport(const Scene& scene, const LoadedPlan& plan, con
                 100 * r.fraction_in_flight, 100 * r.predicted_in_target, planning_seconds, r.validation_seconds,
                 r.particles_total, r.dx_m * 1e3, r.simulated_seconds);
   std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pourplan: " + Escape(scene.name) +
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pourplan: " + XmlEscape(scene.name) +
       "</title>\n<style>body{font-family:sans-serif;max-width:980px;margin:2em auto;color:#222}"
       "table{border-collapse:collapse;margin:1em 0}th,td{padding:4px 10px;border-bottom:1px solid #ddd;"
       "text-align:left}figure{margin:1.5em 0}figcaption{color:#555;font-size:90%}svg{max-width:100%;height:auto}"
       "</style></head><body>\n<h1>Pour plan for scene '" +
-      Escape(scene.name) + "', validated in the full simulator</h1>\n" + head;
+      XmlEscape(scene.name) + "', validated in the full simulator</h1>\n" + head;
   if (!spill.empty()) html += "<h2>Where the spilled liquid went</h2><table>" + spill + "</table>\n";
   html += figures + "<p>Made by <code>pourplan</code>; the numbers are in the validation report (JSON, "
                     "pourplan.validation/1, docs/validation.md).</p>\n</body></html>\n";

@@ -6,3 +6,10 @@ target_compile_definitions(cli_test PRIVATE POURPLAN_BINARY="$<TARGET_FILE:pourp
 pourplan_set_warnings(cli_test)
 add_dependencies(cli_test pourplan)
 gtest_discover_tests(cli_test PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# A benchmark row end to end at the scene's own dx (about a minute here): plan it, then
+# validate the plan in the full simulator with a floor on the quality (measured 99.3 %).
+add_test(NAME slow_bench_row_afar_cylinder_water
+         COMMAND sh -c "'$<TARGET_FILE:pourplan>' plan '${POURPLAN_DATA_DIR}/scenes/bench/afar_cylinder_water.yaml' -o slow_row_plan.json && '$<TARGET_FILE:pourplan>' validate '${POURPLAN_DATA_DIR}/scenes/bench/afar_cylinder_water.yaml' slow_row_plan.json -o slow_row_report.json --min-quality 0.97"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(slow_bench_row_afar_cylinder_water PROPERTIES LABELS "slow;integration" TIMEOUT 900)

@@ -40,6 +40,9 @@ struct LinePlot {
   std::string title, x_label, y_label;
   std::vector<PlotSeries> series;
 };
+/// `text` with <, >, & and " as XML entities (for SVG and HTML text and attributes).
+std::string XmlEscape(const std::string& text);
+
 /// Renders `plot` as an SVG document with axes, ticks and a legend; the ranges cover every
 /// finite point. Throws InputError when a series' x and y differ in size or no point is finite.
 std::string RenderLinePlotSvg(const LinePlot& plot);
