@@ -30,11 +30,6 @@ struct PlanArgs {
   bool verbose = false;
 };
 
-bool SameFile(const fs::path& a, const fs::path& b) {
-  std::error_code ec;
-  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
-}
-
 int RunPlan(const PlanArgs& a) {
   const scene::Scene s = scene::LoadSceneFile(a.scene);
   // Nothing the user gave is overwritten: the outputs may not be an input.

@@ -33,11 +33,6 @@ struct ValidateArgs {
   bool dx_given = false, settle_given = false, max_settle_given = false;
 };
 
-bool SameFile(const fs::path& a, const fs::path& b) {
-  std::error_code ec;
-  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
-}
-
 void RequireFinite(const char* option, double value, bool given) {
   if (given && !std::isfinite(value))
     throw InputError(std::string(option) + ": expected a finite number, found " + FormatNumber(value));

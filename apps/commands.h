@@ -3,6 +3,7 @@
 // `*action` when it is chosen; main() runs the action and turns exceptions into exit codes.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -27,5 +28,11 @@ void RegisterValidate(CLI::App& app, Action* action);
 void RegisterBench(CLI::App& app, Action* action);
 /// `command_line` is the whole command as typed (recorded in model files).
 void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_line);
+
+/// True when a and b both exist and are the same file (an output must not be an input).
+inline bool SameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ec;
+  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
+}
 
 }  // namespace pourplan::apps
