@@ -15,6 +15,7 @@
 
 #include "commands.h"
 #include "interrupt.h"
+#include "validation_options.h"
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
@@ -213,8 +214,9 @@ std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& conve
 
 int RunBench(const BenchArgs& a) {
   if (a.dx_given) {
-    if (!std::isfinite(a.dx) || !(a.dx >= 0.001 && a.dx <= 0.05))
-      throw InputError("--dx: expected a cell size in [0.001, 0.05] m, found " + FormatNumber(a.dx));
+    scene::ValidationOptions check;
+    check.dx_m = a.dx;
+    ValidateValidationOptions(check);
   }
   const fs::path dir = a.scenes.empty() ? scene::DataDir() / "scenes" / "bench" : fs::path(a.scenes);
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": expected a folder of scene files");

@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "interrupt.h"
+#include "validation_options.h"
 #include "pourplan/common/error.h"
 #include "pourplan/common/format.h"
 #include "pourplan/common/file_io.h"
@@ -46,8 +47,11 @@ struct DemoArgs {
 };
 
 int RunDemo(const DemoArgs& a) {
-  if (a.dx_given && !(std::isfinite(a.dx) && a.dx >= 0.001 && a.dx <= 0.05))
-    throw InputError("--dx: expected a cell size in [0.001, 0.05] m, found " + FormatNumber(a.dx));
+  if (a.dx_given) {
+    scene::ValidationOptions check;
+    check.dx_m = a.dx;
+    ValidateValidationOptions(check);
+  }
   const fs::path scene_file = a.scene.empty() ? scene::DataDir() / "scenes" / "demo.yaml" : fs::path(a.scene);
   const scene::Scene s = scene::LoadSceneFile(scene_file);
   const auto& source = *s.source.container;

@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "interrupt.h"
+#include "validation_options.h"
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
@@ -63,18 +64,7 @@ int RunValidate(const ValidateArgs& a) {
   }
   o.frames_dir = a.frames_dir;
   o.fps = a.fps;
-  try {
-    o.Validate();
-  } catch (const InputError& e) {
-    // Name the command-line option rather than the library's field.
-    std::string m = e.what();
-    for (const auto& [field, option] : {std::pair<std::string, std::string>{"validation: dx_m", "--dx"},
-                                        {"validation: settle_s", "--settle-seconds"},
-                                        {"validation: max_settle_s", "--max-settle-seconds"},
-                                        {"validation: fps", "--fps"}})
-      if (m.rfind(field, 0) == 0) m = option + m.substr(field.size());
-    throw InputError(m);
-  }
+  ValidateValidationOptions(o);
   if (!a.frames_dir.empty() && (SameFile(a.frames_dir, a.scene) || SameFile(a.frames_dir, a.plan)))
     throw InputError(a.frames_dir + ": expected a folder for frames, found an input file");
 

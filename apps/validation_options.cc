@@ -1,0 +1,24 @@
+#include "validation_options.h"
+
+#include <string>
+#include <utility>
+
+#include "pourplan/common/error.h"
+
+namespace pourplan::apps {
+
+void ValidateValidationOptions(const scene::ValidationOptions& options) {
+  try {
+    options.Validate();
+  } catch (const InputError& e) {
+    std::string m = e.what();
+    for (const auto& [field, option] : {std::pair<std::string, std::string>{"validation: dx_m", "--dx"},
+                                        {"validation: settle_s", "--settle-seconds"},
+                                        {"validation: max_settle_s", "--max-settle-seconds"},
+                                        {"validation: fps", "--fps"}})
+      if (m.rfind(field, 0) == 0) m = option + m.substr(field.size());
+    throw InputError(m);
+  }
+}
+
+}  // namespace pourplan::apps

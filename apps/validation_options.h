@@ -1,0 +1,12 @@
+#pragma once
+// The validation options as the CLI's subcommands take them (validate, demo, bench paper).
+
+#include "pourplan/scene/validation.h"
+
+namespace pourplan::apps {
+
+/// options.Validate(), with errors naming the command-line option (--dx, --settle-seconds,
+/// --max-settle-seconds, --fps) instead of the library's field.
+void ValidateValidationOptions(const scene::ValidationOptions& options);
+
+}  // namespace pourplan::apps
