@@ -213,11 +213,7 @@ std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& conve
 }
 
 int RunBench(const BenchArgs& a) {
-  if (a.dx_given) {
-    scene::ValidationOptions check;
-    check.dx_m = a.dx;
-    ValidateValidationOptions(check);
-  }
+  if (a.dx_given) ValidateDxOption(a.dx);
   const fs::path dir = a.scenes.empty() ? scene::DataDir() / "scenes" / "bench" : fs::path(a.scenes);
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": expected a folder of scene files");
   std::vector<fs::path> files;

@@ -47,11 +47,7 @@ struct DemoArgs {
 };
 
 int RunDemo(const DemoArgs& a) {
-  if (a.dx_given) {
-    scene::ValidationOptions check;
-    check.dx_m = a.dx;
-    ValidateValidationOptions(check);
-  }
+  if (a.dx_given) ValidateDxOption(a.dx);
   const fs::path scene_file = a.scene.empty() ? scene::DataDir() / "scenes" / "demo.yaml" : fs::path(a.scene);
   const scene::Scene s = scene::LoadSceneFile(scene_file);
   const auto& source = *s.source.container;

@@ -21,4 +21,10 @@ void ValidateValidationOptions(const scene::ValidationOptions& options) {
   }
 }
 
+void ValidateDxOption(double dx) {
+  scene::ValidationOptions options;
+  options.dx_m = dx;
+  ValidateValidationOptions(options);
+}
+
 }  // namespace pourplan::apps

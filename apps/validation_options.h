@@ -9,4 +9,7 @@ namespace pourplan::apps {
 /// --max-settle-seconds, --fps) instead of the library's field.
 void ValidateValidationOptions(const scene::ValidationOptions& options);
 
+/// The same for a --dx given alone (the rest at their defaults).
+void ValidateDxOption(double dx);
+
 }  // namespace pourplan::apps
