@@ -62,14 +62,6 @@ class InteriorPointQpSolver final : public QpSolver {
     const Eigen::VectorXd& q = problem.q;
     const Sparse& P = problem.P;
 
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-    if (x_io != nullptr && x_io->size() == n && x_io->allFinite()) x = *x_io;
-    Eigen::VectorXd s = (h - G * x).cwiseMax(1.0), z = Eigen::VectorXd::Ones(p);
-    // Start the duals from the cost's scale so the first steps are balanced.
-    {
-      const double scale = std::max(1.0, q.size() ? q.lpNorm<Eigen::Infinity>() : 0.0);
-      z *= std::min(scale, 1e6) * 1e-2 + 1.0;
-    }
     Sparse reg(n, n);
     reg.setIdentity();
     double diag_scale = 0.0;
@@ -84,6 +76,48 @@ class InteriorPointQpSolver final : public QpSolver {
         problem.block_size > 0 &&
         banded.Init(P, G, problem.block_size, problem.num_blocks, problem.block_bandwidth);
     summary.linear_solver = structured ? "banded" : "sparse_ldlt";
+    auto factorize = [&](const Eigen::VectorXd& w) {
+      if (structured) return banded.Factorize(w, reg.coeff(0, 0));
+      Sparse K = P + Gt * w.asDiagonal() * G + reg;
+      if (!analysed) {
+        ldlt.analyzePattern(K);
+        analysed = true;
+      }
+      ldlt.factorize(K);
+      return ldlt.info() == Eigen::Success;
+    };
+    auto solve = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
+      return structured ? banded.Solve(b) : Eigen::VectorXd(ldlt.solve(b));
+    };
+
+    // The starting point. The least-squares point of CVXOPT's QP solver (L. Vandenberghe, "The
+    // CVXOPT linear and quadratic cone program solvers", 2010, §10.3): x minimises
+    // 1/2 x^T P x + q^T x + 1/2 ||G x - h||^2, s = h - G x and z = -s, each shifted to be
+    // positive (Mehrotra's shift, 1.5 times its most negative entry), then both moved by
+    // Mehrotra's balancing terms so that no product s_i z_i starts near zero. Warm starts do
+    // not help an interior-point method: the previous solution lies on the boundary. The
+    // planner's rows are in metres and radians and its duals are penalties of hundreds, so
+    // the fixed start s = 1, z = 1 it replaces spent half the iterations rescaling itself.
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), s = Eigen::VectorXd::Ones(p), z = Eigen::VectorXd::Ones(p);
+    if (p > 0 && factorize(Eigen::VectorXd::Ones(p))) {
+      const Eigen::VectorXd x0 = solve(Gt * h - q);
+      if (x0.allFinite()) {
+        x = x0;
+        const Eigen::VectorXd r = h - G * x;
+        const double ds = std::max(0.0, -1.5 * r.minCoeff()), dz = std::max(0.0, 1.5 * r.maxCoeff());
+        s = (r.array() + ds).matrix();
+        z = (dz - r.array()).matrix();
+        const double sz = s.dot(z);
+        if (sz > 0 && s.sum() > 0 && z.sum() > 0) {
+          s.array() += 0.5 * sz / z.sum();
+          z.array() += 0.5 * sz / s.sum();
+        }
+        s = s.cwiseMax(1e-8);
+        z = z.cwiseMax(1e-8);
+      }
+    } else if (p == 0 && x_io != nullptr && x_io->size() == n && x_io->allFinite()) {
+      x = *x_io;
+    }
     const double qn = q.size() ? q.lpNorm<Eigen::Infinity>() : 0.0;
     const double hn = p ? h.lpNorm<Eigen::Infinity>() : 0.0;
     summary.status = QpStatus::kIterationLimit;
@@ -102,27 +136,11 @@ class InteriorPointQpSolver final : public QpSolver {
         summary.status = QpStatus::kSolved;
         break;
       }
-      const Eigen::VectorXd w = z.cwiseQuotient(s);
-      bool factorized = false;
-      if (structured) {
-        factorized = banded.Factorize(w, reg.coeff(0, 0));
-      } else {
-        Sparse K = P + Gt * w.asDiagonal() * G + reg;
-        if (!analysed) {
-          ldlt.analyzePattern(K);
-          analysed = true;
-        }
-        ldlt.factorize(K);
-        factorized = ldlt.info() == Eigen::Success;
-      }
       ++summary.factorizations;
-      if (!factorized) {
+      if (!factorize(z.cwiseQuotient(s))) {
         summary.status = QpStatus::kNumericalFailure;
         break;
       }
-      auto solve = [&](const Eigen::VectorXd& b) -> Eigen::VectorXd {
-        return structured ? banded.Solve(b) : Eigen::VectorXd(ldlt.solve(b));
-      };
       // Newton directions for a complementarity target r_c (s o z - target).
       auto direction = [&](const Eigen::VectorXd& rc, Eigen::VectorXd* dx, Eigen::VectorXd* ds,
                            Eigen::VectorXd* dz) {

@@ -77,8 +77,9 @@ class QpSolver {
  public:
   virtual ~QpSolver() = default;
   virtual std::string name() const = 0;
-  /// Solves `problem`; `x` (size n) is the warm start on entry when it has the right size,
-  /// the solution on return; `y` (size m) the constraints' multipliers likewise.
+  /// Solves `problem`; `x` (size n) is the warm start on entry when it has the right size
+  /// (ADMM; the interior-point backend starts from its own least-squares point), the
+  /// solution on return; `y` (size m) the constraints' multipliers likewise.
   virtual QpSummary Solve(const QpProblem& problem, Eigen::VectorXd* x, Eigen::VectorXd* y) = 0;
 };
 
