@@ -130,16 +130,20 @@ bool BandedKkt::Factorize(const Eigen::VectorXd& w, double reg) {
         if (a >= b) At(a, b) -= ka * kb / kss;
   }
   // Banded Cholesky in place: K = L L^T, L's column j stored where K's was.
-  // Row by row: L(i, j) for j < i from rows i and j, then the pivot.
-  for (int i = 0; i < np_; ++i) {
-    const int k0 = std::max(0, i - bw_);
-    for (int j = k0; j < i; ++j) {
-      const int kk = std::max(k0, j - bw_);
-      At(i, j) = (At(i, j) - Dot(i, j, kk, j)) / At(j, j);
-    }
-    const double d = At(i, i) - Dot(i, i, k0, i);
+  for (int j = 0; j < np_; ++j) {
+    double d = At(j, j);
+    const int k0 = std::max(0, j - bw_);
+    for (int k = k0; k < j; ++k) d -= At(j, k) * At(j, k);
     if (!(d > 0) || !std::isfinite(d)) return false;
-    At(i, i) = std::sqrt(d);
+    d = std::sqrt(d);
+    At(j, j) = d;
+    const int i1 = std::min(np_ - 1, j + bw_);
+    for (int i = j + 1; i <= i1; ++i) {
+      double v = At(i, j);
+      const int kk = std::max(k0, i - bw_);
+      for (int k = kk; k < j; ++k) v -= At(i, k) * At(j, k);
+      At(i, j) = v / d;
+    }
   }
   return true;
 }
@@ -154,19 +158,14 @@ Eigen::VectorXd BandedKkt::Solve(const Eigen::VectorXd& b) const {
   }
   // L y' = y, then L^T x = y'.
   for (int i = 0; i < np_; ++i) {
-    const int k0 = std::max(0, i - bw_);
-    const double* row = &band_[Index(i, k0)];
     double v = y[i];
-    for (int k = k0; k < i; ++k) v -= row[k - k0] * y[k];
+    for (int k = std::max(0, i - bw_); k < i; ++k) v -= At(i, k) * y[k];
     y[i] = v / At(i, i);
   }
-  // L^T by columns of L^T = rows of L: once x_i is known, take it out of the rows above.
   for (int i = np_ - 1; i >= 0; --i) {
-    y[i] /= At(i, i);
-    const int k0 = std::max(0, i - bw_);
-    const double* row = &band_[Index(i, k0)];
-    const double xi = y[i];
-    for (int k = k0; k < i; ++k) y[k] -= row[k - k0] * xi;
+    double v = y[i];
+    for (int k = i + 1; k <= std::min(np_ - 1, i + bw_); ++k) v -= At(k, i) * y[k];
+    y[i] = v / At(i, i);
   }
   Eigen::VectorXd x(n_);
   x.head(np_) = y;

@@ -27,19 +27,8 @@ class BandedKkt {
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
 
  private:
-  // The lower band by rows: row i holds columns i - bw .. i contiguously, so that the
-  // Cholesky's and the forward solve's inner products run over contiguous memory.
-  std::size_t Index(int i, int j) const { return static_cast<std::size_t>(i) * (bw_ + 1) + (bw_ - (i - j)); }
-  double& At(int i, int j) { return band_[Index(i, j)]; }  // i >= j, i - j <= bw
-  double At(int i, int j) const { return band_[Index(i, j)]; }
-  // sum_{k = k0}^{k1 - 1} L(a, k) L(b, k)
-  double Dot(int a, int b, int k0, int k1) const {
-    const double* pa = &band_[Index(a, k0)];
-    const double* pb = &band_[Index(b, k0)];
-    double sum = 0.0;
-    for (int k = 0; k < k1 - k0; ++k) sum += pa[k] * pb[k];
-    return sum;
-  }
+  double& At(int i, int j) { return band_[static_cast<std::size_t>(j) * (bw_ + 1) + (i - j)]; }  // i >= j
+  double At(int i, int j) const { return band_[static_cast<std::size_t>(j) * (bw_ + 1) + (i - j)]; }
 
   struct Entry {
     int i, j;  // primaries, i >= j
@@ -60,7 +49,7 @@ class BandedKkt {
   std::vector<std::vector<std::pair<int, double>>> p_slack_x_;  // per slack: P(slack, primary)
   std::vector<Row> rows_;
   std::vector<std::vector<int>> slack_rows_;  // per slack: the rows it appears in
-  // Per factorization: the band (lower, by rows), each slack's pivot and coupling.
+  // Per factorization: the band (lower, column-major), each slack's pivot and coupling.
   std::vector<double> band_;
   std::vector<double> kss_;
   std::vector<std::vector<std::pair<int, double>>> kxs_;
