@@ -15,7 +15,6 @@
 
 #include "commands.h"
 #include "interrupt.h"
-#include "validation_options.h"
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
@@ -26,6 +25,7 @@
 #include "pourplan/scene/plan_setup.h"
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/validation.h"
+#include "validation_options.h"
 
 namespace pourplan::apps {
 namespace {
@@ -101,11 +101,14 @@ Row RunRow(const fs::path& file, double dx, bool dx_given, bool tty) {
   o.max_settle_s = std::max(o.settle_s, 5.0);
   row.report = scene::ValidatePlan(s, plan, o, [&](const fluid::StepReport& step, double end) {
     if (tty)
-      std::fprintf(stderr, "\r  %-24s validating: t %.2f / %.2f s, in the target %4.1f%%   ", row.name.c_str(),
-                   step.time, end, 100.0 * step.counts.in_target / std::max(1, step.counts.total));
+      std::fprintf(stderr, "\r  %-24s validating: t %.2f / %.2f s, in the target %4.1f%%   ",
+                   row.name.c_str(), step.time, end,
+                   100.0 * step.counts.in_target / std::max(1, step.counts.total));
     return !Interrupted();
   });
   if (tty) std::fprintf(stderr, "\r%90s\r", "");
+  if (row.report.stop == scene::ValidationStop::kFailed)
+    throw RunFailure("bench paper: " + row.name + ": validation: " + row.report.failure);
   return row;
 }
 
@@ -151,39 +154,47 @@ struct FullSimRow {
   scene::FullSimPlanResult result;
 };
 
-std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& convergence, const FullSimRow* full,
-                     const std::string& when) {
-  std::string md = "# pourplan bench paper\n\nMeasured " + when +
-                   " on this machine by `pourplan bench paper` (plans with the shipped models, validation in the "
-                   "full simulator; docs/validation.md).\n\n";
-  md += "| scene | benchmark | source | mu [Pa s] | plan | planning | validation | dx | quality | spilled | in the "
-        "cup | predicted |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& convergence,
+                     const FullSimRow* full, const std::string& when) {
+  std::string md =
+      "# pourplan bench paper\n\nMeasured " + when +
+      " on this machine by `pourplan bench paper` (plans with the shipped models, validation in the "
+      "full simulator; docs/validation.md).\n\n";
+  md +=
+      "| scene | benchmark | source | mu [Pa s] | plan | planning | validation | dx | quality | spilled | in "
+      "the "
+      "cup | predicted |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     char line[512];
     std::snprintf(line, sizeof line, "| %s | (%s) | %s | %g | %s | %s | %s | %.1f mm | %s | %s | %s | %s |\n",
                   r.name.c_str(), r.benchmark.c_str(), r.source.c_str(), r.mu, r.status.c_str(),
-                  Seconds(r.planning_s).c_str(), Seconds(r.report.validation_seconds).c_str(), r.report.dx_m * 1e3,
-                  Percent(r.report.quality()).c_str(), Percent(r.report.fraction_spilled).c_str(),
-                  Percent(r.report.fraction_in_source).c_str(), Percent(r.predicted).c_str());
+                  Seconds(r.planning_s).c_str(), Seconds(r.report.validation_seconds).c_str(),
+                  r.report.dx_m * 1e3, Percent(r.report.quality()).c_str(),
+                  Percent(r.report.fraction_spilled).c_str(), Percent(r.report.fraction_in_source).c_str(),
+                  Percent(r.predicted).c_str());
     md += line;
   }
-  md += "\nThe paper's Table I (Pan & Manocha, their planner and CFD validation):\n\n"
-        "| benchmark | mu [Pa s] | planning | validation | quality |\n|---|---|---|---|---|\n";
+  md +=
+      "\nThe paper's Table I (Pan & Manocha, their planner and CFD validation):\n\n"
+      "| benchmark | mu [Pa s] | planning | validation | quality |\n|---|---|---|---|---|\n";
   for (const PaperRow& p : kPaper) {
     char line[256];
-    std::snprintf(line, sizeof line, "| (%s) | %g | %s | %s | %s |\n", p.benchmark, p.mu, p.planning, p.validation,
-                  Percent(p.quality).c_str());
+    std::snprintf(line, sizeof line, "| (%s) | %g | %s | %s | %s |\n", p.benchmark, p.mu, p.planning,
+                  p.validation, Percent(p.quality).c_str());
     md += line;
   }
   if (convergence.size() == 2) {
     const Row &a = convergence[0], &b = convergence[1];
     char line[512];
-    md += "\nConvergence: the same plan validated at dx and dx / 2.\n\n"
-          "| scene | dx | particles | validation | quality | spilled | in the cup |\n|---|---|---|---|---|---|---|\n";
+    md +=
+        "\nConvergence: the same plan validated at dx and dx / 2.\n\n"
+        "| scene | dx | particles | validation | quality | spilled | in the cup "
+        "|\n|---|---|---|---|---|---|---|\n";
     for (const Row* r : {&a, &b}) {
       std::snprintf(line, sizeof line, "| %s | %.2f mm | %d | %s | %s | %s | %s |\n", r->name.c_str(),
-                    r->report.dx_m * 1e3, r->report.particles_total, Seconds(r->report.validation_seconds).c_str(),
-                    Percent(r->report.quality()).c_str(), Percent(r->report.fraction_spilled).c_str(),
+                    r->report.dx_m * 1e3, r->report.particles_total,
+                    Seconds(r->report.validation_seconds).c_str(), Percent(r->report.quality()).c_str(),
+                    Percent(r->report.fraction_spilled).c_str(),
                     Percent(r->report.fraction_in_source).c_str());
       md += line;
     }
@@ -194,16 +205,20 @@ std::string Markdown(const std::vector<Row>& rows, const std::vector<Row>& conve
   if (full != nullptr) {
     const auto& f = full->result;
     char line[512];
-    md += "\nThe paper's headline claim: the same planner with P from the full simulator in each outer iteration "
-          "(ICAPS'16: P fixed in the inner loop), same seed, same dx, same run.\n\n"
-          "| scene | planner | outer iterations | SQP iterations | planning | of which simulation | quality |\n"
-          "|---|---|---|---|---|---|---|\n";
-    std::snprintf(line, sizeof line, "| %s | reduced model (this paper) | - | - | %s | - | %s |\n", full->name.c_str(),
-                  Seconds(full->reduced_planning_s).c_str(), Percent(full->reduced_quality).c_str());
+    md +=
+        "\nThe paper's headline claim: the same planner with P from the full simulator in each outer "
+        "iteration "
+        "(ICAPS'16: P fixed in the inner loop), same seed, same dx, same run.\n\n"
+        "| scene | planner | outer iterations | SQP iterations | planning | of which simulation | quality |\n"
+        "|---|---|---|---|---|---|---|\n";
+    std::snprintf(line, sizeof line, "| %s | reduced model (this paper) | - | - | %s | - | %s |\n",
+                  full->name.c_str(), Seconds(full->reduced_planning_s).c_str(),
+                  Percent(full->reduced_quality).c_str());
     md += line;
-    std::snprintf(line, sizeof line, "| %s | full simulator (ICAPS'16) | %d%s | %d | %s | %s | %s |\n", full->name.c_str(),
-                  f.outer_iterations, f.converged ? "" : " (limit)", f.sqp_iterations, Seconds(f.planning_seconds).c_str(),
-                  Seconds(f.simulation_seconds).c_str(), Percent(f.validation.quality()).c_str());
+    std::snprintf(line, sizeof line, "| %s | full simulator (ICAPS'16) | %d%s | %d | %s | %s | %s |\n",
+                  full->name.c_str(), f.outer_iterations, f.converged ? "" : " (limit)", f.sqp_iterations,
+                  Seconds(f.planning_seconds).c_str(), Seconds(f.simulation_seconds).c_str(),
+                  Percent(f.validation.quality()).c_str());
     md += line;
     std::snprintf(line, sizeof line, "\nPlanning with the reduced model is %.0f times faster.\n",
                   f.planning_seconds / std::max(full->reduced_planning_s, 1e-9));
@@ -221,7 +236,8 @@ int RunBench(const BenchArgs& a) {
     if (e.path().extension() == ".yaml" && e.path().stem().string().find(a.only) != std::string::npos)
       files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError(dir.string() + ": expected scene files (*.yaml) matching '" + a.only + "'");
+  if (files.empty())
+    throw InputError(dir.string() + ": expected scene files (*.yaml) matching '" + a.only + "'");
   EnsureDirectory(a.out);
   // Every scene loads before any work starts: a bad one is a located error up front.
   for (const auto& f : files) (void)scene::LoadSceneFile(f);
@@ -233,9 +249,10 @@ int RunBench(const BenchArgs& a) {
     rows.push_back(RunRow(f, a.dx, a.dx_given, tty));
     const Row& r = rows.back();
     if (!a.json)
-      std::printf("%-24s plan %s in %.3f s; validation at dx %.1f mm in %.0f s: quality %.1f %%, spilled %.1f %%\n",
-                  r.name.c_str(), r.status.c_str(), r.planning_s, r.report.dx_m * 1e3, r.report.validation_seconds,
-                  100 * r.report.quality(), 100 * r.report.fraction_spilled);
+      std::printf(
+          "%-24s plan %s in %.3f s; validation at dx %.1f mm in %.0f s: quality %.1f %%, spilled %.1f %%\n",
+          r.name.c_str(), r.status.c_str(), r.planning_s, r.report.dx_m * 1e3, r.report.validation_seconds,
+          100 * r.report.quality(), 100 * r.report.fraction_spilled);
     std::fflush(stdout);
   }
   // Convergence: one row again at dx / 2.
@@ -247,8 +264,8 @@ int RunBench(const BenchArgs& a) {
     const Row half = RunRow(pick->scene_file, 0.5 * pick->report.dx_m, true, tty);
     convergence = {*pick, half};
     if (!a.json)
-      std::printf("%-24s at dx %.2f mm: quality %.1f %% (%.1f points from dx %.1f mm) in %.0f s\n", half.name.c_str(),
-                  half.report.dx_m * 1e3, 100 * half.report.quality(),
+      std::printf("%-24s at dx %.2f mm: quality %.1f %% (%.1f points from dx %.1f mm) in %.0f s\n",
+                  half.name.c_str(), half.report.dx_m * 1e3, 100 * half.report.quality(),
                   100 * std::abs(half.report.quality() - pick->report.quality()), pick->report.dx_m * 1e3,
                   half.report.validation_seconds);
   }
@@ -272,17 +289,20 @@ int RunBench(const BenchArgs& a) {
     f.reduced_quality = pick->report.quality();
     f.result = scene::PlanWithFullSimulator(s, setup, fo, [&](const fluid::StepReport& step, double end) {
       if (tty)
-        std::fprintf(stderr, "\r  %-24s full-simulator planner: simulating t %.2f / %.2f s   ", pick->name.c_str(),
-                     step.time, end);
+        std::fprintf(stderr, "\r  %-24s full-simulator planner: simulating t %.2f / %.2f s   ",
+                     pick->name.c_str(), step.time, end);
       return !Interrupted();
     });
     if (tty) std::fprintf(stderr, "\r%90s\r", "");
+    if (!f.result.failure.empty())
+      throw RunFailure("bench paper: full-simulator planner: " + f.result.failure);
     if (!a.json)
-      std::printf("%-24s full-simulator planner (ICAPS'16): %d outer iterations in %.0f s, quality %.1f %%; "
-                  "%.0f x the reduced planner's %.3f s\n",
-                  f.name.c_str(), f.result.outer_iterations, f.result.planning_seconds,
-                  100 * f.result.validation.quality(), f.result.planning_seconds / std::max(f.reduced_planning_s, 1e-9),
-                  f.reduced_planning_s);
+      std::printf(
+          "%-24s full-simulator planner (ICAPS'16): %d outer iterations in %.0f s, quality %.1f %%; "
+          "%.0f x the reduced planner's %.3f s\n",
+          f.name.c_str(), f.result.outer_iterations, f.result.planning_seconds,
+          100 * f.result.validation.quality(),
+          f.result.planning_seconds / std::max(f.reduced_planning_s, 1e-9), f.reduced_planning_s);
     full = std::move(f);
   }
   const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -303,26 +323,27 @@ int RunBench(const BenchArgs& a) {
                         {"half_dx_quality", convergence[1].report.quality()},
                         {"half_dx_validation_seconds", convergence[1].report.validation_seconds},
                         {"half_dx_particles", convergence[1].report.particles_total},
-                        {"difference_points", 100 * std::abs(convergence[0].report.quality() -
-                                                             convergence[1].report.quality())}};
+                        {"difference_points",
+                         100 * std::abs(convergence[0].report.quality() - convergence[1].report.quality())}};
   }
   if (full) {
     const auto& f = full->result;
     Json q = Json::array();
     for (double v : f.quality_per_iteration) q.push_back(v);
-    j["full_simulator_planner"] = {{"row", full->name},
-                                   {"seed", f.seed},
-                                   {"outer_iterations", f.outer_iterations},
-                                   {"converged", f.converged},
-                                   {"sqp_iterations", f.sqp_iterations},
-                                   {"planning_seconds", f.planning_seconds},
-                                   {"simulation_seconds", f.simulation_seconds},
-                                   {"quality", f.validation.quality()},
-                                   {"quality_per_iteration", q},
-                                   {"dx_m", f.validation.dx_m},
-                                   {"reduced_planning_seconds", full->reduced_planning_s},
-                                   {"reduced_quality", full->reduced_quality},
-                                   {"speedup", f.planning_seconds / std::max(full->reduced_planning_s, 1e-9)}};
+    j["full_simulator_planner"] = {
+        {"row", full->name},
+        {"seed", f.seed},
+        {"outer_iterations", f.outer_iterations},
+        {"converged", f.converged},
+        {"sqp_iterations", f.sqp_iterations},
+        {"planning_seconds", f.planning_seconds},
+        {"simulation_seconds", f.simulation_seconds},
+        {"quality", f.validation.quality()},
+        {"quality_per_iteration", q},
+        {"dx_m", f.validation.dx_m},
+        {"reduced_planning_seconds", full->reduced_planning_s},
+        {"reduced_quality", full->reduced_quality},
+        {"speedup", f.planning_seconds / std::max(full->reduced_planning_s, 1e-9)}};
   }
   Json paper = Json::array();
   for (const PaperRow& p : kPaper)
@@ -350,8 +371,10 @@ void RegisterBench(CLI::App& app, Action* action) {
   bench->require_subcommand(1);
   auto args = std::make_shared<BenchArgs>();
   CLI::App* paper = bench->add_subcommand(
-      "paper", "Plan and validate every benchmark scene; a table beside the paper's Table I (JSON + markdown)");
-  paper->add_option("--scenes", args->scenes, "Folder of scene files (default: the built-in data/scenes/bench)");
+      "paper",
+      "Plan and validate every benchmark scene; a table beside the paper's Table I (JSON + markdown)");
+  paper->add_option("--scenes", args->scenes,
+                    "Folder of scene files (default: the built-in data/scenes/bench)");
   paper->add_option("-o,--out", args->out, "Folder for paper.json and paper.md")->capture_default_str();
   paper->add_option("--only", args->only, "Only the scenes whose name contains this");
   paper->add_option("--dx", args->dx, "Validation cell size [m] (default: each scene's validation.dx_m)")
@@ -359,8 +382,9 @@ void RegisterBench(CLI::App& app, Action* action) {
   paper->add_option("--convergence-row", args->convergence,
                     "The scene validated again at dx / 2 (default: the first)");
   paper->add_flag("--no-convergence", args->no_convergence, "Skip the dx / 2 run");
-  paper->add_option("--full-sim-row", args->full_sim,
-                    "The scene also planned with P from the full simulator, ICAPS'16 (default: the convergence row)");
+  paper->add_option(
+      "--full-sim-row", args->full_sim,
+      "The scene also planned with P from the full simulator, ICAPS'16 (default: the convergence row)");
   paper->add_option("--full-sim-iterations", args->full_sim_iterations, "Its outer iterations at most")
       ->capture_default_str();
   paper->add_flag("--no-full-sim", args->no_full_sim, "Skip the full-simulator planner");

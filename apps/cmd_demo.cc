@@ -12,10 +12,9 @@
 
 #include "commands.h"
 #include "interrupt.h"
-#include "validation_options.h"
 #include "pourplan/common/error.h"
-#include "pourplan/common/format.h"
 #include "pourplan/common/file_io.h"
+#include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
 #include "pourplan/fluid/simulator.h"
 #include "pourplan/fluid/tilt_motion.h"
@@ -28,12 +27,13 @@
 #include "pourplan/scene/model_file.h"
 #include "pourplan/scene/plan_file.h"
 #include "pourplan/scene/plan_setup.h"
-#include "pourplan/scene/report_html.h"
-#include "pourplan/scene/validation.h"
 #include "pourplan/scene/pose_file.h"
+#include "pourplan/scene/report_html.h"
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/scene_world.h"
+#include "pourplan/scene/validation.h"
 #include "table_output.h"
+#include "validation_options.h"
 
 namespace pourplan::apps {
 namespace {
@@ -155,27 +155,41 @@ int RunDemo(const DemoArgs& a) {
     o.max_settle_s = std::max(o.settle_s, 5.0);
     InstallInterruptHandler();
     const bool tty = isatty(2);
-    const scene::ValidationReport r = scene::ValidatePlan(s, loaded, o, [&](const fluid::StepReport& step, double end) {
-      if (tty)
-        std::fprintf(stderr, "\r  simulating: t %.2f / %.2f s, in the cup %4.1f%%, in the target %4.1f%%   ",
-                     step.time, end, 100.0 * step.counts.in_source / std::max(1, step.counts.total),
-                     100.0 * step.counts.in_target / std::max(1, step.counts.total));
-      return !Interrupted();
-    });
+    const scene::ValidationReport r =
+        scene::ValidatePlan(s, loaded, o, [&](const fluid::StepReport& step, double end) {
+          if (tty)
+            std::fprintf(stderr,
+                         "\r  simulating: t %.2f / %.2f s, in the cup %4.1f%%, in the target %4.1f%%   ",
+                         step.time, end, 100.0 * step.counts.in_source / std::max(1, step.counts.total),
+                         100.0 * step.counts.in_target / std::max(1, step.counts.total));
+          return !Interrupted();
+        });
     if (tty) std::fprintf(stderr, "\r%80s\r", "");
-    const fs::path report_file = fs::path(a.out_dir) / "report.json", html_file = fs::path(a.out_dir) / "report.html";
-    WriteFileAtomically(report_file, scene::ValidationToJson(r, scene_file.string(), plan_file.string()).dump(1) + "\n");
+    if (r.stop == scene::ValidationStop::kFailed) {
+      std::fprintf(stderr, "pourplan demo: validation: %s\n", r.failure.c_str());
+      return kExitFailure;
+    }
+    const fs::path report_file = fs::path(a.out_dir) / "report.json",
+                   html_file = fs::path(a.out_dir) / "report.html";
+    WriteFileAtomically(report_file,
+                        scene::ValidationToJson(r, scene_file.string(), plan_file.string()).dump(1) + "\n");
     WriteFileAtomically(html_file, scene::ValidationHtmlReport(s, loaded, r, plan.planning_seconds));
-    std::printf("\n[4/4] validation in the full simulator (FLIP, dx %.1f mm, %d particles): %.1f s simulated in %.1f s\n",
-                r.dx_m * 1e3, r.particles_total, r.simulated_seconds, r.validation_seconds);
-    std::printf("  quality %.1f%% in the target (predicted %.1f%%), spilled %.1f%%, left in the cup %.1f%%, in flight %.1f%%\n",
-                100 * r.fraction_in_target, 100 * r.predicted_in_target, 100 * r.fraction_spilled,
-                100 * r.fraction_in_source, 100 * r.fraction_in_flight);
+    std::printf(
+        "\n[4/4] validation in the full simulator (FLIP, dx %.1f mm, %d particles): %.1f s simulated in %.1f "
+        "s\n",
+        r.dx_m * 1e3, r.particles_total, r.simulated_seconds, r.validation_seconds);
+    std::printf(
+        "  quality %.1f%% in the target (predicted %.1f%%), spilled %.1f%%, left in the cup %.1f%%, in "
+        "flight %.1f%%\n",
+        100 * r.fraction_in_target, 100 * r.predicted_in_target, 100 * r.fraction_spilled,
+        100 * r.fraction_in_source, 100 * r.fraction_in_flight);
     std::printf("  the cup's volume, predicted against simulated: largest difference %.1f%% of the fill\n",
                 100 * r.max_volume_error);
-    std::printf("  wrote %s and %s (open it in a browser)\n", report_file.string().c_str(), html_file.string().c_str());
-    std::printf("\nplanning %.3f s, validation %.1f s, quality %.1f%%, spilled %.1f%%\n", plan.planning_seconds,
-                r.validation_seconds, 100 * r.fraction_in_target, 100 * r.fraction_spilled);
+    std::printf("  wrote %s and %s (open it in a browser)\n", report_file.string().c_str(),
+                html_file.string().c_str());
+    std::printf("\nplanning %.3f s, validation %.1f s, quality %.1f%%, spilled %.1f%%\n",
+                plan.planning_seconds, r.validation_seconds, 100 * r.fraction_in_target,
+                100 * r.fraction_spilled);
     if (Interrupted()) return kExitInterrupted;
   }
   return kExitOk;

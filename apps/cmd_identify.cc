@@ -366,6 +366,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   std::mutex print;
   std::vector<double> fraction(static_cast<std::size_t>(a.jobs), 0.0);
   std::string failure;
+  std::string blew_up;  // the first pour whose simulation blew up
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
@@ -405,7 +406,10 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
       }
       std::lock_guard<std::mutex> lock(print);
       fraction[static_cast<std::size_t>(slot)] = 0.0;
-      if (!set.pours[static_cast<std::size_t>(k)].interrupted) ++done;
+      const identify::PourResult& pour = set.pours[static_cast<std::size_t>(k)];
+      if (!pour.failure.empty() && blew_up.empty())
+        blew_up = "pour " + std::to_string(pour.spec.index) + ": " + pour.failure;
+      if (!pour.interrupted) ++done;
       report();
     }
   };
@@ -414,6 +418,11 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   for (auto& t : threads) t.join();
   if (tty) std::fprintf(stderr, "\n");
   if (!failure.empty()) throw InputError("identify: a pour failed: " + failure);
+  if (!blew_up.empty()) {
+    // A numerical failure, not bad input: nothing is fitted or written from a run with one.
+    std::fprintf(stderr, "pourplan identify: %s; nothing written\n", blew_up.c_str());
+    return kExitFailure;
+  }
   if (Interrupted()) {
     // The finished pours are kept where samples were asked for (the shard's file or
     // --samples), so a long run's work is not lost; `identify merge` fits from them. No

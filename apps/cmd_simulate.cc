@@ -42,6 +42,7 @@ struct RunSummary {
   double wall_seconds = 0.0;
   double max_volume_drift = 0.0;  // largest |1 / density ratio - 1| over the measurable steps
   fluid::ParticleCounts counts;
+  std::string failure;  // the simulator's, when the run blew up
 };
 
 RunSummary Run(fluid::Simulator& sim, double end_time, const Outputs& o) {
@@ -69,6 +70,10 @@ RunSummary Run(fluid::Simulator& sim, double end_time, const Outputs& o) {
   fluid::StepReport last;
   while (sim.time() < end_time - 1e-9 && !Interrupted()) {
     last = sim.Step(end_time - sim.time());
+    if (!last.failure.empty()) {
+      s.failure = last.failure;
+      break;
+    }
     ++s.steps;
     if (!last.pressure_converged) ++s.unconverged;
     if (!std::isnan(last.density_ratio)) {
@@ -118,6 +123,7 @@ nlohmann::ordered_json SummaryJson(const fluid::Simulator& sim, const RunSummary
   j["max_volume_drift"] = s.max_volume_drift;
   j["interrupted"] = Interrupted();
   j["pressure_unconverged_steps"] = s.unconverged;
+  j["failure"] = s.failure.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.failure);
   return j;
 }
 
@@ -135,7 +141,12 @@ void PrintCounts(const RunSummary& s, const Outputs& o) {
     std::printf("  wrote %s/steps.csv and %d VTK frames\n", o.out_dir.c_str(), s.frames);
 }
 
-int ExitCode() {
+// A blow-up is said on stderr (one line) and exits 1, after the summary of what was done.
+int ExitCode(const RunSummary& s) {
+  if (!s.failure.empty()) {
+    std::fprintf(stderr, "pourplan simulate: %s\n", s.failure.c_str());
+    return kExitFailure;
+  }
   return Interrupted() ? static_cast<int>(kExitInterrupted) : static_cast<int>(kExitOk);
 }
 
@@ -197,14 +208,15 @@ int RunTilt(const TiltArgs& a) {
                 s.wall_seconds, Interrupted() ? " (interrupted)" : "");
     PrintCounts(s, a.out);
   }
-  return ExitCode();
+  return ExitCode(s);
 }
 
 // ---- simulate scene --------------------------------------------------------------------------
 struct SceneArgs {
   std::string scene;
   std::string poses;
-  double dx = std::nan("");              // NaN: the scene's validation.dx_m
+  double dx = std::nan("");  // the scene's validation.dx_m unless dx_option was given
+  CLI::Option* dx_option = nullptr;
   double settle_seconds = std::nan("");  // NaN: the scene's validation.settle_s
   std::string transfer = "flip";
   Outputs out;
@@ -213,7 +225,8 @@ struct SceneArgs {
 int RunScene(const SceneArgs& a) {
   const scene::Scene sc = scene::LoadSceneFile(a.scene);
   const scene::PoseSamples poses = scene::LoadPoseFile(a.poses);
-  const double dx = std::isnan(a.dx) ? sc.validation.dx_m : a.dx;
+  // A given --dx is checked as given (nan and inf are refused there), never replaced.
+  const double dx = a.dx_option != nullptr && a.dx_option->count() > 0 ? a.dx : sc.validation.dx_m;
   const double settle = std::isnan(a.settle_seconds) ? sc.validation.settle_s : a.settle_seconds;
   if (!(settle >= 0)) Bad("--settle-seconds", "a time >= 0 s", settle);
   ValidateOutputs(a.out);
@@ -247,7 +260,7 @@ int RunScene(const SceneArgs& a) {
         size.y(), size.z(), s.steps, s.wall_seconds, Interrupted() ? " (interrupted)" : "");
     PrintCounts(s, a.out);
   }
-  return ExitCode();
+  return ExitCode(s);
 }
 
 void AddOutputs(CLI::App* cmd, Outputs* o) {
@@ -287,7 +300,8 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   scene->add_option("scene", sargs->scene, "Scene file (YAML)")->required();
   scene->add_option("--poses", sargs->poses, "Pose file (CSV: t,x,y,z,qw,qx,qy,qz; docs/scene.md)")
       ->required();
-  scene->add_option("--dx", sargs->dx, "Cell size [m] (default: the scene's validation.dx_m)");
+  sargs->dx_option =
+      scene->add_option("--dx", sargs->dx, "Cell size [m] (default: the scene's validation.dx_m)");
   scene->add_option("--settle-seconds", sargs->settle_seconds,
                     "Simulated time after the last pose [s] (default: the scene's validation.settle_s)");
   scene->add_option("--transfer", sargs->transfer, "Particle-grid transfers: flip or apic")

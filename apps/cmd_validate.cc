@@ -10,13 +10,13 @@
 
 #include "commands.h"
 #include "interrupt.h"
-#include "validation_options.h"
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
 #include "pourplan/scene/plan_file.h"
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/validation.h"
+#include "validation_options.h"
 
 namespace pourplan::apps {
 namespace {
@@ -51,7 +51,8 @@ int RunValidate(const ValidateArgs& a) {
   for (const std::string* out : {&a.out}) {
     if (out->empty()) continue;
     if (SameFile(*out, a.scene) || SameFile(*out, a.plan))
-      throw InputError(*out + ": expected an output file, found an input of this run (the scene or the plan)");
+      throw InputError(*out +
+                       ": expected an output file, found an input of this run (the scene or the plan)");
   }
   scene::ValidationOptions o;
   o.dx_m = a.dx_given ? a.dx : sc.validation.dx_m;
@@ -92,18 +93,23 @@ int RunValidate(const ValidateArgs& a) {
     std::printf("%s\n", brief.dump(1).c_str());
   } else {
     std::printf("pourplan validate: %s\n", r.BriefReport().c_str());
-    std::printf("  the cup's volume against the plan's prediction: largest error %.1f %% of the fill, %+.1f %% at the "
-                "prediction's end\n",
-                100 * r.max_volume_error, 100 * r.final_volume_error);
+    std::printf(
+        "  the cup's volume against the plan's prediction: largest error %.1f %% of the fill, %+.1f %% at "
+        "the "
+        "prediction's end\n",
+        100 * r.max_volume_error, 100 * r.final_volume_error);
     for (const auto& s : r.spilled)
       std::printf("  spilled: %.2f %% %s %s\n", 100 * s.fraction, s.where == "left the domain" ? "" : "on",
                   s.where.c_str());
-    if (r.stop != scene::ValidationStop::kSettled)
-      std::printf("  stopped: %s\n", scene::ToString(r.stop));
+    if (r.stop != scene::ValidationStop::kSettled) std::printf("  stopped: %s\n", scene::ToString(r.stop));
     if (!a.out.empty()) std::printf("  wrote %s\n", a.out.c_str());
     if (!a.frames_dir.empty()) std::printf("  wrote %d VTK frames to %s\n", r.frames, a.frames_dir.c_str());
   }
   if (Interrupted()) return kExitInterrupted;
+  if (r.stop == scene::ValidationStop::kFailed) {
+    std::fprintf(stderr, "pourplan validate: %s\n", r.failure.c_str());
+    return kExitFailure;
+  }
   return r.quality() + 1e-12 < a.min_quality ? static_cast<int>(kExitFailure) : static_cast<int>(kExitOk);
 }
 
@@ -112,21 +118,24 @@ int RunValidate(const ValidateArgs& a) {
 void RegisterValidate(CLI::App& app, Action* action) {
   auto args = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "validate", "Replay a plan in the full simulator and report where the liquid lands (docs/validation.md)");
+      "validate",
+      "Replay a plan in the full simulator and report where the liquid lands (docs/validation.md)");
   cmd->add_option("scene", args->scene, "Scene file (YAML) the plan was made for")->required();
   cmd->add_option("plan", args->plan, "Plan file (JSON, pourplan.plan/1, from pourplan plan)")->required();
   cmd->add_option("-o,--output", args->out, "Report file to write (JSON, pourplan.validation/1)");
   cmd->add_option("--dx", args->dx, "Cell size [m] (default: the scene's validation.dx_m)")
       ->each([args](const std::string&) { args->dx_given = true; });
-  cmd->add_option("--settle-seconds", args->settle_seconds,
-                  "Simulated at least this long after the motion [s] (default: the scene's validation.settle_s)")
+  cmd->add_option(
+         "--settle-seconds", args->settle_seconds,
+         "Simulated at least this long after the motion [s] (default: the scene's validation.settle_s)")
       ->each([args](const std::string&) { args->settle_given = true; });
   cmd->add_option("--max-settle-seconds", args->max_settle_seconds,
                   "...and on until nothing is in flight, at most this long [s] (default: max(settle, 5))")
       ->each([args](const std::string&) { args->max_settle_given = true; });
   cmd->add_option("--out", args->frames_dir, "Folder for VTK particle frames (ParaView)");
   cmd->add_option("--fps", args->fps, "VTK frames per simulated second")->capture_default_str();
-  cmd->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")->capture_default_str();
+  cmd->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")
+      ->capture_default_str();
   cmd->add_option("--min-quality", args->min_quality,
                   "Exit with 1 when the share landed in the target is below this [0, 1]")
       ->capture_default_str();

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 namespace pourplan::apps {
@@ -19,6 +20,13 @@ enum ExitCode : int {
 
 using Action = std::function<int()>;
 
+/// A numerical failure a command cannot go past (a simulation that blew up, in a batch):
+/// main() prints its one line and exits kExitFailure.
+class RunFailure : public std::runtime_error {
+ public:
+  explicit RunFailure(const std::string& message) : std::runtime_error(message) {}
+};
+
 void RegisterTables(CLI::App& app, Action* action);
 void RegisterDemo(CLI::App& app, Action* action);
 void RegisterRobot(CLI::App& app, Action* action);
@@ -32,7 +40,8 @@ void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_
 /// True when a and b both exist and are the same file (an output must not be an input).
 inline bool SameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
   std::error_code ec;
-  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) && std::filesystem::equivalent(a, b, ec);
+  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) &&
+         std::filesystem::equivalent(a, b, ec);
 }
 
 }  // namespace pourplan::apps

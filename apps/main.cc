@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   } catch (const pourplan::InputError& e) {
     std::fprintf(stderr, "pourplan: error: %s\n", e.what());
     return kExitBadInput;
+  } catch (const pourplan::apps::RunFailure& e) {
+    std::fprintf(stderr, "pourplan: %s\n", e.what());
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pourplan: internal error: %s\n", e.what());
     return kExitFailure;

@@ -77,7 +77,9 @@ struct MacGrid {
     g[a] += 0.5;
     for (int d = 0; d < 3; ++d) {
       const int n = FaceDim(a, d);
-      const double c = std::clamp(g[d], 0.0, static_cast<double>(n - 1) - 1e-9);
+      // A non-finite position (never expected: the simulator stops on a blow-up) reads the
+      // first face rather than memory outside the grid.
+      const double c = std::isfinite(g[d]) ? std::clamp(g[d], 0.0, static_cast<double>(n - 1) - 1e-9) : 0.0;
       i0[d] = std::min(static_cast<int>(c), n - 2 < 0 ? 0 : n - 2);
       fr[d] = c - i0[d];
       flat[d] = n == 1;

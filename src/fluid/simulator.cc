@@ -92,7 +92,7 @@ void SimulatorOptions::Validate() const {
     throw InputError("simulator options: " + field + ": expected " + expected + ", found " +
                      FormatNumber(found));
   };
-  if (!(dx > 0)) fail("dx", "a cell size > 0 m", dx);
+  if (!(dx > 0) || !std::isfinite(dx)) fail("dx", "a cell size > 0 m", dx);
   if (!(cfl > 0 && cfl <= 5)) fail("cfl", "a number in (0, 5]", cfl);
   if (!(max_dt > 0)) fail("max_dt", "a time > 0 s", max_dt);
   if (!(flip_ratio >= 0 && flip_ratio <= 1)) fail("flip_ratio", "a number in [0, 1]", flip_ratio);
@@ -129,6 +129,9 @@ struct Simulator::Impl {
   std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
   std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
   std::vector<int> cell_count;           // particles per cell after advection
+  double max_wall_speed = 0.0;           // over the motion [m/s]
+  double speed_limit = 0.0;              // a particle faster than this is a blow-up [m/s]
+  std::string failure;                   // why the run stopped (a blow-up); empty while it runs
   // UpdateSolids: the fixed solids' node distances and face fractions, made once.
   bool static_done = false;
   double solids_time = -1e300;               // the time grid.node_solid_phi is for
@@ -449,7 +452,8 @@ struct Simulator::Impl {
       });
     }
     for (int a = 0; a < 3; ++a)
-      ComputeFaces(a, all_solid_list, t, FaceRange(a), &moving_node_phi, &grid.face_weight[a], &grid.face_solid[a]);
+      ComputeFaces(a, all_solid_list, t, FaceRange(a), &moving_node_phi, &grid.face_weight[a],
+                   &grid.face_solid[a]);
     solids_time = t;
   }
   // True when a moving solid comes within 2 dx of a corner of face (a; i, j, k).
@@ -483,7 +487,8 @@ struct Simulator::Impl {
     const int bx = (nodes.hi[0] - lo[0] + kB - 1) / kB, by = (nodes.hi[1] - lo[1] + kB - 1) / kB,
               bz = (nodes.hi[2] - lo[2] + kB - 1) / kB;
     tbb::parallel_for(0, bx * by * bz, [&](int b) {
-      const int i0 = lo[0] + kB * (b % bx), j0 = lo[1] + kB * ((b / bx) % by), k0 = lo[2] + kB * (b / (bx * by));
+      const int i0 = lo[0] + kB * (b % bx), j0 = lo[1] + kB * ((b / bx) % by),
+                k0 = lo[2] + kB * (b / (bx * by));
       const int i1 = std::min(nodes.hi[0] - 1, i0 + kB - 1), j1 = std::min(nodes.hi[1] - 1, j0 + kB - 1),
                 k1 = std::min(nodes.hi[2] - 1, k0 + kB - 1);
       const Eigen::Vector3d mid = 0.5 * (grid.NodePosition(i0, j0, k0) + grid.NodePosition(i1, j1, k1));
@@ -665,14 +670,14 @@ struct Simulator::Impl {
   }
 
   void ApplyBodyForces(double dt) {
-    ForEach(FaceRange(2), [&](int i, int j, int k) { grid.face[2][grid.FaceIndex(2, i, j, k)] -= kGravity * dt; });
+    ForEach(FaceRange(2),
+            [&](int i, int j, int k) { grid.face[2][grid.FaceIndex(2, i, j, k)] -= kGravity * dt; });
   }
 
   // Viscous stress, implicitly (backward Euler), in the stress form: viscosity_solver.h.
   int ApplyViscosity(double dt) {
-    const ViscosityResult r =
-        viscosity.Apply(grid, dt, options.viscosity / options.density, options.viscosity_implicit, 1e-6, 500,
-                        act_lo, act_hi);
+    const ViscosityResult r = viscosity.Apply(grid, dt, options.viscosity / options.density,
+                                              options.viscosity_implicit, 1e-6, 500, act_lo, act_hi);
     return r.iterations;
   }
 
@@ -1070,7 +1075,10 @@ struct Simulator::Impl {
         tbb::blocked_range<std::size_t>(0, v.size()), 0.0,
         [&](const tbb::blocked_range<std::size_t>& range, double m) {
           for (std::size_t p = range.begin(); p != range.end(); ++p) {
-            if (alive[p]) m = std::max(m, v[p].squaredNorm());
+            if (!alive[p]) continue;
+            // A non-finite velocity counts as infinitely fast (std::max would pass a NaN over).
+            const double s2 = v[p].squaredNorm();
+            m = std::isfinite(s2) ? std::max(m, s2) : std::numeric_limits<double>::infinity();
           }
           return m;
         },
@@ -1108,14 +1116,17 @@ Simulator::Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d&
   m.options = options;
   m.rng.seed(options.seed);
   const Eigen::Vector3d size = domain.sizes();
-  const int nx = std::max(2, static_cast<int>(std::ceil(size.x() / options.dx)));
-  const int ny = std::max(2, static_cast<int>(std::ceil(size.y() / options.dx)));
-  const int nz = std::max(2, static_cast<int>(std::ceil(size.z() / options.dx)));
-  const double cells = static_cast<double>(nx) * ny * nz;
-  if (cells > 6e7) {
-    throw InputError("simulator: dx: expected at most 6e7 cells in the domain, found " + FormatNumber(cells) +
+  if (!size.allFinite()) throw InputError("simulator: the domain box is not finite");
+  // Counted in doubles before any cast: a huge domain or a tiny dx must not overflow an int.
+  const Eigen::Vector3d counts = (size / options.dx).array().ceil().max(2.0).matrix();
+  const double cells = counts.prod();
+  if (!(cells <= kMaxCells)) {
+    throw InputError("simulator: dx: expected at most " + FormatNumber(kMaxCells) +
+                     " cells in the domain, found " + FormatNumber(cells) +
                      " (use a larger dx or a smaller domain)");
   }
+  const int nx = static_cast<int>(counts.x()), ny = static_cast<int>(counts.y()),
+            nz = static_cast<int>(counts.z());
   m.grid.dx = options.dx;
   m.grid.origin = domain.min();
   m.grid.Resize(nx, ny, nz);
@@ -1126,6 +1137,39 @@ Simulator::Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d&
   if (m.target) m.solids.push_back(m.target);
   for (auto& o : obstacles) m.solids.push_back(std::move(o));
   m.time = m.source ? m.source->motion().start_time() : 0.0;
+  // Walls faster than the simulator can follow are a mistake in the motion's timing (a tilt
+  // over 1e-9 s): refused here, before the steps shrink to nothing.
+  {
+    double t_begin = m.time, t_end = m.time;
+    for (const auto& c : {m.source, m.target})
+      if (c) {
+        t_begin = std::min(t_begin, c->motion().start_time());
+        t_end = std::max(t_end, c->motion().end_time());
+      }
+    // Uniform times, and the middle of every segment of a sampled motion (a whole turn in one
+    // short segment would fall between uniform samples).
+    constexpr int kSamples = 4000;
+    std::vector<double> when;
+    for (int i = 0; i <= kSamples; ++i) when.push_back(t_begin + (t_end - t_begin) * i / kSamples);
+    for (const auto& c : {m.source, m.target})
+      if (c) {
+        const std::vector<double>& knots = c->motion().times();
+        for (std::size_t i = 1; i < knots.size(); ++i) when.push_back(0.5 * (knots[i - 1] + knots[i]));
+      }
+    for (const double t : when) {
+      const double w = m.MaxWallSpeed(t);
+      if (!(w <= kMaxWallSpeed)) {
+        throw InputError("simulator: motion: a wall moves at " + FormatNumber(w) +
+                         " m/s at t = " + FormatNumber(t) + " s; expected at most " +
+                         FormatNumber(kMaxWallSpeed) + " m/s (is the motion's duration right?)");
+      }
+      m.max_wall_speed = std::max(m.max_wall_speed, w);
+    }
+    // The fastest any liquid can move: falling the domain's height, flung by the fastest
+    // wall; three times that, and 1 m/s, before a step is called a blow-up.
+    const double fall = std::sqrt(2.0 * kGravity * std::max(m.domain.sizes().maxCoeff(), options.dx));
+    m.speed_limit = 3.0 * (fall + 2.0 * m.max_wall_speed) + 1.0;
+  }
   // The whole grid is active until the first step has particles to bound.
   m.act_hi[0] = nx;
   m.act_hi[1] = ny;
@@ -1174,7 +1218,23 @@ double Simulator::FillBox(const Eigen::AlignedBox3d& box) {
 StepReport Simulator::Step(double max_dt) {
   Impl& m = *impl_;
   StepReport report;
-  const double speed = m.MaxSpeed() + m.MaxWallSpeed(m.time);
+  if (!m.failure.empty()) {
+    report.time = m.time;
+    report.failure = m.failure;
+    return report;
+  }
+  const double particle_speed = m.MaxSpeed();
+  if (!(particle_speed <= m.speed_limit)) {
+    // A blow-up: stop here, before non-finite positions reach the grid.
+    m.failure = "the simulation blew up at t = " + FormatNumber(m.time) + " s: a particle moves at " +
+                FormatNumber(particle_speed) + " m/s, more than the " + FormatNumber(m.speed_limit) +
+                " m/s that falling through the domain and the fastest wall can give";
+    report.time = m.time;
+    report.failure = m.failure;
+    report.counts = Count();
+    return report;
+  }
+  const double speed = particle_speed + m.MaxWallSpeed(m.time);
   double dt = std::min(max_dt, m.options.max_dt);
   if (speed > 0) dt = std::min(dt, m.options.cfl * m.grid.dx / speed);
   dt = std::max(dt, 1e-6);

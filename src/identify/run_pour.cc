@@ -77,6 +77,10 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
     }
     const double frame_end = std::min(end, frame_start + sample_seconds);
     const fluid::StepReport r = sim.Step(frame_end - sim.time());
+    if (!r.failure.empty()) {
+      result.failure = r.failure;
+      break;
+    }
     ++result.steps;
     left += r.left_source;
     speed_sum += r.v_out * r.left_source;

@@ -17,7 +17,8 @@ double SeriesAt(const std::vector<ValidationSample>& s, double t, Get get) {
   if (s.empty()) return 0.0;
   if (t <= s.front().t) return get(s.front());
   if (t >= s.back().t) return get(s.back());
-  const auto it = std::upper_bound(s.begin(), s.end(), t, [](double v, const ValidationSample& x) { return v < x.t; });
+  const auto it =
+      std::upper_bound(s.begin(), s.end(), t, [](double v, const ValidationSample& x) { return v < x.t; });
   const ValidationSample& b = *it;
   const ValidationSample& a = *(it - 1);
   const double f = (t - a.t) / std::max(b.t - a.t, 1e-12);
@@ -47,7 +48,8 @@ LoadedPlan PlanOf(const planner::PlanProblem& problem, const Eigen::VectorXd& x)
   return p;
 }
 
-std::vector<model::RolloutStep> RolloutFromSimulation(const planner::PlanProblem& problem, const Eigen::VectorXd& x,
+std::vector<model::RolloutStep> RolloutFromSimulation(const planner::PlanProblem& problem,
+                                                      const Eigen::VectorXd& x,
                                                       const ValidationReport& report) {
   planner::EvaluationRequest quick;
   quick.gradients = false;
@@ -85,7 +87,8 @@ std::vector<model::RolloutStep> RolloutFromSimulation(const planner::PlanProblem
   return steps;
 }
 
-FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& setup, const FullSimPlanOptions& options,
+FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& setup,
+                                        const FullSimPlanOptions& options,
                                         const ValidationProgress& progress) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -93,7 +96,9 @@ FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& set
   const planner::PlanProblem& problem = setup.problem;
   FullSimPlanResult r;
   const auto seed = planner::MakeSeed(problem, 0);
-  if (!seed) throw InputError(scene.file.string() + ": the full-simulator planner needs an IK seed, and none was found");
+  if (!seed)
+    throw InputError(scene.file.string() +
+                     ": the full-simulator planner needs an IK seed, and none was found");
   r.seed = seed->name;
   r.x = seed->x;
   auto simulate = [&](const Eigen::VectorXd& x) {
@@ -101,6 +106,10 @@ FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& set
     ValidationReport rep = ValidatePlan(scene, PlanOf(problem, x), options.simulation, progress);
     r.simulation_seconds += std::chrono::duration<double>(Clock::now() - t).count();
     if (rep.stop == ValidationStop::kInterrupted) r.interrupted = true;
+    if (rep.stop == ValidationStop::kFailed) {
+      r.failure = rep.failure;
+      r.interrupted = true;  // stops the outer loop
+    }
     return rep;
   };
   ValidationReport current = simulate(r.x);
@@ -130,7 +139,8 @@ FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& set
     // sampled on the same clock) and with it the quality.
     double change = 0.0;
     for (std::size_t k = 0; k < std::min(before.series.size(), current.series.size()); ++k)
-      change = std::max(change, std::abs(before.series[k].simulated_in_source - current.series[k].simulated_in_source));
+      change = std::max(
+          change, std::abs(before.series[k].simulated_in_source - current.series[k].simulated_in_source));
     if (std::abs(current.quality() - before.quality()) < options.quality_tolerance &&
         change < options.volume_tolerance) {
       r.converged = true;

@@ -96,6 +96,7 @@ const char* ToString(ValidationStop stop) {
     case ValidationStop::kSettled: return "settled";
     case ValidationStop::kSettleLimit: return "settle_limit";
     case ValidationStop::kInterrupted: return "interrupted";
+    case ValidationStop::kFailed: return "failed";
   }
   return "?";
 }
@@ -120,7 +121,8 @@ void CheckPlanMatchesScene(const Scene& scene, const LoadedPlan& plan, const std
                      scene.file.string() + "?)");
   };
   if (plan.joint_names != names)
-    other("joint_names", "expected the scene's joints " + JointList(names) + ", found " + JointList(plan.joint_names));
+    other("joint_names",
+          "expected the scene's joints " + JointList(names) + ", found " + JointList(plan.joint_names));
   const Eigen::VectorXd& q0 = plan.positions_rad.front();
   for (std::size_t k = 0; k < scene.robot.start_joints.size(); ++k) {
     if (std::abs(q0[static_cast<Eigen::Index>(k)] - scene.robot.start_joints[k]) > 1e-6)
@@ -132,12 +134,14 @@ void CheckPlanMatchesScene(const Scene& scene, const LoadedPlan& plan, const std
     const Json mine = SceneCheckJson(scene);
     for (auto it = mine.begin(); it != mine.end(); ++it) {
       if (!plan.scene_check.contains(it.key()) || plan.scene_check[it.key()] != it.value())
-        other("scene_check." + it.key(), "the plan was made for a scene whose " + it.key() + " differs from this one's");
+        other("scene_check." + it.key(),
+              "the plan was made for a scene whose " + it.key() + " differs from this one's");
     }
   }
-  if (plan.fill_m3 > 0 && std::abs(plan.fill_m3 - scene.source.fill_volume_m3) > 1e-9 * (1 + plan.fill_m3) + 1e-12)
-    other("fill_m3", "expected the scene's fill " + FormatNumber(scene.source.fill_volume_m3 * 1e6) + " ml, found " +
-                         FormatNumber(plan.fill_m3 * 1e6) + " ml");
+  if (plan.fill_m3 > 0 &&
+      std::abs(plan.fill_m3 - scene.source.fill_volume_m3) > 1e-9 * (1 + plan.fill_m3) + 1e-12)
+    other("fill_m3", "expected the scene's fill " + FormatNumber(scene.source.fill_volume_m3 * 1e6) +
+                         " ml, found " + FormatNumber(plan.fill_m3 * 1e6) + " ml");
 }
 
 fluid::PoseTrajectory PlanMotion(const Scene& scene, const LoadedPlan& plan) {
@@ -146,8 +150,8 @@ fluid::PoseTrajectory PlanMotion(const Scene& scene, const LoadedPlan& plan) {
   const int ee = arm->LinkIndex(scene.robot.end_effector_link);
   const Eigen::Isometry3d grasp = scene.source.grasp.ToIsometry(), base = RobotBasePose(scene);
   const double dt = plan.times_s[1] - plan.times_s[0];
-  auto traj =
-      std::make_shared<planner::JointTrajectory>(plan.positions_rad, dt, arm->LowerLimits(), arm->UpperLimits());
+  auto traj = std::make_shared<planner::JointTrajectory>(plan.positions_rad, dt, arm->LowerLimits(),
+                                                         arm->UpperLimits());
   // The cup's pose and twist from forward kinematics at any time the simulator asks.
   return fluid::PoseTrajectory::Continuous(
       0.0, traj->duration(),
@@ -245,8 +249,14 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   r.stop = ValidationStop::kSettleLimit;
   while (sim.time() < hard_end - 1e-9) {
     // Step to the records and to the settle time exactly, so the samples line up.
-    const double next_stop = std::min({next_record, sim.time() < settle_end - 1e-9 ? settle_end : hard_end, hard_end});
+    const double next_stop =
+        std::min({next_record, sim.time() < settle_end - 1e-9 ? settle_end : hard_end, hard_end});
     const fluid::StepReport step = sim.Step(std::max(1e-6, next_stop - sim.time()));
+    if (!step.failure.empty()) {
+      r.stop = ValidationStop::kFailed;
+      r.failure = step.failure;
+      break;
+    }
     ++r.steps;
     outflow_speed_sum += step.v_out * step.left_source;
     outflow_count += step.left_source;
@@ -317,15 +327,17 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
 
 std::string ValidationReport::BriefReport() const {
   char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "quality %.1f %% (spilled %.1f %%, in the cup %.1f %%, in flight %.1f %%; predicted %.1f %%), "
-                "%d particles at dx %.4g m, %.2f s simulated in %.1f s",
-                100 * fraction_in_target, 100 * fraction_spilled, 100 * fraction_in_source, 100 * fraction_in_flight,
-                100 * predicted_in_target, particles_total, dx_m, simulated_seconds, validation_seconds);
+  std::snprintf(
+      buf, sizeof buf,
+      "quality %.1f %% (spilled %.1f %%, in the cup %.1f %%, in flight %.1f %%; predicted %.1f %%), "
+      "%d particles at dx %.4g m, %.2f s simulated in %.1f s",
+      100 * fraction_in_target, 100 * fraction_spilled, 100 * fraction_in_source, 100 * fraction_in_flight,
+      100 * predicted_in_target, particles_total, dx_m, simulated_seconds, validation_seconds);
   return buf;
 }
 
-Json ValidationToJson(const ValidationReport& r, const std::string& scene_file, const std::string& plan_file) {
+Json ValidationToJson(const ValidationReport& r, const std::string& scene_file,
+                      const std::string& plan_file) {
   Json j;
   j["format"] = kValidationFormat;
   j["scene"] = scene_file;
@@ -339,6 +351,7 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file, 
   j["max_volume_error"] = r.max_volume_error;
   j["final_volume_error"] = r.final_volume_error;
   j["stop"] = ToString(r.stop);
+  if (!r.failure.empty()) j["failure"] = r.failure;
   j["validation_seconds"] = r.validation_seconds;
   j["simulated_seconds"] = r.simulated_seconds;
   j["motion_seconds"] = r.motion_seconds;
@@ -372,9 +385,9 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file, 
     theta.push_back(s.theta_rad);
     v_out.push_back(s.v_out);
   }
-  j["series"] = {{"times_s", t},          {"simulated_in_source", sim}, {"predicted_in_source", pred},
-                 {"in_target", tgt},      {"airborne", air},            {"theta_rad", theta},
-                 {"v_out_m_s", v_out}};
+  j["series"] = {
+      {"times_s", t},    {"simulated_in_source", sim}, {"predicted_in_source", pred}, {"in_target", tgt},
+      {"airborne", air}, {"theta_rad", theta},         {"v_out_m_s", v_out}};
   Json landing = Json::array();
   for (const auto& p : r.landing_xy) landing.push_back({p.x(), p.y()});
   j["landing"] = {{"stride", r.landing_stride}, {"xy_m", landing}};

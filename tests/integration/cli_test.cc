@@ -137,7 +137,8 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 }
 
 TEST_F(CliTest, EverySubcommandAnswersHelp) {
-  for (const char* sub : {"tables", "demo", "robot", "simulate", "plan", "validate", "bench", "bench paper", "identify"}) {
+  for (const char* sub :
+       {"tables", "demo", "robot", "simulate", "plan", "validate", "bench", "bench paper", "identify"}) {
     const CliRun h = Pourplan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -146,7 +147,8 @@ TEST_F(CliTest, EverySubcommandAnswersHelp) {
   EXPECT_EQ(Pourplan("bench").code, 2);
   const CliRun dx = Pourplan("bench paper --dx 0 -o out");
   EXPECT_EQ(dx.code, 2);
-  EXPECT_NE(dx.err.find("--dx: expected a cell size in [0.001, 0.05] m, found 0"), std::string::npos) << dx.err;
+  EXPECT_NE(dx.err.find("--dx: expected a cell size in [0.001, 0.05] m, found 0"), std::string::npos)
+      << dx.err;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   EXPECT_EQ(Pourplan("--help").code, 0);
   EXPECT_EQ(Pourplan("").code, 2);
@@ -228,6 +230,17 @@ TEST_F(CliTest, SimulateBadInput) {
   const CliRun t = Pourplan("simulate tilt cylinder --transfer mpm");
   EXPECT_EQ(t.code, 2);
   EXPECT_EQ(t.err, "pourplan: error: --transfer: expected flip or apic, found 'mpm'\n");
+  // A tilt in no time: the walls would move faster than any step can follow (it crashed, ran
+  // for ever or flung particles at 1e19 m/s). Refused before a step, one line, exit 2.
+  for (const char* seconds : {"1e-160", "1e-20", "1e-6"}) {
+    const CliRun w =
+        Pourplan(std::string("simulate tilt cylinder --fill-fraction 0.5 --to-deg 180 --tilt-seconds ") +
+                 seconds + " --hold-seconds 0.00001 --dx 0.01");
+    EXPECT_EQ(w.code, 2) << seconds;
+    EXPECT_EQ(Lines(w.err), 1) << w.err;
+    EXPECT_NE(w.err.find("a wall moves at"), std::string::npos) << w.err;
+    EXPECT_NE(w.err.find("expected at most 20 m/s"), std::string::npos) << w.err;
+  }
 }
 
 // A pose file that tilts the demo scene's cup to `to_deg` about its lip over the bowl.
@@ -287,6 +300,13 @@ TEST_F(CliTest, SimulateSceneBadInput) {
   const CliRun s = Pourplan("simulate scene " + scene + " --poses poses.csv --settle-seconds -2");
   EXPECT_EQ(s.code, 2);
   EXPECT_EQ(s.err, "pourplan: error: --settle-seconds: expected a time >= 0 s, found -2\n");
+  // A --dx given as nan or inf is refused, not read as "the scene's dx".
+  for (const char* dx : {"nan", "inf"}) {
+    const CliRun d = Pourplan("simulate scene " + scene + " --poses poses.csv --dx " + dx);
+    EXPECT_EQ(d.code, 2) << dx;
+    EXPECT_EQ(Lines(d.err), 1) << d.err;
+    EXPECT_NE(d.err.find("dx: expected a cell size > 0 m"), std::string::npos) << d.err;
+  }
 }
 
 TEST_F(CliTest, PlanWritesThePlanFileAndAPoseFileTheSimulatorReplays) {
@@ -297,10 +317,12 @@ TEST_F(CliTest, PlanWritesThePlanFileAndAPoseFileTheSimulatorReplays) {
   std::ifstream in(dir_ / "plan.json");
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["format"], "pourplan.plan/1");
-  for (const char* key : {"status", "planning_seconds", "joint_names", "times_s", "positions_rad", "container_poses",
-                          "predicted", "costs", "min_clearance_m", "max_velocity_ratio", "iterations"})
+  for (const char* key :
+       {"status", "planning_seconds", "joint_names", "times_s", "positions_rad", "container_poses",
+        "predicted", "costs", "min_clearance_m", "max_velocity_ratio", "iterations"})
     EXPECT_TRUE(j.contains(key)) << key;
-  for (const char* key : {"theta_rad", "volume_m3", "v_out_m_s", "area_m2", "landing_m", "poured_m3", "into_target_m3"})
+  for (const char* key :
+       {"theta_rad", "volume_m3", "v_out_m_s", "area_m2", "landing_m", "poured_m3", "into_target_m3"})
     EXPECT_TRUE(j["predicted"].contains(key)) << key;
   const std::size_t n = j["times_s"].size();
   EXPECT_EQ(n, 100u);
@@ -313,7 +335,8 @@ TEST_F(CliTest, PlanWritesThePlanFileAndAPoseFileTheSimulatorReplays) {
   EXPECT_GT(j["predicted"]["into_target_m3"].get<double>(), 0.0);
   // The pose file replays in the full simulator (a coarse, short check: it loads and runs).
   ASSERT_TRUE(fs::exists(dir_ / "poses.csv"));
-  const CliRun sim = Pourplan("simulate scene '" + scene + "' --poses poses.csv --dx 0.012 --settle-seconds 0 --json");
+  const CliRun sim =
+      Pourplan("simulate scene '" + scene + "' --poses poses.csv --dx 0.012 --settle-seconds 0 --json");
   EXPECT_EQ(sim.code, 0) << sim.err;
   // --json: one object with the top-level keys, no per-waypoint arrays.
   const CliRun js = Pourplan("plan '" + scene + "' --json");
@@ -338,7 +361,8 @@ TEST_F(CliTest, PlanBadInputAndInfeasibleScenes) {
     return Write(name, text);
   };
   // A bad key's value: exit 2, one line naming the file, the line and the key, no plan file.
-  const fs::path bad = scene_with("bad.yaml", "  collision_penalty: l1\n", "  collision_penalty: l1\n  goal: pour\n");
+  const fs::path bad =
+      scene_with("bad.yaml", "  collision_penalty: l1\n", "  collision_penalty: l1\n  goal: pour\n");
   CliRun r = Pourplan("plan '" + bad.string() + "' -o plan.json");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("bad.yaml:"), std::string::npos) << r.err;
@@ -350,7 +374,8 @@ TEST_F(CliTest, PlanBadInputAndInfeasibleScenes) {
                                   "  collision_penalty: l1\n  goal: amount\n  pour: {millilitres: 400}\n");
   r = Pourplan("plan '" + big.string() + "'");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("planner.pour: expected less than the fill (300 ml), found 400 ml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("planner.pour: expected less than the fill (300 ml), found 400 ml"), std::string::npos)
+      << r.err;
   // The output may not be the scene itself.
   r = Pourplan("plan '" + bad.string() + "' -o '" + bad.string() + "'");
   EXPECT_EQ(r.code, 2);
@@ -358,12 +383,13 @@ TEST_F(CliTest, PlanBadInputAndInfeasibleScenes) {
   const fs::path syrup = scene_with("syrup.yaml", "  viscosity: 0.001\n", "  viscosity: 0.5\n");
   r = Pourplan("plan '" + syrup.string() + "'");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("liquid.model: expected a reduced model of the source container 'cylinder'"), std::string::npos)
+  EXPECT_NE(r.err.find("liquid.model: expected a reduced model of the source container 'cylinder'"),
+            std::string::npos)
       << r.err;
   // A cup caged at the start: exit 1, status infeasible, the constraint named.
-  const fs::path caged =
-      scene_with("caged.yaml", "obstacles:\n",
-                 "obstacles:\n  - {name: cage, type: box, size: [0.4, 0.4, 0.4], pose: {xyz: [0.513, 0.0, 0.677]}}\n");
+  const fs::path caged = scene_with(
+      "caged.yaml", "obstacles:\n",
+      "obstacles:\n  - {name: cage, type: box, size: [0.4, 0.4, 0.4], pose: {xyz: [0.513, 0.0, 0.677]}}\n");
   r = Pourplan("plan '" + caged.string() + "' -o caged.json");
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("infeasible"), std::string::npos) << r.out;
@@ -381,15 +407,17 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
   CliRun r = Pourplan("plan '" + scene + "' -o plan.json");
   ASSERT_EQ(r.code, 0) << r.err << r.out;
-  r = Pourplan("validate '" + scene + "' plan.json -o report.json --dx 0.012 --settle-seconds 0.3 "
+  r = Pourplan("validate '" + scene +
+               "' plan.json -o report.json --dx 0.012 --settle-seconds 0.3 "
                "--max-settle-seconds 0.3");
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("pourplan validate: quality "), std::string::npos) << r.out;
   std::ifstream in(dir_ / "report.json");
   const auto j = nlohmann::json::parse(in);
   EXPECT_EQ(j["format"], "pourplan.validation/1");
-  for (const char* key : {"quality", "fraction_in_target", "fraction_spilled", "fraction_in_source", "fraction_in_flight",
-                          "validation_seconds", "dx_m", "particles_total", "max_volume_error", "spilled", "series"})
+  for (const char* key :
+       {"quality", "fraction_in_target", "fraction_spilled", "fraction_in_source", "fraction_in_flight",
+        "validation_seconds", "dx_m", "particles_total", "max_volume_error", "spilled", "series"})
     EXPECT_TRUE(j.contains(key)) << key;
   const double sum = j["fraction_in_target"].get<double>() + j["fraction_spilled"].get<double>() +
                      j["fraction_in_source"].get<double>() + j["fraction_in_flight"].get<double>();
@@ -407,7 +435,8 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   EXPECT_LE(j["max_volume_error"].get<double>(), 1.0);
   EXPECT_GT(j["max_volume_error"].get<double>(), 0.0);
   // --json: the report without its time series.
-  r = Pourplan("validate '" + scene + "' plan.json --dx 0.02 --settle-seconds 0 --max-settle-seconds 0 --json");
+  r = Pourplan("validate '" + scene +
+               "' plan.json --dx 0.02 --settle-seconds 0 --max-settle-seconds 0 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto brief = nlohmann::json::parse(r.out);
   EXPECT_TRUE(brief.contains("quality"));
@@ -442,10 +471,13 @@ TEST_F(CliTest, ValidateBadInput) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, from.size(), "pose: {xyz: [0.55, 0.30, 0.0]");
   const fs::path moved = Write("moved.yaml", text);
-  refused("'" + moved.string() + "' plan.json", "plan.json: scene_check.target: the plan was made for a scene whose target differs");
+  refused("'" + moved.string() + "' plan.json",
+          "plan.json: scene_check.target: the plan was made for a scene whose target differs");
   refused("'" + scene + "' plan.json --dx nan", "--dx: expected a finite number, found nan");
-  refused("'" + scene + "' plan.json --dx 1e-9", "--dx: expected a cell size in [0.001, 0.05] m, found 1e-09");
-  refused("'" + scene + "' plan.json --settle-seconds inf", "--settle-seconds: expected a finite number, found inf");
+  refused("'" + scene + "' plan.json --dx 1e-9",
+          "--dx: expected a cell size in [0.001, 0.05] m, found 1e-09");
+  refused("'" + scene + "' plan.json --settle-seconds inf",
+          "--settle-seconds: expected a finite number, found inf");
   // The report may not overwrite the plan.
   const CliRun same = Pourplan("validate '" + scene + "' plan.json -o plan.json");
   EXPECT_EQ(same.code, 2);
@@ -459,7 +491,8 @@ TEST_F(CliTest, DemoPlansAndValidatesOnTheBuiltinScene) {
   const CliRun r = Pourplan("demo --out demo --dx 0.012");
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("scene 'demo'"), std::string::npos);
-  for (const char* file : {"cylinder.tables.json", "cylinder_area.svg", "plan.json", "report.json", "report.html"})
+  for (const char* file :
+       {"cylinder.tables.json", "cylinder_area.svg", "plan.json", "report.json", "report.html"})
     EXPECT_TRUE(fs::exists(dir_ / "demo" / file)) << file;
   EXPECT_NE(r.out.find("[3/4] SQP planner"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[4/4] validation in the full simulator"), std::string::npos) << r.out;

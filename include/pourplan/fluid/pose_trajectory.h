@@ -21,8 +21,8 @@ class PoseTrajectory {
   PoseTrajectory(std::vector<double> times, std::vector<Eigen::Isometry3d> poses);
 
   /// The pose at t and the twist there (world frame; linear velocity of the body origin).
-  using StateFunction =
-      std::function<void(double t, Eigen::Isometry3d* pose, Eigen::Vector3d* linear, Eigen::Vector3d* angular)>;
+  using StateFunction = std::function<void(double t, Eigen::Isometry3d* pose, Eigen::Vector3d* linear,
+                                           Eigen::Vector3d* angular)>;
   /// A continuous motion over [t0, t1] (t1 > t0), held before and after. `state` is called
   /// only for t in [t0, t1], possibly from several threads at once. Throws InputError for an
   /// empty interval or no function.
@@ -39,6 +39,8 @@ class PoseTrajectory {
   bool IsConstant() const;
   double start_time() const { return times_.front(); }
   double end_time() const { return times_.back(); }
+  /// The sample times (for a continuous motion, its t0 and t1).
+  const std::vector<double>& times() const { return times_; }
 
  private:
   PoseTrajectory() = default;

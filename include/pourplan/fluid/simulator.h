@@ -97,16 +97,26 @@ struct StepReport {
   double density_ratio = 1.0;
   int density_iterations = 0;    ///< CG iterations of the density correction
   int viscosity_iterations = 0;  ///< CG iterations of the viscous solve
+  /// Empty unless the run has failed: then one line saying when and why (a particle faster
+  /// than the domain's fall and the fastest wall can make it, or a non-finite velocity), the
+  /// step was not taken and no later step will be.
+  std::string failure;
   /// Wall time of the stages [s]: advection, solids, both transfers, pressure (build + solve).
   double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0;
 };
+
+/// The most cells a simulation may have.
+inline constexpr double kMaxCells = 6e7;
+/// The fastest a wall (the source, the target) may move [m/s]; a motion beyond it is refused.
+inline constexpr double kMaxWallSpeed = 20.0;
 
 class Simulator {
  public:
   /// The domain box (world frame) is padded to whole cells. `source` and `target` may be null
   /// (a tank of fixed solids: then nothing is "in the source" and the clock starts at 0;
   /// otherwise it starts at the source motion's first time). Throws InputError for invalid
-  /// options or an empty domain.
+  /// options, an empty or non-finite domain, more than kMaxCells cells, or a wall faster than
+  /// kMaxWallSpeed.
   Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d& domain,
             std::shared_ptr<const ContainerSolid> source, std::shared_ptr<const ContainerSolid> target,
             std::vector<std::shared_ptr<const Solid>> obstacles);

@@ -23,6 +23,7 @@ struct PourResult {
   int steps = 0;  ///< simulator steps (more than samples)
   double wall_seconds = 0.0;
   bool interrupted = false;
+  std::string failure;  ///< the simulator's, when the pour blew up (the samples stop there)
   fluid::ParticleCounts final_counts;
 };
 

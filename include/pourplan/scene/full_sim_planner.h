@@ -34,11 +34,12 @@ struct FullSimPlanResult {
   std::string seed;
   int outer_iterations = 0;
   int sqp_iterations = 0;
-  double planning_seconds = 0.0;    ///< all of it: simulations and SQP
-  double simulation_seconds = 0.0;  ///< of which the full simulations
+  double planning_seconds = 0.0;              ///< all of it: simulations and SQP
+  double simulation_seconds = 0.0;            ///< of which the full simulations
   std::vector<double> quality_per_iteration;  ///< the simulated quality of each iterate
   bool converged = false;
   bool interrupted = false;
+  std::string failure;          ///< a simulation blew up (its line); the run stopped there
   ValidationReport validation;  ///< the full simulation of x
 };
 
@@ -46,7 +47,8 @@ struct FullSimPlanResult {
 /// rollout steps with vol and poured from the simulated volume in the cup, v_out from the
 /// simulated outflow speed, the flooded area and its centroid from the tables at the
 /// simulated volume; no partials (P is held fixed).
-std::vector<model::RolloutStep> RolloutFromSimulation(const planner::PlanProblem& problem, const Eigen::VectorXd& x,
+std::vector<model::RolloutStep> RolloutFromSimulation(const planner::PlanProblem& problem,
+                                                      const Eigen::VectorXd& x,
                                                       const ValidationReport& report);
 
 /// A plan file's contents for trajectory x of `problem` (for ValidatePlan).
@@ -54,7 +56,8 @@ LoadedPlan PlanOf(const planner::PlanProblem& problem, const Eigen::VectorXd& x)
 
 /// Plans `scene` the ICAPS'16 way from the reduced planner's first seed. `progress` (may be
 /// empty) gets each simulation's steps; returning false stops (the result says interrupted).
-FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& setup, const FullSimPlanOptions& options,
+FullSimPlanResult PlanWithFullSimulator(const Scene& scene, const PlanSetup& setup,
+                                        const FullSimPlanOptions& options,
                                         const ValidationProgress& progress = {});
 
 }  // namespace pourplan::scene

@@ -46,7 +46,7 @@ struct ValidationSample {
   double simulated_in_source = 0.0;  ///< particles in the cup's B / all particles
   double predicted_in_source = 0.0;  ///< the plan's vol(t) / its fill (NaN past its horizon)
   double in_target = 0.0;
-  double airborne = 0.0;  ///< outside both containers, not resting on anything
+  double airborne = 0.0;   ///< outside both containers, not resting on anything
   double theta_rad = 0.0;  ///< the cup's tilt
   /// Mean speed [m/s] of the particles that left the cup since the last sample (0: none left).
   double v_out = 0.0;
@@ -54,20 +54,24 @@ struct ValidationSample {
 
 /// Liquid outside both containers at the end, by where it is.
 struct SpillSite {
-  std::string where;  ///< "table", an obstacle's name, "target (outside)", "source (outside)", "left the domain"
+  std::string
+      where;  ///< "table", an obstacle's name, "target (outside)", "source (outside)", "left the domain"
   int particles = 0;
   double fraction = 0.0;  ///< of all particles
 };
 
-enum class ValidationStop { kSettled, kSettleLimit, kInterrupted };
+/// Why the replay stopped: nothing in flight; max_settle_s reached; Ctrl-C; the simulation
+/// blew up (ValidationReport::failure says when and why; the shares are those at that time).
+enum class ValidationStop { kSettled, kSettleLimit, kInterrupted, kFailed };
 const char* ToString(ValidationStop stop);
 
 struct ValidationReport {
   ValidationStop stop = ValidationStop::kSettled;
+  std::string failure;  ///< kFailed: the simulator's line
   // Where the liquid is at the end, shares of all particles (they sum to 1).
   double fraction_in_target = 0.0;  ///< = quality
   double fraction_in_source = 0.0;
-  double fraction_spilled = 0.0;  ///< resting outside the containers, or left the simulated box
+  double fraction_spilled = 0.0;    ///< resting outside the containers, or left the simulated box
   double fraction_in_flight = 0.0;  ///< still airborne when the run stopped
   double quality() const { return fraction_in_target; }
   std::vector<SpillSite> spilled;
@@ -75,8 +79,8 @@ struct ValidationReport {
   double seeded_volume_m3 = 0.0;  ///< the simulator's sampling of the scene's fill
   double fill_m3 = 0.0;           ///< the scene's fill
   // The cup's volume against the plan's prediction (shares of the fill).
-  double max_volume_error = 0.0;    ///< largest |simulated - predicted| over the prediction's horizon
-  double final_volume_error = 0.0;  ///< at the prediction's last time (signed: simulated - predicted)
+  double max_volume_error = 0.0;     ///< largest |simulated - predicted| over the prediction's horizon
+  double final_volume_error = 0.0;   ///< at the prediction's last time (signed: simulated - predicted)
   double predicted_in_target = 0.0;  ///< the plan's predicted share landing in the target
   std::vector<ValidationSample> series;
   /// Where particles first entered the target's B, in the target's frame [m] (x, y at the
@@ -85,8 +89,8 @@ struct ValidationReport {
   int landing_stride = 1;
   // The run.
   double dx_m = 0.0;
-  double motion_seconds = 0.0;     ///< the plan's duration [s]
-  double simulated_seconds = 0.0;  ///< simulated time [s]
+  double motion_seconds = 0.0;      ///< the plan's duration [s]
+  double simulated_seconds = 0.0;   ///< simulated time [s]
   double validation_seconds = 0.0;  ///< wall time [s], setup included
   int steps = 0, pressure_unconverged_steps = 0, frames = 0;
   double max_volume_drift = 0.0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pourplan/common/error.h"
 #include "pourplan/common/math.h"
 #include "pourplan/geometry/container_tables.h"
 
@@ -160,6 +161,52 @@ TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   EXPECT_LT(r.volume_in_source, 1.04 * capacity)
       << "held " << r.volume_in_source * 1e6 << " ml, tables say " << capacity * 1e6 << " ml";
   EXPECT_EQ(r.counts.in_solid, 0);
+}
+
+TEST(SimulatorTest, ABlowUpStopsTheRunWithALineAndAWallTooFastIsRefused) {
+  const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
+  SimulatorOptions o;
+  o.dx = 0.01;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-0.07, -0.07, -0.02), Eigen::Vector3d(0.07, 0.07, 0.15));
+  {
+    auto cup =
+        std::make_shared<ContainerSolid>("cup", c, PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+    Simulator sim(o, box, cup, nullptr, {});
+    sim.FillSource(0.5 * c.bounding_volume());
+    // Velocities no wall or fall in a 17 cm box can give: the first step refuses to move them.
+    sim.SetVelocityField([](const Eigen::Vector3d&) { return Eigen::Vector3d(1e6, 0, 0); });
+    const StepReport r = sim.Step(0.01);
+    EXPECT_NE(r.failure.find("blew up at t = 0 s"), std::string::npos) << r.failure;
+    EXPECT_EQ(sim.time(), 0.0);
+    EXPECT_EQ(r.counts.total, sim.Count().total);
+    // And it stays stopped.
+    EXPECT_EQ(sim.Step(0.01).failure, r.failure);
+    // A non-finite velocity is a blow-up too.
+    Simulator nan_sim(o, box, cup, nullptr, {});
+    nan_sim.FillSource(0.5 * c.bounding_volume());
+    nan_sim.SetVelocityField([](const Eigen::Vector3d&) { return Eigen::Vector3d(0, std::nan(""), 0); });
+    EXPECT_FALSE(nan_sim.Step(0.01).failure.empty());
+  }
+  // A quarter turn in a nanosecond, in a sampled motion: refused when the simulator is made.
+  std::vector<double> times = {0.0, 1.0, 1.0 + 1e-9, 2.0};
+  Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+  turned.rotate(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()));
+  std::vector<Eigen::Isometry3d> poses = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(),
+                                          turned, turned};
+  auto fast = std::make_shared<ContainerSolid>("cup", c, PoseTrajectory(times, poses));
+  try {
+    Simulator sim(o, box, fast, nullptr, {});
+    ADD_FAILURE() << "a wall at 1e8 m/s was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a wall moves at"), std::string::npos) << e.what();
+  }
+  // A domain of 1e300 m or a dx of 1e-300 m does not overflow the cell count.
+  EXPECT_THROW(Simulator(o, Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(1e300)),
+                         nullptr, nullptr, {}),
+               InputError);
+  SimulatorOptions tiny = o;
+  tiny.dx = 1e-300;
+  EXPECT_THROW(Simulator(tiny, box, nullptr, nullptr, {}), InputError);
 }
 
 TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsOpening) {
