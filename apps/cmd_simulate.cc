@@ -26,6 +26,10 @@ namespace pourplan::apps {
 namespace {
 namespace fs = std::filesystem;
 
+// The longest stretch of simulated time an option may ask for (docs/cli.md): ten minutes of
+// liquid is hours of computing; inf and nan are refused with it.
+constexpr double kMaxSimulatedSeconds = 600.0;
+
 [[noreturn]] void Bad(const std::string& option, const std::string& expected, double found) {
   throw InputError(option + ": expected " + expected + ", found " + FormatNumber(found));
 }
@@ -151,7 +155,7 @@ int ExitCode(const RunSummary& s) {
 }
 
 void ValidateOutputs(const Outputs& o) {
-  if (!(o.fps > 0)) Bad("--fps", "a frame rate > 0", o.fps);
+  if (!(o.fps > 0 && o.fps <= 1000)) Bad("--fps", "a frame rate in (0, 1000]", o.fps);
 }
 
 // ---- simulate tilt ---------------------------------------------------------------------------
@@ -179,8 +183,10 @@ int RunTilt(const TiltArgs& a) {
   if (!(a.fill_fraction > 0 && a.fill_fraction <= 1))
     Bad("--fill-fraction", "a fraction in (0, 1]", a.fill_fraction);
   if (!(a.to_deg >= 0 && a.to_deg <= 180)) Bad("--to-deg", "a tilt in [0, 180] degrees", a.to_deg);
-  if (!(a.tilt_seconds > 0)) Bad("--tilt-seconds", "a time > 0 s", a.tilt_seconds);
-  if (!(a.hold_seconds >= 0)) Bad("--hold-seconds", "a time >= 0 s", a.hold_seconds);
+  if (!(a.tilt_seconds > 0 && a.tilt_seconds <= kMaxSimulatedSeconds))
+    Bad("--tilt-seconds", "a time in (0, 600] s", a.tilt_seconds);
+  if (!(a.hold_seconds >= 0 && a.hold_seconds <= kMaxSimulatedSeconds))
+    Bad("--hold-seconds", "a time in [0, 600] s", a.hold_seconds);
   if (!(a.viscosity >= 0 && a.viscosity <= 1e4))
     Bad("--viscosity", "a dynamic viscosity in [0, 1e4] Pa s", a.viscosity);
   ValidateOutputs(a.out);
@@ -228,7 +234,8 @@ int RunScene(const SceneArgs& a) {
   // A given --dx is checked as given (nan and inf are refused there), never replaced.
   const double dx = a.dx_option != nullptr && a.dx_option->count() > 0 ? a.dx : sc.validation.dx_m;
   const double settle = std::isnan(a.settle_seconds) ? sc.validation.settle_s : a.settle_seconds;
-  if (!(settle >= 0)) Bad("--settle-seconds", "a time >= 0 s", settle);
+  if (!(settle >= 0 && settle <= kMaxSimulatedSeconds))
+    Bad("--settle-seconds", "a time in [0, 600] s", settle);
   ValidateOutputs(a.out);
   // The fill is level in the container's frame: the container must start upright.
   const double tilt = RadToDeg(std::acos(std::clamp(poses.poses.front().rotation().col(2).z(), -1.0, 1.0)));

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
@@ -18,6 +20,34 @@ YamlReader::YamlReader(std::filesystem::path path) : path_(std::move(path)) {
   if (!root_.IsMap()) {
     throw InputError(path_.string() + ":1: expected a YAML map of keys at the top level, found " +
                      (root_.IsNull() ? std::string("an empty file") : Describe(root_)));
+  }
+  CheckKeys(root_, "");
+}
+
+// Every map's keys, all the way down: each a text, none given twice. yaml-cpp keeps both of
+// two equal keys and node[key] reads the first, so a repeated `wall_thickness` was silently
+// the first one; a key that is itself a list or a map (`? [a, b] : 1`) failed inside the
+// reader as an internal error.
+void YamlReader::CheckKeys(const YAML::Node& node, const std::string& key) const {
+  if (node.IsSequence()) {
+    int i = 0;
+    for (const auto& item : node) CheckKeys(item, key + "[" + std::to_string(i++) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, int>> seen;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar())
+      Fail(kv.first, key.empty() ? std::string("a key") : key,
+           "expected a text key, found " + Describe(kv.first));
+    const std::string name = kv.first.Scalar();
+    const int line = kv.first.Mark().line + 1;
+    for (const auto& [other, at] : seen)
+      if (other == name)
+        Fail(kv.first, Join(key, name),
+             "given twice (first on line " + std::to_string(at) + "), expected once");
+    seen.emplace_back(name, line);
+    CheckKeys(kv.second, Join(key, name));
   }
 }
 

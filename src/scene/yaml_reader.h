@@ -14,7 +14,8 @@ namespace pourplan::scene {
 
 class YamlReader {
  public:
-  /// Parses `path`. Throws InputError for a missing file or malformed YAML.
+  /// Parses `path`. Throws InputError for a missing file, malformed YAML, a key that is not a
+  /// text or a key given twice in one map (anywhere in the file).
   explicit YamlReader(std::filesystem::path path);
 
   const YAML::Node& root() const { return root_; }
@@ -45,6 +46,7 @@ class YamlReader {
 
  private:
   std::string Describe(const YAML::Node& node) const;
+  void CheckKeys(const YAML::Node& node, const std::string& key) const;
   std::filesystem::path path_;
   YAML::Node root_;
 };

@@ -232,6 +232,9 @@ TEST_F(CliTest, SimulateBadInput) {
   EXPECT_EQ(t.err, "pourplan: error: --transfer: expected flip or apic, found 'mpm'\n");
   // A tilt in no time: the walls would move faster than any step can follow (it crashed, ran
   // for ever or flung particles at 1e19 m/s). Refused before a step, one line, exit 2.
+  const CliRun h = Pourplan("simulate tilt cylinder --hold-seconds inf");
+  EXPECT_EQ(h.code, 2);
+  EXPECT_EQ(h.err, "pourplan: error: --hold-seconds: expected a time in [0, 600] s, found inf\n");
   for (const char* seconds : {"1e-160", "1e-20", "1e-6"}) {
     const CliRun w =
         Pourplan(std::string("simulate tilt cylinder --fill-fraction 0.5 --to-deg 180 --tilt-seconds ") +
@@ -299,7 +302,10 @@ TEST_F(CliTest, SimulateSceneBadInput) {
   Write("poses.csv", TiltOverTheBowl(115, 0.6));
   const CliRun s = Pourplan("simulate scene " + scene + " --poses poses.csv --settle-seconds -2");
   EXPECT_EQ(s.code, 2);
-  EXPECT_EQ(s.err, "pourplan: error: --settle-seconds: expected a time >= 0 s, found -2\n");
+  EXPECT_EQ(s.err, "pourplan: error: --settle-seconds: expected a time in [0, 600] s, found -2\n");
+  const CliRun si = Pourplan("simulate scene " + scene + " --poses poses.csv --settle-seconds inf");
+  EXPECT_EQ(si.code, 2);
+  EXPECT_EQ(si.err, "pourplan: error: --settle-seconds: expected a time in [0, 600] s, found inf\n");
   // A --dx given as nan or inf is refused, not read as "the scene's dx".
   for (const char* dx : {"nan", "inf"}) {
     const CliRun d = Pourplan("simulate scene " + scene + " --poses poses.csv --dx " + dx);

@@ -68,6 +68,11 @@ TEST_F(ContainerFileTest, EachBadInputHasOneClearMessage) {
                     "base_thickness: 0.004\n"),
             "cup.yaml:3: profile[0]: expected a list of 2 numbers, found 1");
   EXPECT_EQ(ErrorOf(""), "cup.yaml:1: expected a YAML map of keys at the top level, found an empty file");
+  // A key given twice (the first used to win silently) and a key that is a list.
+  EXPECT_EQ(ErrorOf(std::string(kGood) + "wall_thickness: 0.5\n"),
+            "cup.yaml:7: wall_thickness: given twice (first on line 5), expected once");
+  EXPECT_EQ(ErrorOf(std::string(kGood) + "? [a, b]\n: 1\n"),
+            "cup.yaml:7: a key: expected a text key, found a list");
 }
 
 TEST_F(ContainerFileTest, MissingFileAndUnknownBuiltin) {
