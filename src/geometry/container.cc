@@ -53,14 +53,41 @@ std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
       const std::string what = i + 1 == p.size() ? "lip radius" : "radius";
       return SpecProblem{field, idx, "expected a " + what + " > 0, found r = " + FormatNumber(p[i].x())};
     }
+    // Cups to buckets: the watershed's slices and the simulator's cells assume this scale (a
+    // radius of 1e300 m broke an invariant of the watershed, one of 1e-9 m made empty tables).
+    if (p[i].x() < kMinContainerSize || p[i].x() > kMaxContainerSize) {
+      return SpecProblem{field, idx,
+                         "expected a radius in [" + FormatNumber(kMinContainerSize) + ", " +
+                             FormatNumber(kMaxContainerSize) + "] m, found r = " + FormatNumber(p[i].x())};
+    }
+    if (p[i].y() > kMaxContainerSize) {
+      return SpecProblem{field, idx,
+                         "expected a height of at most " + FormatNumber(kMaxContainerSize) +
+                             " m, found z = " + FormatNumber(p[i].y())};
+    }
+  }
+  if (p.back().y() < kMinContainerSize) {
+    return SpecProblem{"profile[" + std::to_string(p.size() - 1) + "]", static_cast<int>(p.size() - 1),
+                       "expected the lip at least " + FormatNumber(kMinContainerSize) +
+                           " m above the bottom, found z = " + FormatNumber(p.back().y())};
   }
   if (!std::isfinite(spec.wall_thickness) || !(spec.wall_thickness > 0.0)) {
     return SpecProblem{"wall_thickness", -1,
                        "expected a thickness > 0 m, found " + FormatNumber(spec.wall_thickness)};
   }
+  if (spec.wall_thickness > kMaxWallThickness) {
+    return SpecProblem{"wall_thickness", -1,
+                       "expected a thickness of at most " + FormatNumber(kMaxWallThickness) + " m, found " +
+                           FormatNumber(spec.wall_thickness)};
+  }
   if (!std::isfinite(spec.base_thickness) || !(spec.base_thickness > 0.0)) {
     return SpecProblem{"base_thickness", -1,
                        "expected a thickness > 0 m, found " + FormatNumber(spec.base_thickness)};
+  }
+  if (spec.base_thickness > kMaxWallThickness) {
+    return SpecProblem{"base_thickness", -1,
+                       "expected a thickness of at most " + FormatNumber(kMaxWallThickness) + " m, found " +
+                           FormatNumber(spec.base_thickness)};
   }
   return std::nullopt;
 }

@@ -35,6 +35,13 @@ struct SpecProblem {
   std::string message;
 };
 
+/// The scale of containers this library builds tables for and simulates [m]: every radius
+/// and the lip's height in [kMinContainerSize, kMaxContainerSize] (a cup to a bucket, and
+/// well beyond), walls and base at most kMaxWallThickness.
+inline constexpr double kMinContainerSize = 0.002;
+inline constexpr double kMaxContainerSize = 2.0;
+inline constexpr double kMaxWallThickness = 0.1;
+
 /// Returns the first problem in `spec`, or nothing when it describes a valid container.
 std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec);
 

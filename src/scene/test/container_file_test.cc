@@ -68,6 +68,19 @@ TEST_F(ContainerFileTest, EachBadInputHasOneClearMessage) {
                     "base_thickness: 0.004\n"),
             "cup.yaml:3: profile[0]: expected a list of 2 numbers, found 1");
   EXPECT_EQ(ErrorOf(""), "cup.yaml:1: expected a YAML map of keys at the top level, found an empty file");
+  // Sizes outside a cup-to-bucket scale (1e300 broke the watershed; 1e-9 built empty tables).
+  EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04, 0.0]\n  - [1e300, 0.12]\nwall_thickness: 0.003\n"
+                    "base_thickness: 0.004\n"),
+            "cup.yaml:4: profile[1]: expected a radius in [0.002, 2] m, found r = 1e+300");
+  EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04, 0.0]\n  - [1e-9, 0.12]\nwall_thickness: 0.003\n"
+                    "base_thickness: 0.004\n"),
+            "cup.yaml:4: profile[1]: expected a radius in [0.002, 2] m, found r = 1e-09");
+  EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04, 0.0]\n  - [0.04, 0.0001]\nwall_thickness: 0.003\n"
+                    "base_thickness: 0.004\n"),
+            "cup.yaml:4: profile[1]: expected the lip at least 0.002 m above the bottom, found z = 0.0001");
+  EXPECT_EQ(ErrorOf("name: cup\nprofile:\n  - [0.04, 0.0]\n  - [0.04, 0.12]\nwall_thickness: 1e9\n"
+                    "base_thickness: 0.004\n"),
+            "cup.yaml:5: wall_thickness: expected a thickness of at most 0.1 m, found 1e+09");
   // A key given twice (the first used to win silently) and a key that is a list.
   EXPECT_EQ(ErrorOf(std::string(kGood) + "wall_thickness: 0.5\n"),
             "cup.yaml:7: wall_thickness: given twice (first on line 5), expected once");
