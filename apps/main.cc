@@ -40,6 +40,29 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // A word where a subcommand was expected is named, with the subcommands there are
+    // (CLI11 only says that one is required).
+    const CLI::App* at = &app;
+    std::string path = "pourplan";
+    for (int i = 1; i < argc; ++i) {
+      const std::string word = argv[i];
+      if (word.empty() || word[0] == '-') break;
+      const auto subs = at->get_subcommands([](const CLI::App*) { return true; });
+      if (subs.empty()) break;
+      const CLI::App* next = nullptr;
+      for (const CLI::App* sub : subs)
+        if (sub->get_name() == word) next = sub;
+      if (next == nullptr) {
+        if (at->get_require_subcommand_min() == 0) break;
+        std::string names;
+        for (const CLI::App* sub : subs) names += (names.empty() ? "" : ", ") + sub->get_name();
+        std::fprintf(stderr, "pourplan: error: %s: unknown command '%s', expected one of: %s (see --help)\n",
+                     path.c_str(), word.c_str(), names.c_str());
+        return kExitBadInput;
+      }
+      at = next;
+      path += " " + word;
+    }
     std::fprintf(stderr, "pourplan: error: %s (see --help)\n", e.what());
     return kExitBadInput;
   }

@@ -154,6 +154,19 @@ TEST_F(CliTest, EverySubcommandAnswersHelp) {
   EXPECT_EQ(Pourplan("").code, 2);
 }
 
+TEST_F(CliTest, AnUnknownCommandIsNamedWithTheChoices) {
+  const CliRun top = Pourplan("frobnicate");
+  EXPECT_EQ(top.code, 2);
+  EXPECT_EQ(top.err,
+            "pourplan: error: pourplan: unknown command 'frobnicate', expected one of: tables, demo, robot, "
+            "simulate, plan, validate, bench, identify (see --help)\n");
+  const CliRun sub = Pourplan("tables frob");
+  EXPECT_EQ(sub.code, 2);
+  EXPECT_EQ(sub.err,
+            "pourplan: error: pourplan tables: unknown command 'frob', expected one of: build, query (see "
+            "--help)\n");
+}
+
 TEST_F(CliTest, RobotInfoAndForwardKinematics) {
   const std::string urdf = std::string(POURPLAN_DATA_DIR) + "/robots/panda_like.urdf";
   const CliRun info = Pourplan("robot info " + urdf);
