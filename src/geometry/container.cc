@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/format.h"
@@ -71,23 +72,15 @@ std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
                        "expected the lip at least " + FormatNumber(kMinContainerSize) +
                            " m above the bottom, found z = " + FormatNumber(p.back().y())};
   }
-  if (!std::isfinite(spec.wall_thickness) || !(spec.wall_thickness > 0.0)) {
-    return SpecProblem{"wall_thickness", -1,
-                       "expected a thickness > 0 m, found " + FormatNumber(spec.wall_thickness)};
-  }
-  if (spec.wall_thickness > kMaxWallThickness) {
-    return SpecProblem{"wall_thickness", -1,
-                       "expected a thickness of at most " + FormatNumber(kMaxWallThickness) + " m, found " +
-                           FormatNumber(spec.wall_thickness)};
-  }
-  if (!std::isfinite(spec.base_thickness) || !(spec.base_thickness > 0.0)) {
-    return SpecProblem{"base_thickness", -1,
-                       "expected a thickness > 0 m, found " + FormatNumber(spec.base_thickness)};
-  }
-  if (spec.base_thickness > kMaxWallThickness) {
-    return SpecProblem{"base_thickness", -1,
-                       "expected a thickness of at most " + FormatNumber(kMaxWallThickness) + " m, found " +
-                           FormatNumber(spec.base_thickness)};
+  for (const auto& [field, value] : {std::pair<const char*, double>{"wall_thickness", spec.wall_thickness},
+                                     std::pair<const char*, double>{"base_thickness", spec.base_thickness}}) {
+    if (!std::isfinite(value) || !(value > 0.0))
+      return SpecProblem{field, -1, "expected a thickness > 0 m, found " + FormatNumber(value)};
+    if (value > kMaxWallThickness) {
+      return SpecProblem{field, -1,
+                         "expected a thickness of at most " + FormatNumber(kMaxWallThickness) + " m, found " +
+                             FormatNumber(value)};
+    }
   }
   return std::nullopt;
 }

@@ -97,7 +97,8 @@ class InteriorPointQpSolver final : public QpSolver {
     // Mehrotra's balancing terms so that no product s_i z_i starts near zero. Warm starts do
     // not help an interior-point method: the previous solution lies on the boundary. The
     // planner's rows are in metres and radians and its duals are penalties of hundreds, so
-    // the fixed start s = 1, z = 1 it replaces spent half the iterations rescaling itself.
+    // the start it replaces (s = max(h - G x, 1), z scaled by |q|) spent half the iterations
+    // rescaling itself.
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n), s = Eigen::VectorXd::Ones(p), z = Eigen::VectorXd::Ones(p);
     if (p > 0 && factorize(Eigen::VectorXd::Ones(p))) {
       const Eigen::VectorXd x0 = solve(Gt * h - q);

@@ -30,8 +30,13 @@ YamlReader::YamlReader(std::filesystem::path path) : path_(std::move(path)) {
 // reader as an internal error.
 void YamlReader::CheckKeys(const YAML::Node& node, const std::string& key) const {
   if (node.IsSequence()) {
+    // Only maps and lists inside can hold keys: the long lists of numbers (a model's tables)
+    // cost no path strings.
     int i = 0;
-    for (const auto& item : node) CheckKeys(item, key + "[" + std::to_string(i++) + "]");
+    for (const auto& item : node) {
+      if (item.IsMap() || item.IsSequence()) CheckKeys(item, key + "[" + std::to_string(i) + "]");
+      ++i;
+    }
     return;
   }
   if (!node.IsMap()) return;
