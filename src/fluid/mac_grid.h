@@ -106,6 +106,27 @@ struct MacGrid {
         }
     return v;
   }
+  // Two face fields of component a at x through one stencil (FLIP's new and old velocity);
+  // each the same as Interpolate's.
+  void InterpolatePair(const std::vector<double>& f, const std::vector<double>& g, int a, const Eigen::Vector3d& x,
+                       double* fx, double* gx) const {
+    int i0[3];
+    double fr[3];
+    bool flat[3];
+    FaceStencil(a, x, i0, fr, flat);
+    double v = 0.0, u = 0.0;
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const double w = (di ? fr[0] : 1 - fr[0]) * (dj ? fr[1] : 1 - fr[1]) * (dk ? fr[2] : 1 - fr[2]);
+          if (w == 0.0) continue;
+          const std::size_t at = FaceIndex(a, i0[0] + di, i0[1] + dj, i0[2] + dk);
+          v += w * f[at];
+          u += w * g[at];
+        }
+    *fx = v;
+    *gx = u;
+  }
   // The gradient [1/m] of that interpolant of component a at x (what APIC carries per particle).
   Eigen::Vector3d InterpolateGradient(const std::vector<double>& f, int a, const Eigen::Vector3d& x) const {
     int i0[3];
@@ -127,9 +148,6 @@ struct MacGrid {
   }
   Eigen::Vector3d Velocity(const Eigen::Vector3d& x) const {
     return {Interpolate(face[0], 0, x), Interpolate(face[1], 1, x), Interpolate(face[2], 2, x)};
-  }
-  Eigen::Vector3d OldVelocity(const Eigen::Vector3d& x) const {
-    return {Interpolate(face_old[0], 0, x), Interpolate(face_old[1], 1, x), Interpolate(face_old[2], 2, x)};
   }
 };
 

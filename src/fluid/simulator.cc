@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -125,10 +126,16 @@ struct Simulator::Impl {
   std::vector<double> transfer_weight[3];  // scratch of TransferToGrid, kept between steps
   std::vector<int> extrapolate_stamp[3];   // scratch of Extrapolate
   int stamp_generation[3] = {0, 0, 0};
-  std::vector<std::pair<std::size_t, double>> constrained[3];  // scratch of ConstrainClosedFaces
+  // The closed faces (open fraction 0) of the active box, in index order, found by UpdateSolids;
+  // ConstrainClosedFaces' values for them.
+  std::vector<std::size_t> closed_faces[3];
+  std::vector<std::vector<std::size_t>> closed_by_layer[3];  // scratch of ComputeFaces: per z layer
+  std::vector<double> constrained[3];
   std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
   std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
   std::vector<int> cell_count;           // particles per cell after advection
+  std::vector<int> particle_cell_k;      // each live particle's cell along z, after advection
+  std::vector<double> nearest_sq;        // scratch of ComputeLiquidPhi: squared distance per cell
   double max_wall_speed = 0.0;           // over the motion [m/s]
   double speed_limit = 0.0;              // a particle faster than this is a blow-up [m/s]
   std::string failure;                   // why the run stopped (a blow-up); empty while it runs
@@ -184,21 +191,74 @@ struct Simulator::Impl {
       for (int j = r.lo[1]; j < r.hi[1]; ++j)
         for (int i = r.lo[0]; i < r.hi[0]; ++i) f(i, j, k);
   }
-  // The box around the live particles (after advection); what leaves it returns to defaults.
-  void UpdateActiveBox() {
-    int lo[3] = {grid.nx, grid.ny, grid.nz}, hi[3] = {0, 0, 0};
-    const int n[3] = {grid.nx, grid.ny, grid.nz};
-    bool any = false;
+  // f(k_begin, k_end) over slabs of cells [lo, hi) along z, in parallel, the slabs cut to
+  // hold about equal shares of the live particles (particle_cell_k). The scattering stages
+  // visit every particle in index order in each slab and write only the slab's own cells or
+  // faces, so each sum runs in the order of one serial pass: the result is the same for any
+  // split and thread count.
+  template <typename F>
+  void ForSlabs(int lo, int hi, F&& f) const {
+    if (hi <= lo) return;
+    const int slabs = std::min(hi - lo, 2 * tbb::this_task_arena::max_concurrency());
+    if (slabs <= 1) {
+      f(lo, hi);
+      return;
+    }
+    std::vector<long long> below(static_cast<std::size_t>(hi - lo) + 1, 0);
     for (std::size_t p = 0; p < x.size(); ++p) {
       if (!alive[p]) continue;
-      any = true;
-      const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx;
-      for (int d = 0; d < 3; ++d) {
-        const int c = std::clamp(static_cast<int>(std::floor(g[d])), 0, n[d] - 1);
-        lo[d] = std::min(lo[d], c);
-        hi[d] = std::max(hi[d], c + 1);
-      }
+      const int k = std::clamp(particle_cell_k[p], lo, hi - 1);
+      ++below[static_cast<std::size_t>(k - lo) + 1];
     }
+    for (std::size_t k = 1; k < below.size(); ++k) below[k] += below[k - 1];
+    std::vector<int> cut(static_cast<std::size_t>(slabs) + 1, lo);
+    cut.back() = hi;
+    for (int s = 1; s < slabs; ++s) {
+      const long long share = below.back() * s / slabs;
+      int k = cut[static_cast<std::size_t>(s) - 1] + 1;
+      while (k < hi - (slabs - s) && below[static_cast<std::size_t>(k - lo)] < share) ++k;
+      cut[static_cast<std::size_t>(s)] = k;
+    }
+    tbb::parallel_for(0, slabs, [&](int s) {
+      f(cut[static_cast<std::size_t>(s)], cut[static_cast<std::size_t>(s) + 1]);
+    });
+  }
+  // The box around the live particles (after advection); what leaves it returns to defaults.
+  void UpdateActiveBox() {
+    const int n[3] = {grid.nx, grid.ny, grid.nz};
+    // Each live particle's cell, and the box round them (a min/max: the same for any split).
+    particle_cell_k.resize(x.size());
+    struct Bounds {
+      int lo[3], hi[3];
+      bool any;
+    };
+    const Bounds none{{n[0], n[1], n[2]}, {0, 0, 0}, false};
+    const Bounds found = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, x.size(), 1024), none,
+        [&](const tbb::blocked_range<std::size_t>& range, Bounds b) {
+          for (std::size_t p = range.begin(); p != range.end(); ++p) {
+            if (!alive[p]) continue;
+            b.any = true;
+            const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx;
+            for (int d = 0; d < 3; ++d) {
+              const int c = std::clamp(static_cast<int>(std::floor(g[d])), 0, n[d] - 1);
+              b.lo[d] = std::min(b.lo[d], c);
+              b.hi[d] = std::max(b.hi[d], c + 1);
+            }
+            particle_cell_k[p] = std::clamp(static_cast<int>(std::floor(g[2])), 0, n[2] - 1);
+          }
+          return b;
+        },
+        [](Bounds a, const Bounds& b) {
+          for (int d = 0; d < 3; ++d) {
+            a.lo[d] = std::min(a.lo[d], b.lo[d]);
+            a.hi[d] = std::max(a.hi[d], b.hi[d]);
+          }
+          a.any = a.any || b.any;
+          return a;
+        });
+    int lo[3] = {found.lo[0], found.lo[1], found.lo[2]}, hi[3] = {found.hi[0], found.hi[1], found.hi[2]};
+    const bool any = found.any;
     const int margin = ActiveMargin();
     for (int d = 0; d < 3; ++d) {
       if (!any) {
@@ -367,9 +427,21 @@ struct Simulator::Impl {
       const Eigen::Vector3d start = x[p];
       const Eigen::Vector3d mid = start + 0.5 * dt * grid.Velocity(start);
       Eigen::Vector3d end = start + dt * grid.Velocity(mid);
-      // The fixed solids' node distances bound how near the path comes to any of them.
-      const bool far_from_fixed =
-          static_done && InterpolateNodes(static_node_phi, start) - grid.dx > (end - start).norm() + grid.dx;
+      // The node distances bound how near the path comes to a solid (the trilinear value is
+      // within 0.87 dx of a lower bound): the fixed solids', and all of them while those are
+      // for this step's start. Seen from a moving solid the particle starts where Carry puts
+      // it, at most the fastest wall's travel from `start` (twice the sampled fastest, for
+      // what the samples miss).
+      const double travel = (end - start).norm();
+      const bool nodes_now = static_done && solids_time == t0;
+      if (nodes_now &&
+          InterpolateNodes(grid.node_solid_phi, start) - grid.dx > travel + 2 * max_wall_speed * dt + grid.dx) {
+        // No path from any solid's view enters it, and the end lies outside every one.
+        x[p] = end;
+        if (!domain.contains(end)) alive[p] = 0;
+        return;
+      }
+      const bool far_from_fixed = static_done && InterpolateNodes(static_node_phi, start) - grid.dx > travel + grid.dx;
       for (std::size_t s = 0; s < solids.size(); ++s) {
         const Solid& solid = *solids[s];
         const double reach = (end - centres[s]).norm() - radii[s];
@@ -548,7 +620,13 @@ struct Simulator::Impl {
       return best;
     };
     const int b = (a + 1) % 3, c = (a + 2) % 3;
+    // The per-step pass (the one with velocities) lists the closed faces, layer by layer.
+    std::vector<std::vector<std::size_t>>& layers = closed_by_layer[a];
+    if (velocity != nullptr) layers.resize(static_cast<std::size_t>(faces.hi[2] - faces.lo[2]));
     tbb::parallel_for(faces.lo[2], faces.hi[2], [&](int k) {
+      std::vector<std::size_t>* closed =
+          velocity != nullptr ? &layers[static_cast<std::size_t>(k - faces.lo[2])] : nullptr;
+      if (closed != nullptr) closed->clear();
       for (int j = faces.lo[1]; j < faces.hi[1]; ++j)
         for (int i = faces.lo[0]; i < faces.hi[0]; ++i) {
           const int n[3] = {i, j, k};
@@ -565,6 +643,7 @@ struct Simulator::Impl {
             if (std::min(std::min(m0, m1), std::min(m2, m3)) >= 2 * grid.dx) {
               (*weight)[f] = static_face_weight[a][f];
               if (velocity != nullptr) (*velocity)[f] = 0.0;  // fixed solids do not move
+              if (closed != nullptr && (*weight)[f] <= 0) closed->push_back(f);
               continue;
             }
           }
@@ -595,6 +674,7 @@ struct Simulator::Impl {
           if (open < 1e-3) open = 0.0;
           (*weight)[f] = open;
           if (velocity == nullptr) continue;
+          if (open <= 0) closed->push_back(f);
           (*velocity)[f] = 0.0;
           if (open < 1.0) {
             if (which < 0) distance(centre, &which);
@@ -603,6 +683,10 @@ struct Simulator::Impl {
           // The domain's walls are open: liquid leaving it is counted as spilled.
         }
     });
+    if (velocity != nullptr) {
+      closed_faces[a].clear();
+      for (const auto& layer : layers) closed_faces[a].insert(closed_faces[a].end(), layer.begin(), layer.end());
+    }
   }
 
   // Particle velocities to the faces (trilinear weights); faces no particle reaches are
@@ -610,56 +694,100 @@ struct Simulator::Impl {
   // particles in index order, so the result does not depend on the thread count.
   void TransferToGrid() {
     const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
-    tbb::parallel_for(0, 3, [&](int a) {
-      std::vector<double>& sum = grid.face[a];
-      std::vector<double>& weight = transfer_weight[a];
-      weight.resize(grid.FaceCount(a), 0.0);
-      const Range3 faces = FaceRange(a);
-      ForEach(faces, [&](int i, int j, int k) {
-        const std::size_t f = grid.FaceIndex(a, i, j, k);
-        sum[f] = 0.0;
-        weight[f] = 0.0;
-      });
-      const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1), fz = grid.FaceDim(a, 2);
+    for (int a = 0; a < 3; ++a) transfer_weight[a].resize(grid.FaceCount(a), 0.0);
+    // In slabs along z, the three components together (ForSlabs: every face sums its
+    // particles in index order). Faces of every component lie in the cells' z range but for
+    // the top layer of z faces, which the last slab takes.
+    const Range3 faces[3] = {FaceRange(0), FaceRange(1), FaceRange(2)};
+    const int top = faces[2].hi[2];
+    ForSlabs(faces[0].lo[2], faces[0].hi[2], [&](int kb, int ke) {
+      const bool last = ke == faces[0].hi[2];
+      int k_lo[3], k_hi[3], dim[3][3];
+      for (int a = 0; a < 3; ++a) {
+        k_lo[a] = kb;
+        k_hi[a] = a == 2 && last ? top : ke;
+        for (int d = 0; d < 3; ++d) dim[a][d] = grid.FaceDim(a, d);
+        Range3 slab = faces[a];
+        slab.lo[2] = k_lo[a];
+        slab.hi[2] = k_hi[a];
+        ForEach(slab, [&](int i, int j, int k) {
+          const std::size_t f = grid.FaceIndex(a, i, j, k);
+          grid.face[a][f] = 0.0;
+          transfer_weight[a][f] = 0.0;
+        });
+      }
       for (std::size_t p = 0; p < x.size(); ++p) {
         if (!alive[p]) continue;
-        Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx - Eigen::Vector3d(0.5, 0.5, 0.5);
-        g[a] += 0.5;
-        int i0[3];
-        double fr[3];
-        for (int d = 0; d < 3; ++d) {
-          i0[d] = static_cast<int>(std::floor(g[d]));
-          fr[d] = g[d] - i0[d];
-        }
-        const double va = v[p][a];
-        // APIC: the particle's velocity at the face, v + c (x_face - x_p); FLIP: v.
-        const Eigen::Vector3d ca =
-            apic ? Eigen::Vector3d(grid.dx * affine[p].row(a).transpose()) : Eigen::Vector3d::Zero();
-        for (int dk = 0; dk < 2; ++dk) {
-          const int kk = i0[2] + dk;
-          if (kk < 0 || kk >= fz) continue;
-          const double wk = dk ? fr[2] : 1 - fr[2];
-          for (int dj = 0; dj < 2; ++dj) {
-            const int jj = i0[1] + dj;
-            if (jj < 0 || jj >= fy) continue;
-            const double wjk = wk * (dj ? fr[1] : 1 - fr[1]);
-            for (int di = 0; di < 2; ++di) {
-              const int ii = i0[0] + di;
-              if (ii < 0 || ii >= fx) continue;
-              const double w = wjk * (di ? fr[0] : 1 - fr[0]);
-              const std::size_t f = grid.FaceIndex(a, ii, jj, kk);
-              sum[f] += w * (va + ca.x() * (di - fr[0]) + ca.y() * (dj - fr[1]) + ca.z() * (dk - fr[2]));
-              weight[f] += w;
+        // Every stencil's faces along z lie within a cell of the particle's own.
+        const int pk = particle_cell_k[p];
+        if (pk + 2 < kb || pk - 1 >= k_hi[2]) continue;
+        const Eigen::Vector3d base = (x[p] - grid.origin) / grid.dx - Eigen::Vector3d(0.5, 0.5, 0.5);
+        for (int a = 0; a < 3; ++a) {
+          std::vector<double>& sum = grid.face[a];
+          std::vector<double>& weight = transfer_weight[a];
+          Eigen::Vector3d g = base;
+          g[a] += 0.5;
+          int i0[3];
+          double fr[3];
+          for (int d = 0; d < 3; ++d) {
+            i0[d] = static_cast<int>(std::floor(g[d]));
+            fr[d] = g[d] - i0[d];
+          }
+          if (i0[2] + 1 < k_lo[a] || i0[2] >= k_hi[a]) continue;
+          const double va = v[p][a];
+          // APIC: the particle's velocity at the face, v + c (x_face - x_p); FLIP: v.
+          const Eigen::Vector3d ca =
+              apic ? Eigen::Vector3d(grid.dx * affine[p].row(a).transpose()) : Eigen::Vector3d::Zero();
+          if (i0[0] >= 0 && i0[0] + 1 < dim[a][0] && i0[1] >= 0 && i0[1] + 1 < dim[a][1]) {
+            // The usual case, the stencil inside the grid across: no bounds to test but z's.
+            const double wx[2] = {1 - fr[0], fr[0]}, wy[2] = {1 - fr[1], fr[1]}, wz[2] = {1 - fr[2], fr[2]};
+            for (int dk = 0; dk < 2; ++dk) {
+              const int kk = i0[2] + dk;
+              if (kk < k_lo[a] || kk >= k_hi[a]) continue;
+              for (int dj = 0; dj < 2; ++dj) {
+                const double wjk = wz[dk] * wy[dj];
+                const std::size_t row = grid.FaceIndex(a, i0[0], i0[1] + dj, kk);
+                for (int di = 0; di < 2; ++di) {
+                  const double w = wjk * wx[di];
+                  sum[row + static_cast<std::size_t>(di)] +=
+                      w * (va + ca.x() * (di - fr[0]) + ca.y() * (dj - fr[1]) + ca.z() * (dk - fr[2]));
+                  weight[row + static_cast<std::size_t>(di)] += w;
+                }
+              }
+            }
+            continue;
+          }
+          for (int dk = 0; dk < 2; ++dk) {
+            const int kk = i0[2] + dk;
+            if (kk < k_lo[a] || kk >= k_hi[a]) continue;
+            const double wk = dk ? fr[2] : 1 - fr[2];
+            for (int dj = 0; dj < 2; ++dj) {
+              const int jj = i0[1] + dj;
+              if (jj < 0 || jj >= dim[a][1]) continue;
+              const double wjk = wk * (dj ? fr[1] : 1 - fr[1]);
+              for (int di = 0; di < 2; ++di) {
+                const int ii = i0[0] + di;
+                if (ii < 0 || ii >= dim[a][0]) continue;
+                const double w = wjk * (di ? fr[0] : 1 - fr[0]);
+                const std::size_t f = grid.FaceIndex(a, ii, jj, kk);
+                sum[f] += w * (va + ca.x() * (di - fr[0]) + ca.y() * (dj - fr[1]) + ca.z() * (dk - fr[2]));
+                weight[f] += w;
+              }
             }
           }
         }
       }
-      std::vector<char>& valid = grid.face_valid[a];
-      ForEach(faces, [&](int i, int j, int k) {
-        const std::size_t f = grid.FaceIndex(a, i, j, k);
-        valid[f] = weight[f] > 1e-9;
-        sum[f] = valid[f] ? sum[f] / weight[f] : 0.0;
-      });
+      for (int a = 0; a < 3; ++a) {
+        Range3 slab = faces[a];
+        slab.lo[2] = k_lo[a];
+        slab.hi[2] = k_hi[a];
+        std::vector<char>& valid = grid.face_valid[a];
+        ForEach(slab, [&](int i, int j, int k) {
+          const std::size_t f = grid.FaceIndex(a, i, j, k);
+          valid[f] = transfer_weight[a][f] > 1e-9;
+          grid.face[a][f] = valid[f] ? grid.face[a][f] / transfer_weight[a][f] : 0.0;
+        });
+      }
     });
     Extrapolate(2);
     for (int a = 0; a < 3; ++a)
@@ -686,29 +814,55 @@ struct Simulator::Impl {
   // liquid to the air outside the container through the wall cells.
   void ComputeLiquidPhi() {
     const double r = 1.01 * grid.dx * std::sqrt(3.0) / 2.0;
+    const double far = 3 * grid.dx;
     cell_count.resize(grid.liquid_phi.size(), 0);
-    ForEach(CellRange(), [&](int i, int j, int k) {
-      const std::size_t c = grid.CellIndex(i, j, k);
-      grid.liquid_phi[c] = 3 * grid.dx;
-      cell_count[c] = 0;
-    });
-    for (std::size_t p = 0; p < x.size(); ++p) {
-      if (!alive[p]) continue;
-      const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx - Eigen::Vector3d(0.5, 0.5, 0.5);
-      const int ci = static_cast<int>(std::floor(g.x())), cj = static_cast<int>(std::floor(g.y())),
-                ck = static_cast<int>(std::floor(g.z()));
-      const int hi = static_cast<int>(std::floor(g.x() + 0.5)),
-                hj = static_cast<int>(std::floor(g.y() + 0.5)),
-                hk = static_cast<int>(std::floor(g.z() + 0.5));
-      if (hi >= 0 && hj >= 0 && hk >= 0 && hi < grid.nx && hj < grid.ny && hk < grid.nz)
-        ++cell_count[grid.CellIndex(hi, hj, hk)];
-      for (int k = std::max(0, ck - 1); k <= std::min(grid.nz - 1, ck + 2); ++k)
-        for (int j = std::max(0, cj - 1); j <= std::min(grid.ny - 1, cj + 2); ++j)
-          for (int i = std::max(0, ci - 1); i <= std::min(grid.nx - 1, ci + 2); ++i) {
-            double& phi = grid.liquid_phi[grid.CellIndex(i, j, k)];
-            phi = std::min(phi, (x[p] - grid.CellCentre(i, j, k)).norm() - r);
+    nearest_sq.resize(grid.liquid_phi.size(), 0.0);
+    const Range3 cells = CellRange();
+    // min over particles of (|x - c| - r) is sqrt(min |x - c|^2) - r: one root per cell, and
+    // a min, so the same in any order.
+    ForSlabs(cells.lo[2], cells.hi[2], [&](int kb, int ke) {
+      Range3 slab = cells;
+      slab.lo[2] = kb;
+      slab.hi[2] = ke;
+      ForEach(slab, [&](int i, int j, int k) {
+        const std::size_t c = grid.CellIndex(i, j, k);
+        nearest_sq[c] = kFar;
+        cell_count[c] = 0;
+      });
+      for (std::size_t p = 0; p < x.size(); ++p) {
+        if (!alive[p]) continue;
+        const int pk = particle_cell_k[p];
+        if (pk + 2 < kb || pk - 2 >= ke) continue;
+        const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx - Eigen::Vector3d(0.5, 0.5, 0.5);
+        const int ci = static_cast<int>(std::floor(g.x())), cj = static_cast<int>(std::floor(g.y())),
+                  ck = static_cast<int>(std::floor(g.z()));
+        const int hi = static_cast<int>(std::floor(g.x() + 0.5)),
+                  hj = static_cast<int>(std::floor(g.y() + 0.5)),
+                  hk = static_cast<int>(std::floor(g.z() + 0.5));
+        if (hi >= 0 && hj >= 0 && hk >= kb && hi < grid.nx && hj < grid.ny && hk < ke)
+          ++cell_count[grid.CellIndex(hi, hj, hk)];
+        // Squared offsets to the centres of cells c - 1 .. c + 2 along each axis, summed per
+        // cell in the order (x + y) + z that |x - centre|^2 takes.
+        double e[3][4];
+        const int c0[3] = {ci - 1, cj - 1, ck - 1};
+        for (int d = 0; d < 3; ++d)
+          for (int t = 0; t < 4; ++t) {
+            const double o = x[p][d] - (grid.origin[d] + grid.dx * (static_cast<double>(c0[d] + t) + 0.5));
+            e[d][t] = o * o;
           }
-    }
+        const int i_lo = std::max(0, ci - 1), i_hi = std::min(grid.nx - 1, ci + 2);
+        for (int k = std::max(kb, ck - 1); k <= std::min(ke - 1, ck + 2); ++k)
+          for (int j = std::max(0, cj - 1); j <= std::min(grid.ny - 1, cj + 2); ++j) {
+            double* row = &nearest_sq[grid.CellIndex(0, j, k)];
+            const double ey = e[1][j - c0[1]], ez = e[2][k - c0[2]];
+            for (int i = i_lo; i <= i_hi; ++i) row[i] = std::min(row[i], (e[0][i - c0[0]] + ey) + ez);
+          }
+      }
+      ForEach(slab, [&](int i, int j, int k) {
+        const std::size_t c = grid.CellIndex(i, j, k);
+        grid.liquid_phi[c] = nearest_sq[c] < kFar ? std::min(far, std::sqrt(nearest_sq[c]) - r) : far;
+      });
+    });
   }
 
   // How densely the particles fill the liquid's interior, relative to the seeding density: the
@@ -1004,49 +1158,44 @@ struct Simulator::Impl {
         static_normal[a].resize(grid.FaceCount(a));
       }
     }
+    // Every value is found from the velocities as they were, then written.
     for (int a = 0; a < 3; ++a) {
-      std::vector<std::pair<std::size_t, double>>& out = constrained[a];
-      out.clear();
-      const int fx = grid.FaceDim(a, 0), fy = grid.FaceDim(a, 1);
-      ForEach(FaceRange(a), [&](int i, int j, int k) {
-        const std::size_t f = grid.FaceIndex(a, i, j, k);
-        if (grid.face_weight[a][f] > 0) return;
+      const std::vector<std::size_t>& list = closed_faces[a];
+      std::vector<double>& out = constrained[a];
+      out.resize(list.size());
+      const std::size_t fx = static_cast<std::size_t>(grid.FaceDim(a, 0)),
+                        fy = static_cast<std::size_t>(grid.FaceDim(a, 1));
+      tbb::parallel_for(std::size_t{0}, list.size(), [&](std::size_t q) {
+        const std::size_t f = list[q];
         if (!grid.face_valid[a][f] || !options.free_slip) {
-          out.emplace_back(f, grid.face_solid[a][f]);
+          out[q] = grid.face_solid[a][f];
           return;
         }
-        out.emplace_back(f, 0.0);
-      });
-      tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t q) {
-        const std::size_t f = out[q].first;
-        if (!grid.face_valid[a][f] || !options.free_slip) return;
-        const int i = static_cast<int>(f % static_cast<std::size_t>(fx));
-        const int j = static_cast<int>((f / static_cast<std::size_t>(fx)) % static_cast<std::size_t>(fy));
-        const int k = static_cast<int>(f / (static_cast<std::size_t>(fx) * static_cast<std::size_t>(fy)));
+        const int i = static_cast<int>(f % fx), j = static_cast<int>((f / fx) % fy),
+                  k = static_cast<int>(f / (fx * fy));
         const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
-        Eigen::Vector3d wall = Eigen::Vector3d::Zero(), n;
+        Eigen::Vector3d wall = Eigen::Vector3d::Zero(), normal;
         if (!NearMovingSolid(a, i, j, k)) {
           // Only fixed solids here: their wall does not move and its normal is kept.
           if (!static_normal_ready[a][f]) {
             static_normal[a][f] = SolidGradient(p, time);
             static_normal_ready[a][f] = 1;
           }
-          n = static_normal[a][f];
+          normal = static_normal[a][f];
         } else {
           int which = -1;
           SolidDistance(p, time, &which);
           wall = solids[static_cast<std::size_t>(std::max(0, which))]->Velocity(p, time);
-          n = SolidGradient(p, time);  // out of the solid
+          normal = SolidGradient(p, time);  // out of the solid
         }
         Eigen::Vector3d rel = grid.Velocity(p) - wall;
-        const double into = rel.dot(n);
-        if (into < 0) rel -= into * n;
-        out[q].second = wall[a] + rel[a];
+        const double into = rel.dot(normal);
+        if (into < 0) rel -= into * normal;
+        out[q] = wall[a] + rel[a];
       });
     }
-    for (int a = 0; a < 3; ++a) {
-      for (const auto& [f, value] : constrained[a]) grid.face[a][f] = value;
-    }
+    for (int a = 0; a < 3; ++a)
+      for (std::size_t q = 0; q < closed_faces[a].size(); ++q) grid.face[a][closed_faces[a][q]] = constrained[a][q];
   }
 
   void TransferToParticles() {
@@ -1064,8 +1213,8 @@ struct Simulator::Impl {
     const double alpha = options.flip_ratio;
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
-      const Eigen::Vector3d u_new = grid.Velocity(x[p]);
-      const Eigen::Vector3d u_old = grid.OldVelocity(x[p]);
+      Eigen::Vector3d u_new, u_old;
+      for (int a = 0; a < 3; ++a) grid.InterpolatePair(grid.face[a], grid.face_old[a], a, x[p], &u_new[a], &u_old[a]);
       v[p] = (1 - alpha) * u_new + alpha * (v[p] + u_new - u_old);
     });
   }
