@@ -122,6 +122,10 @@ struct Simulator::Impl {
   std::vector<char> in_source;          // at the end of the last step
   std::vector<char> in_solid;
   std::vector<char> now_in_source;  // scratch of Step
+  // The grid velocity at each particle as the last TransferToParticles found it: where the
+  // next advection starts (nothing moves a particle or changes the grid in between).
+  std::vector<Eigen::Vector3d> grid_v;
+  bool grid_v_ready = false;
   std::mt19937 rng;
   std::vector<double> transfer_weight[3];  // scratch of TransferToGrid, kept between steps
   std::vector<int> extrapolate_stamp[3];   // scratch of Extrapolate
@@ -131,6 +135,10 @@ struct Simulator::Impl {
   std::vector<std::size_t> closed_faces[3];
   std::vector<std::vector<std::size_t>> closed_by_layer[3];  // scratch of ComputeFaces: per z layer
   std::vector<double> constrained[3];
+  // Per closed face, the wall's velocity and normal at this step's time: both calls of a step
+  // ask for the same ones (0: not yet asked since UpdateSolids).
+  std::vector<char> closed_ready[3];
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> closed_wall[3];
   std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
   std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
   std::vector<int> cell_count;           // particles per cell after advection
@@ -394,6 +402,7 @@ struct Simulator::Impl {
     particle_volume = std::pow(grid.dx, 3) / per_cell;
     std::uniform_real_distribution<double> jitter(0.0, 1.0);
     int added = 0;
+    grid_v_ready = false;
     for (int k = 0; k < grid.nz; ++k)
       for (int j = 0; j < grid.ny; ++j)
         for (int i = 0; i < grid.nx; ++i)
@@ -425,7 +434,7 @@ struct Simulator::Impl {
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
       const Eigen::Vector3d start = x[p];
-      const Eigen::Vector3d mid = start + 0.5 * dt * grid.Velocity(start);
+      const Eigen::Vector3d mid = start + 0.5 * dt * (grid_v_ready ? grid_v[p] : grid.Velocity(start));
       Eigen::Vector3d end = start + dt * grid.Velocity(mid);
       // The node distances bound how near the path comes to a solid (the trilinear value is
       // within 0.87 dx of a lower bound): the fixed solids', and all of them while those are
@@ -627,19 +636,20 @@ struct Simulator::Impl {
       std::vector<std::size_t>* closed =
           velocity != nullptr ? &layers[static_cast<std::size_t>(k - faces.lo[2])] : nullptr;
       if (closed != nullptr) closed->clear();
+      // A face's corners: its node (i, j, k) and the nodes one along b, along b and c, along c.
+      const std::size_t stride[3] = {1, static_cast<std::size_t>(grid.nx) + 1,
+                                     (static_cast<std::size_t>(grid.nx) + 1) * (static_cast<std::size_t>(grid.ny) + 1)};
+      const std::size_t off[4] = {0, stride[b], stride[b] + stride[c], stride[c]};
       for (int j = faces.lo[1]; j < faces.hi[1]; ++j)
         for (int i = faces.lo[0]; i < faces.hi[0]; ++i) {
-          const int n[3] = {i, j, k};
-          auto corner = [&](const std::vector<double>& phi, int db, int dc) {
-            int m[3] = {n[0], n[1], n[2]};
-            m[b] += db;
-            m[c] += dc;
-            return phi[grid.NodeIndex(m[0], m[1], m[2])];
+          const std::size_t node = grid.NodeIndex(i, j, k);
+          auto corner = [&](const std::vector<double>& phi, int which_corner) {
+            return phi[node + off[which_corner]];
           };
           const std::size_t f = grid.FaceIndex(a, i, j, k);
           if (moving_phi != nullptr) {
-            const double m0 = corner(*moving_phi, 0, 0), m1 = corner(*moving_phi, 1, 0),
-                         m2 = corner(*moving_phi, 1, 1), m3 = corner(*moving_phi, 0, 1);
+            const double m0 = corner(*moving_phi, 0), m1 = corner(*moving_phi, 1), m2 = corner(*moving_phi, 2),
+                         m3 = corner(*moving_phi, 3);
             if (std::min(std::min(m0, m1), std::min(m2, m3)) >= 2 * grid.dx) {
               (*weight)[f] = static_face_weight[a][f];
               if (velocity != nullptr) (*velocity)[f] = 0.0;  // fixed solids do not move
@@ -648,8 +658,7 @@ struct Simulator::Impl {
             }
           }
           const std::vector<double>& phi = grid.node_solid_phi;
-          const double c0 = corner(phi, 0, 0), c1 = corner(phi, 1, 0), c2 = corner(phi, 1, 1),
-                       c3 = corner(phi, 0, 1);
+          const double c0 = corner(phi, 0), c1 = corner(phi, 1), c2 = corner(phi, 2), c3 = corner(phi, 3);
           double open = 1.0 - SquareInside(c0, c1, c2, c3);
           const Eigen::Vector3d centre = grid.FacePosition(a, i, j, k);
           int which = -1;  // the solid nearest the face's centre, once asked
@@ -686,6 +695,8 @@ struct Simulator::Impl {
     if (velocity != nullptr) {
       closed_faces[a].clear();
       for (const auto& layer : layers) closed_faces[a].insert(closed_faces[a].end(), layer.begin(), layer.end());
+      closed_ready[a].assign(closed_faces[a].size(), 0);
+      closed_wall[a].resize(closed_faces[a].size());
     }
   }
 
@@ -1183,10 +1194,16 @@ struct Simulator::Impl {
           }
           normal = static_normal[a][f];
         } else {
-          int which = -1;
-          SolidDistance(p, time, &which);
-          wall = solids[static_cast<std::size_t>(std::max(0, which))]->Velocity(p, time);
-          normal = SolidGradient(p, time);  // out of the solid
+          auto& [wall_velocity, wall_normal] = closed_wall[a][q];
+          if (!closed_ready[a][q]) {
+            int which = -1;
+            SolidDistance(p, time, &which);
+            wall_velocity = solids[static_cast<std::size_t>(std::max(0, which))]->Velocity(p, time);
+            wall_normal = SolidGradient(p, time);  // out of the solid
+            closed_ready[a][q] = 1;
+          }
+          wall = wall_velocity;
+          normal = wall_normal;
         }
         Eigen::Vector3d rel = grid.Velocity(p) - wall;
         const double into = rel.dot(normal);
@@ -1199,12 +1216,14 @@ struct Simulator::Impl {
   }
 
   void TransferToParticles() {
+    grid_v.resize(x.size());
+    grid_v_ready = true;
     if (options.transfer == SimulatorOptions::Transfer::kApic) {
       // APIC: the grid's velocity and its gradient at the particle (that of the trilinear
       // interpolant, which for multilinear weights is APIC's affine part).
       tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
         if (!alive[p]) return;
-        v[p] = grid.Velocity(x[p]);
+        v[p] = grid_v[p] = grid.Velocity(x[p]);
         for (int a = 0; a < 3; ++a)
           affine[p].row(a) = grid.InterpolateGradient(grid.face[a], a, x[p]).transpose();
       });
@@ -1215,6 +1234,7 @@ struct Simulator::Impl {
       if (!alive[p]) return;
       Eigen::Vector3d u_new, u_old;
       for (int a = 0; a < 3; ++a) grid.InterpolatePair(grid.face[a], grid.face_old[a], a, x[p], &u_new[a], &u_old[a]);
+      grid_v[p] = u_new;
       v[p] = (1 - alpha) * u_new + alpha * (v[p] + u_new - u_old);
     });
   }
