@@ -1,10 +1,13 @@
 // The simulator's convergence benchmark (issue: full simulator): a 300 ml cylinder pour,
 // tilted 0 -> 120 deg about the lip over 3 s and held 1 s, into the built-in bowl below the
-// lip, at several cell sizes. Reports steps, ms per step, the share of pressure and
-// transfers, wall time, and the final fractions (left in the cup, in the bowl, elsewhere).
-// Run: make bench-sim (writes bench/results/simulator.json). Slow: minutes.
+// lip, at several cell sizes (and, as a measured lever, a larger CFL number). Reports steps,
+// ms per step, each stage's share of the step's wall time, the mean pressure iterations, wall
+// time, and the final fractions (left in the cup, in the bowl, elsewhere).
+// Run: make bench-sim (writes bench/results/simulator.json). Slow: about ten minutes.
 
 #include <benchmark/benchmark.h>
+
+#include <chrono>
 
 #include "pourplan/common/math.h"
 #include "pourplan/fluid/simulator.h"
@@ -16,38 +19,53 @@ using namespace pourplan;
 
 void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
+  const double cfl = static_cast<double>(state.range(1)) * 0.1;
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
   const geometry::Container bowl = scene::LoadContainerArgument("bowl");
   for (auto _ : state) {
     const fluid::TiltMotion motion = fluid::MakeTiltMotion(c, DegToRad(120), 3.0, fluid::TiltPivot::kLip, dx);
     // The bowl's rim 2 cm below the cup's base, its axis 2 cm beyond the lip (x = 0.04 m).
     const Eigen::Isometry3d bowl_pose(Eigen::Translation3d(0.06, 0.0, -0.02 - bowl.height()));
-    auto target = std::make_shared<fluid::ContainerSolid>("bowl", bowl, fluid::PoseTrajectory::Constant(bowl_pose));
+    auto target =
+        std::make_shared<fluid::ContainerSolid>("bowl", bowl, fluid::PoseTrajectory::Constant(bowl_pose));
     Eigen::AlignedBox3d domain = motion.domain;
     const double rb = bowl.max_outer_radius() + 3 * dx;
     domain.extend(bowl_pose * Eigen::Vector3d(-rb, -rb, -bowl.spec().base_thickness - 3 * dx));
     domain.extend(bowl_pose * Eigen::Vector3d(rb, rb, bowl.height()));
     fluid::SimulatorOptions o;
     o.dx = dx;
-    fluid::Simulator sim(o, domain, std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory), target,
-                         {});
+    o.cfl = cfl;
+    fluid::Simulator sim(o, domain, std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory),
+                         target, {});
     const double seeded = sim.FillSource(300e-6);
     int steps = 0;
-    double pressure = 0, transfer = 0, total = 0;
+    long long pcg = 0;
+    double advect = 0, solids = 0, transfer = 0, pressure = 0, correct = 0, wall = 0;
     fluid::StepReport r;
     while (sim.time() < 4.0 - 1e-9) {
+      const auto t0 = std::chrono::steady_clock::now();
       r = sim.Step(4.0 - sim.time());
+      wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++steps;
-      pressure += r.seconds_pressure;
+      pcg += r.pressure_iterations;
+      advect += r.seconds_advect;
+      solids += r.seconds_solids;
       transfer += r.seconds_transfer;
-      total += r.seconds_advect + r.seconds_solids + r.seconds_transfer + r.seconds_pressure;
+      pressure += r.seconds_pressure;
+      correct += r.seconds_correct;
     }
+    state.counters["cfl"] = cfl;
     state.counters["steps"] = steps;
     state.counters["particles"] = r.counts.total;
     state.counters["seeded_ml"] = seeded * 1e6;
-    state.counters["ms_per_step"] = 1e3 * total / steps;
-    state.counters["pressure_share"] = pressure / total;
-    state.counters["transfer_share"] = transfer / total;
+    state.counters["ms_per_step"] = 1e3 * wall / steps;
+    state.counters["pcg_iterations_per_step"] = static_cast<double>(pcg) / steps;
+    state.counters["advect_share"] = advect / wall;
+    state.counters["solids_share"] = solids / wall;
+    state.counters["transfer_share"] = transfer / wall;
+    state.counters["pressure_share"] = pressure / wall;
+    state.counters["correct_share"] = correct / wall;
+    state.counters["other_share"] = (wall - advect - solids - transfer - pressure - correct) / wall;
     state.counters["left_in_source"] = static_cast<double>(r.counts.in_source) / r.counts.total;
     state.counters["in_target"] = static_cast<double>(r.counts.in_target) / r.counts.total;
     state.counters["spilled_or_in_flight"] =
@@ -55,8 +73,18 @@ void BM_CylinderPour(benchmark::State& state) {
     state.counters["in_solid"] = r.counts.in_solid;
   }
 }
-// dx in units of 0.1 mm: 5, 4 and 2.5 mm (the last takes minutes).
-BENCHMARK(BM_CylinderPour)->Arg(50)->Arg(40)->Arg(25)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+// dx in units of 0.1 mm (5, 4 and 2.5 mm; the last takes minutes) and the CFL number in
+// tenths: the default 1, then 3 at 5 and 2.5 mm (a lever measured, not the default:
+// docs/fluid.md).
+BENCHMARK(BM_CylinderPour)
+    ->Args({50, 10})
+    ->Args({40, 10})
+    ->Args({25, 10})
+    ->Args({50, 30})
+    ->Args({25, 30})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -108,8 +108,8 @@ struct MacGrid {
   }
   // Two face fields of component a at x through one stencil (FLIP's new and old velocity);
   // each the same as Interpolate's.
-  void InterpolatePair(const std::vector<double>& f, const std::vector<double>& g, int a, const Eigen::Vector3d& x,
-                       double* fx, double* gx) const {
+  void InterpolatePair(const std::vector<double>& f, const std::vector<double>& g, int a,
+                       const Eigen::Vector3d& x, double* fx, double* gx) const {
     int i0[3];
     double fr[3];
     bool flat[3];

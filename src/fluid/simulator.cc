@@ -139,14 +139,15 @@ struct Simulator::Impl {
   // ask for the same ones (0: not yet asked since UpdateSolids).
   std::vector<char> closed_ready[3];
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> closed_wall[3];
-  std::vector<int> project_row;          // scratch of Project: unknown of each cell or -1
-  std::vector<std::size_t> project_wet;  // scratch of Project: cells with liquid_phi < 0
-  std::vector<int> cell_count;           // particles per cell after advection
-  std::vector<int> particle_cell_k;      // each live particle's cell along z, after advection
-  std::vector<double> nearest_sq;        // scratch of ComputeLiquidPhi: squared distance per cell
-  double max_wall_speed = 0.0;           // over the motion [m/s]
-  double speed_limit = 0.0;              // a particle faster than this is a blow-up [m/s]
-  std::string failure;                   // why the run stopped (a blow-up); empty while it runs
+  std::vector<int> project_row;                        // scratch of Project: unknown of each cell or -1
+  std::vector<std::size_t> project_wet;                // scratch of Project: cells with liquid_phi < 0
+  std::vector<std::vector<std::size_t>> wet_by_layer;  // scratch of Project: those per z layer
+  std::vector<int> cell_count;                         // particles per cell after advection
+  std::vector<int> particle_cell_k;                    // each live particle's cell along z, after advection
+  std::vector<double> nearest_sq;  // scratch of ComputeLiquidPhi: squared distance per cell
+  double max_wall_speed = 0.0;     // over the motion [m/s]
+  double speed_limit = 0.0;        // a particle faster than this is a blow-up [m/s]
+  std::string failure;             // why the run stopped (a blow-up); empty while it runs
   // UpdateSolids: the fixed solids' node distances and face fractions, made once.
   bool static_done = false;
   double solids_time = -1e300;               // the time grid.node_solid_phi is for
@@ -199,6 +200,15 @@ struct Simulator::Impl {
       for (int j = r.lo[1]; j < r.hi[1]; ++j)
         for (int i = r.lo[0]; i < r.hi[0]; ++i) f(i, j, k);
   }
+  // f(i, j, k) over r, the z layers in parallel: for work where each point writes only its own.
+  template <typename F>
+  static void ParallelForEach(const Range3& r, F&& f) {
+    if (r.Empty()) return;
+    tbb::parallel_for(r.lo[2], r.hi[2], [&](int k) {
+      for (int j = r.lo[1]; j < r.hi[1]; ++j)
+        for (int i = r.lo[0]; i < r.hi[0]; ++i) f(i, j, k);
+    });
+  }
   // f(k_begin, k_end) over slabs of cells [lo, hi) along z, in parallel, the slabs cut to
   // hold about equal shares of the live particles (particle_cell_k). The scattering stages
   // visit every particle in index order in each slab and write only the slab's own cells or
@@ -227,9 +237,8 @@ struct Simulator::Impl {
       while (k < hi - (slabs - s) && below[static_cast<std::size_t>(k - lo)] < share) ++k;
       cut[static_cast<std::size_t>(s)] = k;
     }
-    tbb::parallel_for(0, slabs, [&](int s) {
-      f(cut[static_cast<std::size_t>(s)], cut[static_cast<std::size_t>(s) + 1]);
-    });
+    tbb::parallel_for(
+        0, slabs, [&](int s) { f(cut[static_cast<std::size_t>(s)], cut[static_cast<std::size_t>(s) + 1]); });
   }
   // The box around the live particles (after advection); what leaves it returns to defaults.
   void UpdateActiveBox() {
@@ -443,14 +452,15 @@ struct Simulator::Impl {
       // what the samples miss).
       const double travel = (end - start).norm();
       const bool nodes_now = static_done && solids_time == t0;
-      if (nodes_now &&
-          InterpolateNodes(grid.node_solid_phi, start) - grid.dx > travel + 2 * max_wall_speed * dt + grid.dx) {
+      if (nodes_now && InterpolateNodes(grid.node_solid_phi, start) - grid.dx >
+                           travel + 2 * max_wall_speed * dt + grid.dx) {
         // No path from any solid's view enters it, and the end lies outside every one.
         x[p] = end;
         if (!domain.contains(end)) alive[p] = 0;
         return;
       }
-      const bool far_from_fixed = static_done && InterpolateNodes(static_node_phi, start) - grid.dx > travel + grid.dx;
+      const bool far_from_fixed =
+          static_done && InterpolateNodes(static_node_phi, start) - grid.dx > travel + grid.dx;
       for (std::size_t s = 0; s < solids.size(); ++s) {
         const Solid& solid = *solids[s];
         const double reach = (end - centres[s]).norm() - radii[s];
@@ -637,8 +647,9 @@ struct Simulator::Impl {
           velocity != nullptr ? &layers[static_cast<std::size_t>(k - faces.lo[2])] : nullptr;
       if (closed != nullptr) closed->clear();
       // A face's corners: its node (i, j, k) and the nodes one along b, along b and c, along c.
-      const std::size_t stride[3] = {1, static_cast<std::size_t>(grid.nx) + 1,
-                                     (static_cast<std::size_t>(grid.nx) + 1) * (static_cast<std::size_t>(grid.ny) + 1)};
+      const std::size_t stride[3] = {
+          1, static_cast<std::size_t>(grid.nx) + 1,
+          (static_cast<std::size_t>(grid.nx) + 1) * (static_cast<std::size_t>(grid.ny) + 1)};
       const std::size_t off[4] = {0, stride[b], stride[b] + stride[c], stride[c]};
       for (int j = faces.lo[1]; j < faces.hi[1]; ++j)
         for (int i = faces.lo[0]; i < faces.hi[0]; ++i) {
@@ -648,8 +659,8 @@ struct Simulator::Impl {
           };
           const std::size_t f = grid.FaceIndex(a, i, j, k);
           if (moving_phi != nullptr) {
-            const double m0 = corner(*moving_phi, 0), m1 = corner(*moving_phi, 1), m2 = corner(*moving_phi, 2),
-                         m3 = corner(*moving_phi, 3);
+            const double m0 = corner(*moving_phi, 0), m1 = corner(*moving_phi, 1),
+                         m2 = corner(*moving_phi, 2), m3 = corner(*moving_phi, 3);
             if (std::min(std::min(m0, m1), std::min(m2, m3)) >= 2 * grid.dx) {
               (*weight)[f] = static_face_weight[a][f];
               if (velocity != nullptr) (*velocity)[f] = 0.0;  // fixed solids do not move
@@ -694,7 +705,8 @@ struct Simulator::Impl {
     });
     if (velocity != nullptr) {
       closed_faces[a].clear();
-      for (const auto& layer : layers) closed_faces[a].insert(closed_faces[a].end(), layer.begin(), layer.end());
+      for (const auto& layer : layers)
+        closed_faces[a].insert(closed_faces[a].end(), layer.begin(), layer.end());
       closed_ready[a].assign(closed_faces[a].size(), 0);
       closed_wall[a].resize(closed_faces[a].size());
     }
@@ -802,15 +814,15 @@ struct Simulator::Impl {
     });
     Extrapolate(2);
     for (int a = 0; a < 3; ++a)
-      ForEach(FaceRange(a), [&](int i, int j, int k) {
+      ParallelForEach(FaceRange(a), [&](int i, int j, int k) {
         const std::size_t f = grid.FaceIndex(a, i, j, k);
         grid.face_old[a][f] = grid.face[a][f];
       });
   }
 
   void ApplyBodyForces(double dt) {
-    ForEach(FaceRange(2),
-            [&](int i, int j, int k) { grid.face[2][grid.FaceIndex(2, i, j, k)] -= kGravity * dt; });
+    ParallelForEach(FaceRange(2),
+                    [&](int i, int j, int k) { grid.face[2][grid.FaceIndex(2, i, j, k)] -= kGravity * dt; });
   }
 
   // Viscous stress, implicitly (backward Euler), in the stress form: viscosity_solver.h.
@@ -884,29 +896,45 @@ struct Simulator::Impl {
   // NaN when the mean is not known to within kDensityRatioError (its standard error, from the
   // spread of the counts) or fewer than kDensityRatioMinCells cells are interior.
   double DensityRatio() const {
-    long long sum = 0, sum_sq = 0, cells = 0;
-    for (int k = std::max(1, act_lo[2]); k < std::min(grid.nz - 1, act_hi[2]); ++k)
-      for (int j = std::max(1, act_lo[1]); j < std::min(grid.ny - 1, act_hi[1]); ++j)
-        for (int i = std::max(1, act_lo[0]); i < std::min(grid.nx - 1, act_hi[0]); ++i) {
-          const std::size_t c = grid.CellIndex(i, j, k);
-          if (cell_count[c] == 0) continue;
-          if (cell_count[c - 1] == 0 || cell_count[c + 1] == 0) continue;
-          const std::size_t sy = static_cast<std::size_t>(grid.nx),
-                            sz = sy * static_cast<std::size_t>(grid.ny);
-          if (cell_count[c - sy] == 0 || cell_count[c + sy] == 0 || cell_count[c - sz] == 0 ||
-              cell_count[c + sz] == 0)
-            continue;
-          if (grid.face_weight[0][grid.FaceIndex(0, i, j, k)] < 1 ||
-              grid.face_weight[0][grid.FaceIndex(0, i + 1, j, k)] < 1 ||
-              grid.face_weight[1][grid.FaceIndex(1, i, j, k)] < 1 ||
-              grid.face_weight[1][grid.FaceIndex(1, i, j + 1, k)] < 1 ||
-              grid.face_weight[2][grid.FaceIndex(2, i, j, k)] < 1 ||
-              grid.face_weight[2][grid.FaceIndex(2, i, j, k + 1)] < 1)
-            continue;
-          sum += cell_count[c];
-          sum_sq += static_cast<long long>(cell_count[c]) * cell_count[c];
-          ++cells;
-        }
+    struct Sums {
+      long long sum = 0, sum_sq = 0, cells = 0;
+    };
+    const int k_lo = std::max(1, act_lo[2]), k_hi = std::min(grid.nz - 1, act_hi[2]);
+    // Integer sums: the same for any split.
+    const Sums total = tbb::parallel_reduce(
+        tbb::blocked_range<int>(k_lo, std::max(k_lo, k_hi)), Sums{},
+        [&](const tbb::blocked_range<int>& layers, Sums part) {
+          for (int k = layers.begin(); k != layers.end(); ++k)
+            for (int j = std::max(1, act_lo[1]); j < std::min(grid.ny - 1, act_hi[1]); ++j)
+              for (int i = std::max(1, act_lo[0]); i < std::min(grid.nx - 1, act_hi[0]); ++i) {
+                const std::size_t c = grid.CellIndex(i, j, k);
+                if (cell_count[c] == 0) continue;
+                if (cell_count[c - 1] == 0 || cell_count[c + 1] == 0) continue;
+                const std::size_t sy = static_cast<std::size_t>(grid.nx),
+                                  sz = sy * static_cast<std::size_t>(grid.ny);
+                if (cell_count[c - sy] == 0 || cell_count[c + sy] == 0 || cell_count[c - sz] == 0 ||
+                    cell_count[c + sz] == 0)
+                  continue;
+                if (grid.face_weight[0][grid.FaceIndex(0, i, j, k)] < 1 ||
+                    grid.face_weight[0][grid.FaceIndex(0, i + 1, j, k)] < 1 ||
+                    grid.face_weight[1][grid.FaceIndex(1, i, j, k)] < 1 ||
+                    grid.face_weight[1][grid.FaceIndex(1, i, j + 1, k)] < 1 ||
+                    grid.face_weight[2][grid.FaceIndex(2, i, j, k)] < 1 ||
+                    grid.face_weight[2][grid.FaceIndex(2, i, j, k + 1)] < 1)
+                  continue;
+                part.sum += cell_count[c];
+                part.sum_sq += static_cast<long long>(cell_count[c]) * cell_count[c];
+                ++part.cells;
+              }
+          return part;
+        },
+        [](Sums a, const Sums& b) {
+          a.sum += b.sum;
+          a.sum_sq += b.sum_sq;
+          a.cells += b.cells;
+          return a;
+        });
+    const long long sum = total.sum, sum_sq = total.sum_sq, cells = total.cells;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     if (cells < kDensityRatioMinCells) return nan;
     const double n = static_cast<double>(cells), mean = static_cast<double>(sum) / n;
@@ -926,11 +954,16 @@ struct Simulator::Impl {
     row.resize(grid.liquid_phi.size(), -1);
     std::vector<std::size_t>& wet = project_wet;
     wet.clear();
-    ForEach(CellRange(), [&](int i, int j, int k) {
+    const Range3 cells = CellRange();
+    wet_by_layer.resize(static_cast<std::size_t>(std::max(0, cells.hi[2] - cells.lo[2])));
+    for (auto& layer : wet_by_layer) layer.clear();
+    ParallelForEach(cells, [&](int i, int j, int k) {
       const std::size_t c = grid.CellIndex(i, j, k);
       row[c] = -1;
-      if (grid.liquid_phi[c] < 0) wet.push_back(c);
+      if (grid.liquid_phi[c] < 0) wet_by_layer[static_cast<std::size_t>(k - cells.lo[2])].push_back(c);
     });
+    if (!cells.Empty())
+      for (const auto& layer : wet_by_layer) wet.insert(wet.end(), layer.begin(), layer.end());
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     auto cell_ijk = [&](std::size_t c, int* i, int* j, int* k) {
       *i = static_cast<int>(c % sy);
@@ -989,7 +1022,8 @@ struct Simulator::Impl {
     std::vector<double>& pressure = project_solution;
     const PcgResult result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
     for (int a = 0; a < 3; ++a)
-      ForEach(FaceRange(a), [&](int i, int j, int k) { grid.face_valid[a][grid.FaceIndex(a, i, j, k)] = 0; });
+      ParallelForEach(FaceRange(a),
+                      [&](int i, int j, int k) { grid.face_valid[a][grid.FaceIndex(a, i, j, k)] = 0; });
     project_factor = scale * dx;
     SubtractGradient(pressure, project_factor, grid.face, true);
     project_sys = std::move(sys);
@@ -1074,7 +1108,8 @@ struct Simulator::Impl {
     const PcgResult result = SolvePcg(sys, 1e-3, 200, &correction_solution);
     for (int a = 0; a < 3; ++a) {
       correction[a].resize(grid.FaceCount(a), 0.0);
-      ForEach(FaceRange(a), [&](int i, int j, int kk) { correction[a][grid.FaceIndex(a, i, j, kk)] = 0.0; });
+      ParallelForEach(FaceRange(a),
+                      [&](int i, int j, int kk) { correction[a][grid.FaceIndex(a, i, j, kk)] = 0.0; });
     }
     SubtractGradient(correction_solution, project_factor, correction, false);
     const double limit = 0.5 * grid.dx;
@@ -1212,7 +1247,8 @@ struct Simulator::Impl {
       });
     }
     for (int a = 0; a < 3; ++a)
-      for (std::size_t q = 0; q < closed_faces[a].size(); ++q) grid.face[a][closed_faces[a][q]] = constrained[a][q];
+      for (std::size_t q = 0; q < closed_faces[a].size(); ++q)
+        grid.face[a][closed_faces[a][q]] = constrained[a][q];
   }
 
   void TransferToParticles() {
@@ -1233,10 +1269,48 @@ struct Simulator::Impl {
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
       Eigen::Vector3d u_new, u_old;
-      for (int a = 0; a < 3; ++a) grid.InterpolatePair(grid.face[a], grid.face_old[a], a, x[p], &u_new[a], &u_old[a]);
+      for (int a = 0; a < 3; ++a)
+        grid.InterpolatePair(grid.face[a], grid.face_old[a], a, x[p], &u_new[a], &u_old[a]);
       grid_v[p] = u_new;
       v[p] = (1 - alpha) * u_new + alpha * (v[p] + u_new - u_old);
     });
+  }
+
+  // in_source_now: whether each particle is in the source now, when already known.
+  ParticleCounts CountParticles(const std::vector<char>* in_source_now) const {
+    const Impl& m = *this;
+    auto add = [](ParticleCounts a, const ParticleCounts& b) {
+      a.in_source += b.in_source;
+      a.in_target += b.in_target;
+      a.spilled += b.spilled;
+      a.in_flight += b.in_flight;
+      a.in_solid += b.in_solid;
+      return a;
+    };
+    // Integer sums: the same for any split across threads.
+    ParticleCounts c = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, m.x.size()), ParticleCounts{},
+        [&](const tbb::blocked_range<std::size_t>& range, ParticleCounts part) {
+          for (std::size_t p = range.begin(); p != range.end(); ++p) {
+            if (!m.alive[p]) {
+              ++part.spilled;
+              continue;
+            }
+            if (m.InsideASolid(m.x[p], m.time, -0.1 * m.grid.dx)) ++part.in_solid;
+            if (in_source_now != nullptr ? (*in_source_now)[p] != 0
+                                         : m.source && m.source->InsideBoundingVolume(m.x[p], m.time)) {
+              ++part.in_source;
+            } else if (m.target && m.target->InsideBoundingVolume(m.x[p], m.time)) {
+              ++part.in_target;
+            } else {
+              ++part.in_flight;
+            }
+          }
+          return part;
+        },
+        add);
+    c.total = static_cast<int>(m.x.size());
+    return c;
   }
 
   double MaxSpeed() const {
@@ -1427,8 +1501,10 @@ StepReport Simulator::Step(double max_dt) {
   report.viscosity_iterations = m.ApplyViscosity(dt);
   const PcgResult pcg = m.Project(dt, &report.liquid_cells);
   report.seconds_pressure = since(t0);
+  t0 = Clock::now();
   report.density_iterations = m.CorrectDensity();
   m.Extrapolate(3);
+  report.seconds_correct = since(t0);
   t0 = Clock::now();
   m.TransferToParticles();
   report.seconds_transfer += since(t0);
@@ -1446,7 +1522,7 @@ StepReport Simulator::Step(double max_dt) {
   m.in_source.swap(m.now_in_source);
   report.left_source = out.left;
   report.v_out = out.mean_speed;
-  report.counts = Count();
+  report.counts = m.CountParticles(&m.in_source);
   report.volume_in_source = report.counts.in_source * m.particle_volume;
   report.max_speed = m.MaxSpeed();
   return report;
@@ -1483,38 +1559,7 @@ const std::vector<Eigen::Vector3d>& Simulator::velocities() const {
 }
 
 ParticleCounts Simulator::Count() const {
-  const Impl& m = *impl_;
-  auto add = [](ParticleCounts a, const ParticleCounts& b) {
-    a.in_source += b.in_source;
-    a.in_target += b.in_target;
-    a.spilled += b.spilled;
-    a.in_flight += b.in_flight;
-    a.in_solid += b.in_solid;
-    return a;
-  };
-  // Integer sums: the same for any split across threads.
-  ParticleCounts c = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, m.x.size()), ParticleCounts{},
-      [&](const tbb::blocked_range<std::size_t>& range, ParticleCounts part) {
-        for (std::size_t p = range.begin(); p != range.end(); ++p) {
-          if (!m.alive[p]) {
-            ++part.spilled;
-            continue;
-          }
-          if (m.InsideASolid(m.x[p], m.time, -0.1 * m.grid.dx)) ++part.in_solid;
-          if (m.source && m.source->InsideBoundingVolume(m.x[p], m.time)) {
-            ++part.in_source;
-          } else if (m.target && m.target->InsideBoundingVolume(m.x[p], m.time)) {
-            ++part.in_target;
-          } else {
-            ++part.in_flight;
-          }
-        }
-        return part;
-      },
-      add);
-  c.total = static_cast<int>(m.x.size());
-  return c;
+  return impl_->CountParticles(nullptr);
 }
 
 double Simulator::MeanSpeedRelativeTo(const Solid& solid) const {

@@ -264,6 +264,7 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
     r.seconds_solids += step.seconds_solids;
     r.seconds_transfer += step.seconds_transfer;
     r.seconds_pressure += step.seconds_pressure;
+    r.seconds_correct += step.seconds_correct;
     if (!step.pressure_converged) ++r.pressure_unconverged_steps;
     if (!std::isnan(step.density_ratio))
       r.max_volume_drift = std::max(r.max_volume_drift, std::abs(1.0 / step.density_ratio - 1.0));
@@ -366,8 +367,9 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file,
                            {"solids", r.seconds_solids},
                            {"transfer", r.seconds_transfer},
                            {"pressure", r.seconds_pressure},
+                           {"correct", r.seconds_correct},
                            {"other", r.validation_seconds - r.seconds_advect - r.seconds_solids -
-                                         r.seconds_transfer - r.seconds_pressure}};
+                                         r.seconds_transfer - r.seconds_pressure - r.seconds_correct}};
   j["domain_m"] = {{"min", {r.domain.min().x(), r.domain.min().y(), r.domain.min().z()}},
                    {"max", {r.domain.max().x(), r.domain.max().y(), r.domain.max().z()}}};
   Json spilled = Json::array();

@@ -101,8 +101,11 @@ struct StepReport {
   /// than the domain's fall and the fastest wall can make it, or a non-finite velocity), the
   /// step was not taken and no later step will be.
   std::string failure;
-  /// Wall time of the stages [s]: advection, solids, both transfers, pressure (build + solve).
-  double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0;
+  /// Wall time of the stages [s]: advection, solids, both transfers, pressure (the liquid
+  /// distance, viscosity, build + solve), correction (the density correction, extrapolation
+  /// and the closed faces after the solve).
+  double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0,
+         seconds_correct = 0.0;
 };
 
 /// The most cells a simulation may have.

@@ -97,7 +97,8 @@ struct ValidationReport {
   Eigen::AlignedBox3d domain;
   /// Wall time by stage [s]: the simulator's advection, solids, transfers and pressure, and
   /// the rest (setup, the other stages, classifying the particles for the report).
-  double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0;
+  double seconds_advect = 0.0, seconds_solids = 0.0, seconds_transfer = 0.0, seconds_pressure = 0.0,
+         seconds_correct = 0.0;
   /// One line: "quality 97.2 % (spilled 0.0 %, in the cup 2.8 %, in flight 0.0 %), ...".
   std::string BriefReport() const;
 };
