@@ -492,6 +492,10 @@ struct Simulator::Impl {
             v[p] = grid.Velocity(mid);
             RemoveInflow(solid, end, t1, &v[p]);
           }
+          // APIC's affine part described the field the particle left; a wall has just changed
+          // its velocity, so it starts again from none (kept, it fed back through the walls'
+          // faces and flung the last particles of an emptying cup out at 10 m/s).
+          affine[p].setZero();
         }
       }
       // A particle still inside (it started inside, or two solids overlap): push it out.
@@ -501,6 +505,7 @@ struct Simulator::Impl {
         if (d >= 0.0) break;
         end -= (d - 1e-3 * grid.dx) * SolidGradient(end, t1);
         RemoveInflow(*solids[static_cast<std::size_t>(which)], end, t1, &v[p]);
+        affine[p].setZero();
       }
       x[p] = end;
       if (!domain.contains(end)) alive[p] = 0;

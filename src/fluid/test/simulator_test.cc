@@ -8,6 +8,7 @@
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/math.h"
+#include "pourplan/fluid/tilt_motion.h"
 #include "pourplan/geometry/container_tables.h"
 
 namespace pourplan::fluid {
@@ -94,6 +95,36 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   EXPECT_NEAR(apic, flip, 0.05);
   EXPECT_GT(apic, 3 * pic);
   EXPECT_GT(apic, 0.45);  // against the wall losses growing
+}
+
+TEST(SimulatorTest, ApicEmptiesATiltedCupAtCoarseCellsWithoutBlowingUp) {
+  // The built-in cylinder, 60 % full, tilted to 120 deg about its lip in 3 s and held 1 s,
+  // with APIC at dx 6 and 7 mm. Its last few hundred particles, sliding out along the walls,
+  // used to be flung out at 10-13 m/s near t = 3.1-3.9 s (the blow-up guard stopped the
+  // run): an affine part kept through a wall's change of the velocity fed back through the
+  // closed faces. The run ends, the cup empties and nothing moves faster than the fall.
+  const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
+  for (const double dx : {0.006, 0.007}) {
+    SimulatorOptions o;
+    o.dx = dx;
+    o.transfer = SimulatorOptions::Transfer::kApic;
+    const TiltMotion motion = MakeTiltMotion(c, DegToRad(120.0), 3.0, TiltPivot::kLip, dx);
+    Simulator sim(o, motion.domain, std::make_shared<ContainerSolid>("cup", c, motion.trajectory), nullptr, {});
+    sim.FillSource(0.6 * c.bounding_volume());
+    const int total = sim.Count().total;
+    StepReport r;
+    double fastest = 0.0;
+    while (sim.time() < 4.0 - 1e-9) {
+      r = sim.Step(4.0 - sim.time());
+      ASSERT_TRUE(r.failure.empty()) << "dx " << dx << ": " << r.failure;
+      fastest = std::max(fastest, r.max_speed);
+    }
+    std::printf("dx %.3f: fastest particle %.2f m/s, %.2f %% left in the cup\n", dx, fastest,
+                100.0 * r.counts.in_source / total);
+    EXPECT_LT(fastest, 4.0);  // a fall through the domain gives about 2.5 m/s
+    EXPECT_LT(r.counts.in_source, 0.02 * total);
+    EXPECT_EQ(r.counts.in_solid, 0);
+  }
 }
 
 TEST(SimulatorTest, RestInACupMovingAtConstantVelocity) {
