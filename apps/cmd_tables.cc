@@ -25,12 +25,12 @@ struct TableCliOptions {
 };
 
 void AddTableOptions(CLI::App* sub, TableCliOptions* o) {
-  sub->add_option("--theta-step-deg", o->theta_step_deg, "Tilt sampling [deg], dividing 180, at most 1")
+  sub->add_option("--theta-step-deg", o->theta_step_deg, "Tilt sampling [deg] in [0.1, 1], dividing 180")
       ->capture_default_str();
-  sub->add_option("--volume-samples", o->volume_samples, "Samples of the volume over [0, |B|]")
+  sub->add_option("--volume-samples", o->volume_samples, "Samples of the volume over [0, |B|], 3 to 1001")
       ->capture_default_str();
   sub->add_option("--slice-cells", o->slice_cells,
-                  "Flood cells across the larger of the container's diameter and height")
+                  "Flood cells across the larger of the container's diameter and height, 16 to 2048")
       ->capture_default_str();
 }
 

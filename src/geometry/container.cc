@@ -32,8 +32,10 @@ double OffsetRadiusAtHeight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, 
 std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
   if (spec.name.empty()) return SpecProblem{"name", -1, "expected a non-empty name, found ''"};
   const auto& p = spec.profile;
-  if (p.size() < 2) {
-    return SpecProblem{"profile", -1, "expected at least 2 [r, z] points, found " + std::to_string(p.size())};
+  if (p.size() < 2 || p.size() > static_cast<std::size_t>(kMaxProfilePoints)) {
+    return SpecProblem{"profile", -1,
+                       "expected 2 to " + std::to_string(kMaxProfilePoints) + " [r, z] points, found " +
+                           std::to_string(p.size())};
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::string field = "profile[" + std::to_string(i) + "]";

@@ -11,6 +11,7 @@
 
 #include "circular_segment.h"
 #include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/hash.h"
 #include "pourplan/common/math.h"
@@ -29,23 +30,23 @@ int ThetaSamples(double step_deg) {
 }  // namespace
 
 void TableOptions::Validate() const {
-  if (!(theta_step_deg > 0.0 && theta_step_deg <= 1.0)) {
-    throw InputError("table options: theta_step_deg: expected a step in (0, 1] degrees, found " +
-                     std::to_string(theta_step_deg));
+  if (!(theta_step_deg >= 0.1 && theta_step_deg <= 1.0)) {
+    throw InputError("table options: theta_step_deg: expected a step in [0.1, 1] degrees, found " +
+                     FormatNumber(theta_step_deg));
   }
   const double n = 180.0 / theta_step_deg;
   if (std::abs(n - std::round(n)) > 1e-9 * n) {
     throw InputError("table options: theta_step_deg: expected a step that divides 180, found " +
                      std::to_string(theta_step_deg));
   }
-  if (volume_samples < 3) {
-    throw InputError("table options: volume_samples: expected >= 3, found " + std::to_string(volume_samples));
+  if (volume_samples < 3 || volume_samples > 1001) {
+    throw InputError("table options: volume_samples: expected 3 to 1001, found " + std::to_string(volume_samples));
   }
-  if (slice_cells < 16) {
-    throw InputError("table options: slice_cells: expected >= 16, found " + std::to_string(slice_cells));
+  if (slice_cells < 16 || slice_cells > 2048) {
+    throw InputError("table options: slice_cells: expected 16 to 2048, found " + std::to_string(slice_cells));
   }
-  if (flood_levels < 64) {
-    throw InputError("table options: flood_levels: expected >= 64, found " + std::to_string(flood_levels));
+  if (flood_levels < 64 || flood_levels > 65536) {
+    throw InputError("table options: flood_levels: expected 64 to 65536, found " + std::to_string(flood_levels));
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <limits>
 #include <map>
@@ -31,9 +32,72 @@ class CapturingHandler : public console_bridge::OutputHandler {
   std::string first_error_;
 };
 
+// TinyXML and urdfdom recurse once per level of nesting: 100 000 nested elements overflowed
+// the stack. A URDF nests links in a robot, and geometry a few levels below that.
+constexpr int kMaxUrdfDepth = 64;
+constexpr std::size_t kMaxUrdfBytes = std::size_t{64} << 20;
+
+// Throws InputError at the first element nested deeper than kMaxUrdfDepth (a scan of the
+// tags: comments, CDATA, declarations and quoted attribute values are skipped).
+void CheckUrdfNesting(const std::string& xml, const std::string& source) {
+  if (xml.size() > kMaxUrdfBytes) {
+    throw InputError(source + ": expected a URDF of at most " + std::to_string(kMaxUrdfBytes >> 20) +
+                     " MB, found " + std::to_string(xml.size()) + " bytes");
+  }
+  int depth = 0, line = 1;
+  const std::size_t n = xml.size();
+  auto skip_to = [&](std::size_t from, const char* end) {
+    const std::size_t at = xml.find(end, from);
+    const std::size_t stop = at == std::string::npos ? n : at + std::strlen(end);
+    line += static_cast<int>(std::count(xml.begin() + static_cast<std::ptrdiff_t>(from),
+                                        xml.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    return stop;
+  };
+  std::size_t i = 0;
+  while (i < n) {
+    const char ch = xml[i];
+    if (ch == '\n') ++line;
+    if (ch != '<') {
+      ++i;
+      continue;
+    }
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skip_to(i, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skip_to(i, "]]>");
+    } else if (i + 1 < n && (xml[i + 1] == '?' || xml[i + 1] == '!')) {
+      i = skip_to(i, ">");
+    } else if (i + 1 < n && xml[i + 1] == '/') {
+      --depth;
+      i = skip_to(i, ">");
+    } else {
+      if (++depth > kMaxUrdfDepth) {
+        throw InputError(source + ":" + std::to_string(line) + ": expected elements nested at most " +
+                         std::to_string(kMaxUrdfDepth) + " deep, found deeper");
+      }
+      // To the tag's end, past quoted values; "/>" closes it at once.
+      char quote = 0;
+      std::size_t j = i + 1;
+      for (; j < n; ++j) {
+        if (xml[j] == '\n') ++line;
+        if (quote != 0) {
+          if (xml[j] == quote) quote = 0;
+        } else if (xml[j] == '"' || xml[j] == '\'') {
+          quote = xml[j];
+        } else if (xml[j] == '>') {
+          break;
+        }
+      }
+      if (j < n && xml[j - 1] == '/') --depth;
+      i = j + 1;
+    }
+  }
+}
+
 // Parses URDF text with urdfdom; malformed XML is reported with its line (TinyXML), and
 // urdfdom's own complaint goes into the exception instead of onto the terminal.
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, const std::string& source) {
+  CheckUrdfNesting(xml, source);
   {
     TiXmlDocument doc;
     doc.Parse(xml.c_str());

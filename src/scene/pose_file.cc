@@ -58,6 +58,9 @@ PoseSamples LoadPoseFile(const std::filesystem::path& path) {
       header = true;
       continue;
     }
+    if (out.times.size() >= static_cast<std::size_t>(kMaxPoses)) {
+      fail("expected at most " + std::to_string(kMaxPoses) + " poses, found more");
+    }
     if (cells.size() != 8) fail("expected 8 values (" + std::string(kHeader) + "), found " + std::to_string(cells.size()));
     double v[8];
     for (int i = 0; i < 8; ++i) {

@@ -41,6 +41,8 @@ struct SpecProblem {
 inline constexpr double kMinContainerSize = 0.002;
 inline constexpr double kMaxContainerSize = 2.0;
 inline constexpr double kMaxWallThickness = 0.1;
+/// The most [r, z] points a profile may have (every distance query walks them all).
+inline constexpr int kMaxProfilePoints = 1000;
 
 /// Returns the first problem in `spec`, or nothing when it describes a valid container.
 std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec);

@@ -26,11 +26,13 @@
 namespace pourplan::geometry {
 
 /// How finely the tables sample theta and vol, and the flood's cross-section grid.
+/// The bounds below keep a build within minutes and its file within ~100 MB (the defaults
+/// build in 0.6 s here; the work grows with tilts x slice cells^2).
 struct TableOptions {
-  double theta_step_deg = 1.0;  ///< theta sampling [deg], in (0, 1]; 180 must be a multiple
-  int volume_samples = 201;     ///< samples of vol over [0, |B|], >= 3
-  int slice_cells = 256;        ///< flood cells across the larger of diameter and height, >= 16
-  int flood_levels = 4096;      ///< water levels sampled per tilt when inverting vol(h), >= 64
+  double theta_step_deg = 1.0;  ///< theta sampling [deg], in [0.1, 1]; 180 must be a multiple
+  int volume_samples = 201;     ///< samples of vol over [0, |B|], 3 to 1001
+  int slice_cells = 256;        ///< flood cells across the larger of diameter and height, 16 to 2048
+  int flood_levels = 4096;      ///< water levels sampled per tilt when inverting vol(h), 64 to 65536
 
   /// Throws InputError naming the offending field when an option is out of range.
   void Validate() const;

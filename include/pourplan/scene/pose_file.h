@@ -26,9 +26,13 @@ struct PoseSamples {
   fluid::PoseTrajectory Trajectory() const { return fluid::PoseTrajectory(times, poses); }
 };
 
+/// The most poses a pose file may hold (a 10-minute motion at over 300 poses a second).
+inline constexpr int kMaxPoses = 200000;
+
 /// Reads a pose file. Throws InputError "FILE:LINE: COLUMN: expected ..., found ..." for a
 /// missing or wrong header, a row of the wrong width, a value that is not a finite number,
-/// times that do not increase, a quaternion far from unit length, or fewer than two rows.
+/// times that do not increase, a quaternion far from unit length, fewer than two rows or more
+/// than kMaxPoses.
 PoseSamples LoadPoseFile(const std::filesystem::path& path);
 
 /// Writes a pose file (atomically), with `comment` as a first "# ..." line when not empty.

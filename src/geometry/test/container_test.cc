@@ -108,7 +108,7 @@ struct BadSpec {
 TEST(ContainerTest, BadSpecsThrowWithFieldAndValues) {
   const std::vector<BadSpec> cases = {
       {{"x", {{0.04, 0.0}}, 0.003, 0.004},
-       "container 'x': profile: expected at least 2 [r, z] points, found 1"},
+       "container 'x': profile: expected 2 to 1000 [r, z] points, found 1"},
       {{"x", {{0.04, 0.01}, {0.04, 0.1}}, 0.003, 0.004},
        "container 'x': profile[0]: expected the bottom edge at z = 0, found z = 0.01"},
       {{"x", {{0.04, 0.0}, {0.05, 0.1}, {0.05, 0.08}}, 0.003, 0.004},
@@ -120,7 +120,11 @@ TEST(ContainerTest, BadSpecsThrowWithFieldAndValues) {
       {{"x", {{0.04, 0.0}, {0.04, 0.1}}, 0.003, -1.0},
        "container 'x': base_thickness: expected a thickness > 0 m, found -1"},
   };
-  for (const auto& c : cases) {
+  std::vector<BadSpec> all = cases;
+  BadSpec many{{"x", {}, 0.003, 0.004}, "container 'x': profile: expected 2 to 1000 [r, z] points, found 1001"};
+  for (int i = 0; i <= 1000; ++i) many.spec.profile.emplace_back(0.04, 0.1 * i / 1000.0);
+  all.push_back(many);
+  for (const auto& c : all) {
     try {
       Container container(c.spec);
       ADD_FAILURE() << "no throw for: " << c.message;

@@ -202,6 +202,29 @@ TEST(TablesTest, OptionsAreValidated) {
   o = TableOptions{};
   o.volume_samples = 2;
   EXPECT_THROW(o.Validate(), InputError);
+  // Each size is bounded before any work (a build within minutes, a file within ~100 MB).
+  auto message = [](const TableOptions& bad) {
+    try {
+      bad.Validate();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  o = TableOptions{};
+  o.theta_step_deg = 0.001;
+  EXPECT_EQ(message(o), "table options: theta_step_deg: expected a step in [0.1, 1] degrees, found 0.001");
+  o = TableOptions{};
+  o.volume_samples = 100000000;
+  EXPECT_EQ(message(o), "table options: volume_samples: expected 3 to 1001, found 100000000");
+  o = TableOptions{};
+  o.slice_cells = 2147483647;
+  EXPECT_EQ(message(o), "table options: slice_cells: expected 16 to 2048, found 2147483647");
+  o = TableOptions{};
+  o.theta_step_deg = 0.1;
+  o.volume_samples = 1001;
+  o.slice_cells = 2048;
+  EXPECT_EQ(message(o), "");
 }
 
 }  // namespace

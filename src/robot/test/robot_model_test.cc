@@ -110,6 +110,10 @@ TEST(RobotModelTest, EachBadUrdfHasOneClearMessage) {
               "a", "a")
           .rfind("arm.urdf: not a valid URDF: ", 0),
       0u);
+  // 100 000 nested elements overflowed TinyXML's stack; the nesting is bounded first.
+  std::string deep = "<?xml version=\"1.0\"?>\n<!-- <a> in a comment -->\n<robot name=\"x\">\n";
+  for (int i = 0; i < 100000; ++i) deep += "<a b=\"<c>\">";
+  EXPECT_EQ(ErrorOf(deep), "arm.urdf:4: expected elements nested at most 64 deep, found deeper");
 }
 
 TEST(RobotModelTest, ConfigurationChecks) {

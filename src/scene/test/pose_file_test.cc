@@ -70,6 +70,11 @@ TEST(PoseFileTest, BadFilesNameTheLineAndColumn) {
   const fs::path empty = Temp("e.csv", "");
   EXPECT_EQ(ErrorOf(empty), empty.string() + ": expected the header 't,x,y,z,qw,qx,qy,qz', found an empty file");
   EXPECT_EQ(ErrorOf("/nonexistent/poses.csv"), "/nonexistent/poses.csv: file not found");
+  std::string rows = h;
+  for (int i = 0; i <= kMaxPoses; ++i) rows += std::to_string(i) + ",0,0,0,1,0,0,0\n";
+  const fs::path many = Temp("m.csv", rows);
+  EXPECT_EQ(ErrorOf(many), many.string() + ":" + std::to_string(kMaxPoses + 2) + ": expected at most " +
+                               std::to_string(kMaxPoses) + " poses, found more");
 }
 
 TEST(FluidWorldTest, DemoSceneGivesEveryObstacleAndADomainOverTheMotion) {
