@@ -129,7 +129,7 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 
   const CliRun opt = Pourplan("tables build cylinder --volume-samples 2");
   EXPECT_EQ(opt.code, 2);
-  EXPECT_EQ(opt.err, "pourplan: error: table options: volume_samples: expected >= 3, found 2\n");
+  EXPECT_EQ(opt.err, "pourplan: error: table options: volume_samples: expected 3 to 1001, found 2\n");
 
   const CliRun usage = Pourplan("tables query cylinder --theta-deg abc --volume 1e-4");
   EXPECT_EQ(usage.code, 2);
