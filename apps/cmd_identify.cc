@@ -68,17 +68,6 @@ void CheckHeldOut(double share) {
     throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(share));
 }
 
-// "i/n" with 1 <= i <= n.
-std::pair<int, int> ParseShard(const std::string& text) {
-  int i = 0, n = 0;
-  char slash = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d", &i, &slash, &n) != 3 || slash != '/' || n < 1 || i < 1 || i > n ||
-      text.find_first_not_of("0123456789/") != std::string::npos) {
-    throw InputError("--shard: expected i/n with 1 <= i <= n (e.g. 3/8), found '" + text + "'");
-  }
-  return {i, n};
-}
-
 void CheckOutputFolder(const std::string& option, const std::string& path) {
   const fs::path parent = fs::path(path).parent_path();
   std::error_code ec;
@@ -327,8 +316,9 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
 int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   const geometry::Container container = scene::LoadContainerArgument(a.container);
   const model::Liquid liquid = scene::LoadLiquidArgument(a.liquid);
-  if (a.runs < 1 || a.runs > 100000)
-    throw InputError("--runs: expected 1 to 100000 pours, found " + std::to_string(a.runs));
+  if (a.runs < 1 || a.runs > identify::kMaxRuns)
+    throw InputError("--runs: expected 1 to " + std::to_string(identify::kMaxRuns) + " pours, found " +
+                     std::to_string(a.runs));
   if (a.jobs < 1 || a.jobs > 256)
     throw InputError("--jobs: expected 1 to 256, found " + std::to_string(a.jobs));
   CheckHeldOut(a.held_out);
@@ -339,7 +329,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   check.viscosity = liquid.viscosity;
   check.Validate();
   int shard_i = 1, shard_n = 1;
-  if (!a.shard.empty()) std::tie(shard_i, shard_n) = ParseShard(a.shard);
+  if (!a.shard.empty()) std::tie(shard_i, shard_n) = identify::ParseShard(a.shard, "--shard");
   CheckOutputFolder("-o", a.output);
   if (!a.samples.empty()) CheckOutputFolder("--samples", a.samples);
   const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);

@@ -11,8 +11,8 @@
 
 #include "circular_segment.h"
 #include "pourplan/common/error.h"
-#include "pourplan/common/format.h"
 #include "pourplan/common/file_io.h"
+#include "pourplan/common/format.h"
 #include "pourplan/common/hash.h"
 #include "pourplan/common/math.h"
 #include "watershed.h"
@@ -40,13 +40,15 @@ void TableOptions::Validate() const {
                      std::to_string(theta_step_deg));
   }
   if (volume_samples < 3 || volume_samples > 1001) {
-    throw InputError("table options: volume_samples: expected 3 to 1001, found " + std::to_string(volume_samples));
+    throw InputError("table options: volume_samples: expected 3 to 1001, found " +
+                     std::to_string(volume_samples));
   }
   if (slice_cells < 16 || slice_cells > 2048) {
     throw InputError("table options: slice_cells: expected 16 to 2048, found " + std::to_string(slice_cells));
   }
   if (flood_levels < 64 || flood_levels > 65536) {
-    throw InputError("table options: flood_levels: expected 64 to 65536, found " + std::to_string(flood_levels));
+    throw InputError("table options: flood_levels: expected 64 to 65536, found " +
+                     std::to_string(flood_levels));
   }
 }
 

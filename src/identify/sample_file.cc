@@ -9,6 +9,7 @@
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
+#include "pourplan/common/math.h"
 
 namespace pourplan::identify {
 namespace {
@@ -77,6 +78,23 @@ void SaveSampleSet(const SampleSet& set, const std::filesystem::path& path) {
   WriteFileAtomically(path, j.dump() + "\n");
 }
 
+std::pair<int, int> ParseShard(const std::string& text, const std::string& what) {
+  // Digits only, each part at most 6 of them: no overflow before the bound is checked.
+  const std::size_t slash = text.find('/');
+  auto part = [&](const std::string& digits) {
+    if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos)
+      return -1;
+    return std::stoi(digits);
+  };
+  const int i = slash == std::string::npos ? -1 : part(text.substr(0, slash));
+  const int n = slash == std::string::npos ? -1 : part(text.substr(slash + 1));
+  if (i < 1 || n < 1 || i > n || n > kMaxRuns) {
+    throw InputError(what + ": expected i/n with 1 <= i <= n <= " + std::to_string(kMaxRuns) +
+                     " (e.g. 3/8), found '" + text + "'");
+  }
+  return {i, n};
+}
+
 SampleSet LoadSampleSet(const std::filesystem::path& path) {
   const std::string where = path.string();
   Json j;
@@ -128,10 +146,28 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
   s.liquid.name = text(liquid, "name", "liquid.");
   s.liquid.density = number(liquid, "density", "liquid.");
   s.liquid.viscosity = number(liquid, "viscosity", "liquid.");
+  // What identify itself would accept, so a merge never fits nonsense into a model.
+  auto bad = [&](const std::string& field, const std::string& expected, double found) {
+    throw InputError(where + ": " + field + ": expected " + expected + ", found " + FormatNumber(found));
+  };
+  auto whole = [](double v, double lo, double hi) { return v >= lo && v <= hi && v == std::floor(v); };
+  if (!(s.liquid.density > 0) || !std::isfinite(s.liquid.density))
+    bad("liquid.density", "a density > 0 kg/m^3", s.liquid.density);
+  if (!(s.liquid.viscosity >= 0 && s.liquid.viscosity <= 1e4))
+    bad("liquid.viscosity", "a dynamic viscosity in [0, 1e4] Pa s", s.liquid.viscosity);
   s.dx = number(j, "dx_m", "");
-  s.seed = static_cast<unsigned>(number(j, "seed", ""));
-  s.runs = static_cast<int>(number(j, "runs", ""));
+  if (!(s.dx > 0) || !std::isfinite(s.dx)) bad("dx_m", "a cell size > 0 m", s.dx);
+  const double seed = number(j, "seed", ""), runs = number(j, "runs", "");
+  if (!whole(seed, 0, 4294967295.0)) bad("seed", "a whole number in [0, 4294967295]", seed);
+  if (!whole(runs, 1, kMaxRuns))
+    bad("runs", "a whole number of pours in [1, " + std::to_string(kMaxRuns) + "]", runs);
+  s.seed = static_cast<unsigned>(seed);
+  s.runs = static_cast<int>(runs);
   s.shard = text(j, "shard", "");
+  if (!s.shard.empty()) {
+    const int n = ParseShard(s.shard, where + ": shard").second;
+    if (n > s.runs) bad("shard", "at most as many shards as runs (" + std::to_string(s.runs) + ")", n);
+  }
   s.wall_seconds = number(j, "wall_seconds", "");
   s.command = text(j, "command", "");
   const Json& pours = need(j, "pours", "");
@@ -140,21 +176,56 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
     const std::string at = "pours[" + std::to_string(i) + "].";
     const Json& q = pours[i];
     PourResult p;
-    p.spec.index = static_cast<int>(number(q, "index", at));
+    const double index = number(q, "index", at);
+    if (!whole(index, 0, s.runs - 1))
+      bad(at + "index", "a pour of the run, 0 to " + std::to_string(s.runs - 1), index);
+    p.spec.index = static_cast<int>(index);
     p.spec.final_theta = number(q, "final_theta", at);
     p.spec.tilt_seconds = number(q, "tilt_seconds", at);
     p.spec.hold_seconds = number(q, "hold_seconds", at);
     p.spec.fill_fraction = number(q, "fill_fraction", at);
+    if (!(p.spec.final_theta > 0 && p.spec.final_theta <= kPi))
+      bad(at + "final_theta", "a tilt in (0, pi] rad", p.spec.final_theta);
+    if (!(p.spec.tilt_seconds > 0 && p.spec.tilt_seconds <= 600))
+      bad(at + "tilt_seconds", "a duration in (0, 600] s", p.spec.tilt_seconds);
+    if (!(p.spec.hold_seconds >= 0 && p.spec.hold_seconds <= 600))
+      bad(at + "hold_seconds", "a duration in [0, 600] s", p.spec.hold_seconds);
+    if (!(p.spec.fill_fraction > 0 && p.spec.fill_fraction <= 1))
+      bad(at + "fill_fraction", "a share of the container in (0, 1]", p.spec.fill_fraction);
     const std::string pivot = text(q, "pivot", at);
     if (pivot != "lip" && pivot != "center")
       throw InputError(where + ": " + at + "pivot: expected lip or center, found '" + pivot + "'");
     p.spec.pivot = pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
     const Eigen::Vector3d turn = fluid::TiltPivotPoint(built, p.spec.pivot);
-    p.spec.knot_times = need(q, "knot_times", at).get<std::vector<double>>();
-    p.spec.knot_thetas = need(q, "knot_thetas", at).get<std::vector<double>>();
+    auto numbers = [&](const char* key) {
+      const Json& v = need(q, key, at);
+      std::vector<double> out;
+      if (v.is_array())
+        for (const Json& x : v)
+          if (x.is_number() && std::isfinite(x.get<double>())) out.push_back(x.get<double>());
+      if (!v.is_array() || out.size() != v.size() || out.size() < 2) {
+        throw InputError(where + ": " + at + key + ": expected a list of at least 2 finite numbers, found " +
+                         v.dump().substr(0, 80));
+      }
+      return out;
+    };
+    p.spec.knot_times = numbers("knot_times");
+    p.spec.knot_thetas = numbers("knot_thetas");
+    if (p.spec.knot_thetas.size() != p.spec.knot_times.size()) {
+      throw InputError(where + ": " + at + "knot_thetas: expected " +
+                       std::to_string(p.spec.knot_times.size()) + " values, one per knot time, found " +
+                       std::to_string(p.spec.knot_thetas.size()));
+    }
+    for (std::size_t k = 1; k < p.spec.knot_times.size(); ++k)
+      if (!(p.spec.knot_times[k] > p.spec.knot_times[k - 1]))
+        bad(at + "knot_times[" + std::to_string(k) + "]", "a time after the one before",
+            p.spec.knot_times[k]);
     p.seeded_volume = number(q, "seeded_volume_m3", at);
-    p.particles = static_cast<int>(number(q, "particles", at));
-    p.steps = static_cast<int>(number(q, "steps", at));
+    const double particles = number(q, "particles", at), steps = number(q, "steps", at);
+    if (!whole(particles, 0, 1e9)) bad(at + "particles", "a whole number in [0, 1e9]", particles);
+    if (!whole(steps, 0, 1e9)) bad(at + "steps", "a whole number in [0, 1e9]", steps);
+    p.particles = static_cast<int>(particles);
+    p.steps = static_cast<int>(steps);
     p.wall_seconds = number(q, "wall_seconds", at);
     const Json& rows = need(q, "samples", at);
     if (!rows.is_array()) throw InputError(where + ": " + at + "samples: expected a list of rows");

@@ -61,7 +61,8 @@ PoseSamples LoadPoseFile(const std::filesystem::path& path) {
     if (out.times.size() >= static_cast<std::size_t>(kMaxPoses)) {
       fail("expected at most " + std::to_string(kMaxPoses) + " poses, found more");
     }
-    if (cells.size() != 8) fail("expected 8 values (" + std::string(kHeader) + "), found " + std::to_string(cells.size()));
+    if (cells.size() != 8)
+      fail("expected 8 values (" + std::string(kHeader) + "), found " + std::to_string(cells.size()));
     double v[8];
     for (int i = 0; i < 8; ++i) {
       const std::string& c = cells[static_cast<std::size_t>(i)];
@@ -87,9 +88,12 @@ PoseSamples LoadPoseFile(const std::filesystem::path& path) {
     out.times.push_back(v[0]);
     out.poses.push_back(pose);
   }
-  if (!header) throw InputError(path.string() + ": expected the header '" + std::string(kHeader) + "', found an empty file");
+  if (!header)
+    throw InputError(path.string() + ": expected the header '" + std::string(kHeader) +
+                     "', found an empty file");
   if (out.times.size() < 2) {
-    throw InputError(path.string() + ": expected at least 2 poses, found " + std::to_string(out.times.size()));
+    throw InputError(path.string() + ": expected at least 2 poses, found " +
+                     std::to_string(out.times.size()));
   }
   return out;
 }
@@ -102,8 +106,8 @@ void SavePoseFile(const std::filesystem::path& path, const PoseSamples& samples,
   for (std::size_t i = 0; i < samples.times.size(); ++i) {
     const Eigen::Vector3d p = samples.poses[i].translation();
     const Eigen::Quaterniond q(samples.poses[i].rotation());
-    std::snprintf(buf, sizeof(buf), "%.6f,%.9g,%.9g,%.9g,%.12g,%.12g,%.12g,%.12g\n", samples.times[i], p.x(), p.y(),
-                  p.z(), q.w(), q.x(), q.y(), q.z());
+    std::snprintf(buf, sizeof(buf), "%.6f,%.9g,%.9g,%.9g,%.12g,%.12g,%.12g,%.12g\n", samples.times[i], p.x(),
+                  p.y(), p.z(), q.w(), q.x(), q.y(), q.z());
     o << buf;
   }
   WriteFileAtomically(path, o.str());

@@ -578,7 +578,8 @@ TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
 TEST_F(CliTest, IdentifyBadInput) {
   const CliRun s = Pourplan("identify cylinder --shard 3/2 -o x.json");
   EXPECT_EQ(s.code, 2);
-  EXPECT_EQ(s.err, "pourplan: error: --shard: expected i/n with 1 <= i <= n (e.g. 3/8), found '3/2'\n");
+  EXPECT_EQ(s.err,
+            "pourplan: error: --shard: expected i/n with 1 <= i <= n <= 100000 (e.g. 3/8), found '3/2'\n");
   const CliRun l = Pourplan("identify cylinder --liquid lava -o m.yaml");
   EXPECT_EQ(l.code, 2);
   EXPECT_NE(l.err.find("lava: file not found, expected a liquid file or a built-in name (viscous, water)"),

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pourplan/identify/run_pour.h"
@@ -27,10 +28,18 @@ struct SampleSet {
   std::vector<model::PourSample> AllSamples() const;
 };
 
+/// The most pours one identification run may make.
+inline constexpr int kMaxRuns = 100000;
+
+/// Parses a shard "i/n" (1 <= i <= n <= kMaxRuns); throws InputError "WHAT: expected ...".
+std::pair<int, int> ParseShard(const std::string& text, const std::string& what);
+
 /// Writes `set` atomically.
 void SaveSampleSet(const SampleSet& set, const std::filesystem::path& path);
-/// Reads a sample file; throws InputError "FILE: KEY: expected ..., found ..." when malformed
-/// or when the container geometry does not match its recorded hash.
+/// Reads a sample file; throws InputError "FILE: KEY: expected ..., found ..." when malformed,
+/// when a value is outside what identify itself accepts (the liquid, dx, seed, runs, shard,
+/// each pour's index, tilt, durations, fill, knots and counts), or when the container
+/// geometry does not match its recorded hash.
 SampleSet LoadSampleSet(const std::filesystem::path& path);
 /// Joins shards of one run: same container, liquid, dx, seed and run size, no pour twice.
 /// Throws InputError naming the shard that disagrees.

@@ -21,8 +21,8 @@
 namespace pourplan::scene {
 
 struct PoseSamples {
-  std::vector<double> times;               ///< [s]
-  std::vector<Eigen::Isometry3d> poses;    ///< container frame in the world
+  std::vector<double> times;             ///< [s]
+  std::vector<Eigen::Isometry3d> poses;  ///< container frame in the world
   fluid::PoseTrajectory Trajectory() const { return fluid::PoseTrajectory(times, poses); }
 };
 
@@ -36,6 +36,7 @@ inline constexpr int kMaxPoses = 200000;
 PoseSamples LoadPoseFile(const std::filesystem::path& path);
 
 /// Writes a pose file (atomically), with `comment` as a first "# ..." line when not empty.
-void SavePoseFile(const std::filesystem::path& path, const PoseSamples& samples, const std::string& comment = "");
+void SavePoseFile(const std::filesystem::path& path, const PoseSamples& samples,
+                  const std::string& comment = "");
 
 }  // namespace pourplan::scene

@@ -109,7 +109,8 @@ TEST(SimulatorTest, ApicEmptiesATiltedCupAtCoarseCellsWithoutBlowingUp) {
     o.dx = dx;
     o.transfer = SimulatorOptions::Transfer::kApic;
     const TiltMotion motion = MakeTiltMotion(c, DegToRad(120.0), 3.0, TiltPivot::kLip, dx);
-    Simulator sim(o, motion.domain, std::make_shared<ContainerSolid>("cup", c, motion.trajectory), nullptr, {});
+    Simulator sim(o, motion.domain, std::make_shared<ContainerSolid>("cup", c, motion.trajectory), nullptr,
+                  {});
     sim.FillSource(0.6 * c.bounding_volume());
     const int total = sim.Count().total;
     StepReport r;

@@ -121,7 +121,8 @@ TEST(ContainerTest, BadSpecsThrowWithFieldAndValues) {
        "container 'x': base_thickness: expected a thickness > 0 m, found -1"},
   };
   std::vector<BadSpec> all = cases;
-  BadSpec many{{"x", {}, 0.003, 0.004}, "container 'x': profile: expected 2 to 1000 [r, z] points, found 1001"};
+  BadSpec many{{"x", {}, 0.003, 0.004},
+               "container 'x': profile: expected 2 to 1000 [r, z] points, found 1001"};
   for (int i = 0; i <= 1000; ++i) many.spec.profile.emplace_back(0.04, 0.1 * i / 1000.0);
   all.push_back(many);
   for (const auto& c : all) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
@@ -107,6 +109,53 @@ TEST(SampleFileTest, MalformedFilesAreRefusedWithTheKey) {
   }
   WriteFileAtomically(Temp("bad2.json"), "not json");
   EXPECT_THROW(LoadSampleSet(Temp("bad2.json")), InputError);
+}
+
+TEST(SampleFileTest, ValuesIdentifyWouldRefuseAreRefusedWithTheKey) {
+  // identify merge used to fit a model from any of these (and wrote density: -1000 into it).
+  SaveSampleSet(Example(0, 2), Temp("good.json"));
+  const nlohmann::json good = nlohmann::json::parse(ReadFile(Temp("good.json")));
+  struct Case {
+    std::function<void(nlohmann::json&)> edit;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {[](nlohmann::json& j) { j["liquid"]["density"] = -1000; },
+       "liquid.density: expected a density > 0 kg/m^3, found -1000"},
+      {[](nlohmann::json& j) { j["liquid"]["viscosity"] = 1e5; },
+       "liquid.viscosity: expected a dynamic viscosity in [0, 1e4] Pa s, found 100000"},
+      {[](nlohmann::json& j) { j["dx_m"] = 0; }, "dx_m: expected a cell size > 0 m, found 0"},
+      {[](nlohmann::json& j) { j["runs"] = 0; },
+       "runs: expected a whole number of pours in [1, 100000], found 0"},
+      {[](nlohmann::json& j) { j["seed"] = -1; },
+       "seed: expected a whole number in [0, 4294967295], found -1"},
+      {[](nlohmann::json& j) { j["seed"] = 1e300; },
+       "seed: expected a whole number in [0, 4294967295], found 1e+300"},
+      {[](nlohmann::json& j) { j["shard"] = "9/2"; },
+       "shard: expected i/n with 1 <= i <= n <= 100000 (e.g. 3/8), found '9/2'"},
+      {[](nlohmann::json& j) { j["shard"] = "1/99999999999"; },
+       "shard: expected i/n with 1 <= i <= n <= 100000 (e.g. 3/8), found '1/99999999999'"},
+      {[](nlohmann::json& j) { j["pours"][1]["index"] = 10; },
+       "pours[1].index: expected a pour of the run, 0 to 9"},
+      {[](nlohmann::json& j) { j["pours"][0]["fill_fraction"] = 1.5; },
+       "pours[0].fill_fraction: expected a share of the container in (0, 1], found 1.5"},
+      {[](nlohmann::json& j) { j["pours"][0]["knot_times"] = "soon"; },
+       "pours[0].knot_times: expected a list of at least 2 finite numbers, found \"soon\""},
+      {[](nlohmann::json& j) { j["pours"][0]["knot_thetas"].push_back(1.0); },
+       "pours[0].knot_thetas: expected"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json j = good;
+    c.edit(j);
+    WriteFileAtomically(Temp("edited.json"), j.dump());
+    try {
+      LoadSampleSet(Temp("edited.json"));
+      ADD_FAILURE() << "accepted: " << c.message;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(ParseShard("3/8", "--shard"), std::make_pair(3, 8));
 }
 
 }  // namespace

@@ -64,11 +64,13 @@ TEST(PoseFileTest, BadFilesNameTheLineAndColumn) {
   const fs::path back = Temp("b.csv", h + "0,0,0,0,1,0,0,0\n0,0,0,0,1,0,0,0\n");
   EXPECT_EQ(ErrorOf(back), back.string() + ":3: t: expected a time after 0 s, found 0");
   const fs::path quat = Temp("q.csv", h + "0,0,0,0,1,0,0,0\n1,0,0,0,0.5,0,0,0\n");
-  EXPECT_EQ(ErrorOf(quat), quat.string() + ":3: qw,qx,qy,qz: expected a unit quaternion, found one of length 0.5");
+  EXPECT_EQ(ErrorOf(quat),
+            quat.string() + ":3: qw,qx,qy,qz: expected a unit quaternion, found one of length 0.5");
   const fs::path one = Temp("o.csv", h + "0,0,0,0,1,0,0,0\n");
   EXPECT_EQ(ErrorOf(one), one.string() + ": expected at least 2 poses, found 1");
   const fs::path empty = Temp("e.csv", "");
-  EXPECT_EQ(ErrorOf(empty), empty.string() + ": expected the header 't,x,y,z,qw,qx,qy,qz', found an empty file");
+  EXPECT_EQ(ErrorOf(empty),
+            empty.string() + ": expected the header 't,x,y,z,qw,qx,qy,qz', found an empty file");
   EXPECT_EQ(ErrorOf("/nonexistent/poses.csv"), "/nonexistent/poses.csv: file not found");
   std::string rows = h;
   for (int i = 0; i <= kMaxPoses; ++i) rows += std::to_string(i) + ",0,0,0,1,0,0,0\n";
