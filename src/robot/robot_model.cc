@@ -21,6 +21,8 @@ namespace pourplan::robot {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The largest collision shape, and the farthest one from its link [m]: a robot arm's scale.
+constexpr double kMaxShapeSize = 10.0;
 
 // Collects urdfdom's console_bridge errors so they can go into one exception message
 // instead of being printed to the terminal.
@@ -112,7 +114,9 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, const std::strin
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
-  if (!model) {
+  // urdfdom drops what it cannot read (a collision box of size "0.1 nan 0.1") with an error
+  // on the console and returns the rest: an arm with a link that no obstacle can touch.
+  if (!model || !handler.first_error_.empty()) {
     throw InputError(
         source + ": not a valid URDF: " +
         (handler.first_error_.empty() ? std::string("urdfdom rejected it") : handler.first_error_));
@@ -236,6 +240,26 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
           throw InputError(source + ": link '" + l->name +
                            "': mesh collision geometry is not supported, expected box, cylinder or sphere");
       }
+      // urdfdom keeps sizes as written: a shape of no size or a NaN one would be no obstacle.
+      const std::string where = source + ": link '" + l->name + "': collision ";
+      auto positive = [&](double v, const char* what) {
+        if (!(v > 0 && v <= kMaxShapeSize)) {
+          throw InputError(where + what + ": expected a size in (0, " + FormatNumber(kMaxShapeSize) +
+                           "] m, found " + FormatNumber(v));
+        }
+      };
+      if (s.type == CollisionShape::Type::kSphere) positive(s.radius, "sphere radius");
+      if (s.type == CollisionShape::Type::kBox)
+        for (int d = 0; d < 3; ++d) positive(s.size[d], "box size");
+      if (s.type == CollisionShape::Type::kCylinder) {
+        positive(s.radius, "cylinder radius");
+        positive(s.length, "cylinder length");
+      }
+      const double offset = s.origin.translation().cwiseAbs().maxCoeff();
+      if (!(offset <= kMaxShapeSize) || !s.origin.linear().allFinite()) {
+        throw InputError(where + "origin: expected a finite offset within " + FormatNumber(kMaxShapeSize) +
+                         " m of the link along each axis, found " + FormatNumber(offset) + " m");
+      }
       link.shapes.push_back(s);
     }
     MergeCapsules(link.shapes);
@@ -324,6 +348,12 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     if (it == m.joints_.end()) {
       throw InputError(source + ": joint '" + j.name + "': mimics '" + uj.mimic->joint_name +
                        "', expected a joint below the base link, found none");
+    }
+    if (const auto followed = urdf_model->getJoint(uj.mimic->joint_name); followed && followed->mimic) {
+      throw InputError(
+          source + ": joint '" + j.name + "': mimics '" + uj.mimic->joint_name +
+          "', expected a joint that moves on its own, found " +
+          (it->name == j.name ? std::string("the joint itself") : std::string("another mimic joint")));
     }
     j.mimic_dof = it->dof;
     if (it->dof < 0) j.rest = std::clamp(j.multiplier * it->rest + j.offset, j.lower, j.upper);

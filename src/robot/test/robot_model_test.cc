@@ -110,6 +110,22 @@ TEST(RobotModelTest, EachBadUrdfHasOneClearMessage) {
               "a", "a")
           .rfind("arm.urdf: not a valid URDF: ", 0),
       0u);
+  // Shapes of no size, NaN sizes and far-off origins are refused, not dropped or kept.
+  EXPECT_EQ(ErrorOf(Edit(kArm, "<box size=\"0.1 0.1 0.1\"/>", "<sphere radius=\"0\"/>")),
+            "arm.urdf: link 'tip': collision sphere radius: expected a size in (0, 10] m, found 0");
+  EXPECT_EQ(ErrorOf(Edit(kArm, "<box size=\"0.1 0.1 0.1\"/>", "<box size=\"0.1 nan 0.1\"/>")),
+            "arm.urdf: not a valid URDF: Unable to parse component [nan] to a double (while parsing a vector "
+            "value)");
+  EXPECT_EQ(ErrorOf(Edit(kArm, "<box size=\"0.1 0.1 0.1\"/>", "<box size=\"-0.1 0.1 0.1\"/>")),
+            "arm.urdf: link 'tip': collision box size: expected a size in (0, 10] m, found -0.1");
+  EXPECT_EQ(ErrorOf(Edit(kArm, "<collision><geometry>", "<collision><origin xyz=\"1e300 0 0\"/><geometry>")),
+            "arm.urdf: link 'tip': collision origin: expected a finite offset within 10 m of the link along "
+            "each axis, "
+            "found 1e+300 m");
+  // A joint that mimics itself (or another mimic) has no motion of its own to follow.
+  EXPECT_EQ(
+      ErrorOf(Edit(kArm, "effort=\"1\"/></joint>", "effort=\"1\"/><mimic joint=\"j1\"/></joint>")),
+      "arm.urdf: joint 'j1': mimics 'j1', expected a joint that moves on its own, found the joint itself");
   // 100 000 nested elements overflowed TinyXML's stack; the nesting is bounded first.
   std::string deep = "<?xml version=\"1.0\"?>\n<!-- <a> in a comment -->\n<robot name=\"x\">\n";
   for (int i = 0; i < 100000; ++i) deep += "<a b=\"<c>\">";
