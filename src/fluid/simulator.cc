@@ -144,6 +144,7 @@ struct Simulator::Impl {
   std::vector<std::vector<std::size_t>> wet_by_layer;  // scratch of Project: those per z layer
   std::vector<int> cell_count;                         // particles per cell after advection
   std::vector<int> particle_cell_k;                    // each live particle's cell along z, after advection
+  std::vector<int> slab_cut;                           // ForSlabs' cell layers, cut by UpdateActiveBox
   std::vector<double> nearest_sq;  // scratch of ComputeLiquidPhi: squared distance per cell
   double max_wall_speed = 0.0;     // over the motion [m/s]
   double speed_limit = 0.0;        // a particle faster than this is a blow-up [m/s]
@@ -209,19 +210,22 @@ struct Simulator::Impl {
         for (int i = r.lo[0]; i < r.hi[0]; ++i) f(i, j, k);
     });
   }
-  // f(k_begin, k_end) over slabs of cells [lo, hi) along z, in parallel, the slabs cut to
-  // hold about equal shares of the live particles (particle_cell_k). The scattering stages
-  // visit every particle in index order in each slab and write only the slab's own cells or
-  // faces, so each sum runs in the order of one serial pass: the result is the same for any
-  // split and thread count.
+  // f(k_begin, k_end) over the slabs of the box's cell layers along z (slab_cut), in
+  // parallel. The scattering stages visit every particle in index order in each slab and
+  // write only the slab's own cells or faces, so each sum runs in the order of one serial
+  // pass: the result is the same for any split and thread count.
   template <typename F>
-  void ForSlabs(int lo, int hi, F&& f) const {
+  void ForSlabs(F&& f) const {
+    if (slab_cut.size() < 2) return;
+    tbb::parallel_for(std::size_t{0}, slab_cut.size() - 1,
+                      [&](std::size_t s) { f(slab_cut[s], slab_cut[s + 1]); });
+  }
+  // Cuts the box's cell layers into slabs holding about equal shares of the live particles.
+  void CutSlabs() {
+    slab_cut.clear();
+    const int lo = act_lo[2], hi = act_hi[2];
     if (hi <= lo) return;
     const int slabs = std::min(hi - lo, 2 * tbb::this_task_arena::max_concurrency());
-    if (slabs <= 1) {
-      f(lo, hi);
-      return;
-    }
     std::vector<long long> below(static_cast<std::size_t>(hi - lo) + 1, 0);
     for (std::size_t p = 0; p < x.size(); ++p) {
       if (!alive[p]) continue;
@@ -229,16 +233,14 @@ struct Simulator::Impl {
       ++below[static_cast<std::size_t>(k - lo) + 1];
     }
     for (std::size_t k = 1; k < below.size(); ++k) below[k] += below[k - 1];
-    std::vector<int> cut(static_cast<std::size_t>(slabs) + 1, lo);
-    cut.back() = hi;
+    slab_cut.assign(static_cast<std::size_t>(slabs) + 1, lo);
+    slab_cut.back() = hi;
     for (int s = 1; s < slabs; ++s) {
       const long long share = below.back() * s / slabs;
-      int k = cut[static_cast<std::size_t>(s) - 1] + 1;
+      int k = slab_cut[static_cast<std::size_t>(s) - 1] + 1;
       while (k < hi - (slabs - s) && below[static_cast<std::size_t>(k - lo)] < share) ++k;
-      cut[static_cast<std::size_t>(s)] = k;
+      slab_cut[static_cast<std::size_t>(s)] = k;
     }
-    tbb::parallel_for(
-        0, slabs, [&](int s) { f(cut[static_cast<std::size_t>(s)], cut[static_cast<std::size_t>(s) + 1]); });
   }
   // The box around the live particles (after advection); what leaves it returns to defaults.
   void UpdateActiveBox() {
@@ -718,7 +720,7 @@ struct Simulator::Impl {
   }
 
   // Particle velocities to the faces (trilinear weights); faces no particle reaches are
-  // left invalid for extrapolation. The three components run in parallel, each summing its
+  // left invalid for extrapolation. Slabs along z run in parallel, every face summing its
   // particles in index order, so the result does not depend on the thread count.
   void TransferToGrid() {
     const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
@@ -728,7 +730,7 @@ struct Simulator::Impl {
     // the top layer of z faces, which the last slab takes.
     const Range3 faces[3] = {FaceRange(0), FaceRange(1), FaceRange(2)};
     const int top = faces[2].hi[2];
-    ForSlabs(faces[0].lo[2], faces[0].hi[2], [&](int kb, int ke) {
+    ForSlabs([&](int kb, int ke) {
       const bool last = ke == faces[0].hi[2];
       int k_lo[3], k_hi[3], dim[3][3];
       for (int a = 0; a < 3; ++a) {
@@ -766,38 +768,18 @@ struct Simulator::Impl {
           // APIC: the particle's velocity at the face, v + c (x_face - x_p); FLIP: v.
           const Eigen::Vector3d ca =
               apic ? Eigen::Vector3d(grid.dx * affine[p].row(a).transpose()) : Eigen::Vector3d::Zero();
-          if (i0[0] >= 0 && i0[0] + 1 < dim[a][0] && i0[1] >= 0 && i0[1] + 1 < dim[a][1]) {
-            // The usual case, the stencil inside the grid across: no bounds to test but z's.
-            const double wx[2] = {1 - fr[0], fr[0]}, wy[2] = {1 - fr[1], fr[1]}, wz[2] = {1 - fr[2], fr[2]};
-            for (int dk = 0; dk < 2; ++dk) {
-              const int kk = i0[2] + dk;
-              if (kk < k_lo[a] || kk >= k_hi[a]) continue;
-              for (int dj = 0; dj < 2; ++dj) {
-                const double wjk = wz[dk] * wy[dj];
-                const std::size_t row = grid.FaceIndex(a, i0[0], i0[1] + dj, kk);
-                for (int di = 0; di < 2; ++di) {
-                  const double w = wjk * wx[di];
-                  sum[row + static_cast<std::size_t>(di)] +=
-                      w * (va + ca.x() * (di - fr[0]) + ca.y() * (dj - fr[1]) + ca.z() * (dk - fr[2]));
-                  weight[row + static_cast<std::size_t>(di)] += w;
-                }
-              }
-            }
-            continue;
-          }
+          // The stencil's corners inside the grid across, and in this slab along z.
+          const double wx[2] = {1 - fr[0], fr[0]}, wy[2] = {1 - fr[1], fr[1]}, wz[2] = {1 - fr[2], fr[2]};
+          const int di_lo = std::max(0, -i0[0]), di_hi = std::min(1, dim[a][0] - 1 - i0[0]);
+          const int dj_lo = std::max(0, -i0[1]), dj_hi = std::min(1, dim[a][1] - 1 - i0[1]);
           for (int dk = 0; dk < 2; ++dk) {
             const int kk = i0[2] + dk;
             if (kk < k_lo[a] || kk >= k_hi[a]) continue;
-            const double wk = dk ? fr[2] : 1 - fr[2];
-            for (int dj = 0; dj < 2; ++dj) {
-              const int jj = i0[1] + dj;
-              if (jj < 0 || jj >= dim[a][1]) continue;
-              const double wjk = wk * (dj ? fr[1] : 1 - fr[1]);
-              for (int di = 0; di < 2; ++di) {
-                const int ii = i0[0] + di;
-                if (ii < 0 || ii >= dim[a][0]) continue;
-                const double w = wjk * (di ? fr[0] : 1 - fr[0]);
-                const std::size_t f = grid.FaceIndex(a, ii, jj, kk);
+            for (int dj = dj_lo; dj <= dj_hi; ++dj) {
+              const double wjk = wz[dk] * wy[dj];
+              for (int di = di_lo; di <= di_hi; ++di) {
+                const double w = wjk * wx[di];
+                const std::size_t f = grid.FaceIndex(a, i0[0] + di, i0[1] + dj, kk);
                 sum[f] += w * (va + ca.x() * (di - fr[0]) + ca.y() * (dj - fr[1]) + ca.z() * (dk - fr[2]));
                 weight[f] += w;
               }
@@ -848,7 +830,7 @@ struct Simulator::Impl {
     const Range3 cells = CellRange();
     // min over particles of (|x - c| - r) is sqrt(min |x - c|^2) - r: one root per cell, and
     // a min, so the same in any order.
-    ForSlabs(cells.lo[2], cells.hi[2], [&](int kb, int ke) {
+    ForSlabs([&](int kb, int ke) {
       Range3 slab = cells;
       slab.lo[2] = kb;
       slab.hi[2] = ke;
@@ -1283,7 +1265,6 @@ struct Simulator::Impl {
 
   // in_source_now: whether each particle is in the source now, when already known.
   ParticleCounts CountParticles(const std::vector<char>* in_source_now) const {
-    const Impl& m = *this;
     auto add = [](ParticleCounts a, const ParticleCounts& b) {
       a.in_source += b.in_source;
       a.in_target += b.in_target;
@@ -1294,18 +1275,18 @@ struct Simulator::Impl {
     };
     // Integer sums: the same for any split across threads.
     ParticleCounts c = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, m.x.size()), ParticleCounts{},
+        tbb::blocked_range<std::size_t>(0, x.size()), ParticleCounts{},
         [&](const tbb::blocked_range<std::size_t>& range, ParticleCounts part) {
           for (std::size_t p = range.begin(); p != range.end(); ++p) {
-            if (!m.alive[p]) {
+            if (!alive[p]) {
               ++part.spilled;
               continue;
             }
-            if (m.InsideASolid(m.x[p], m.time, -0.1 * m.grid.dx)) ++part.in_solid;
+            if (InsideASolid(x[p], time, -0.1 * grid.dx)) ++part.in_solid;
             if (in_source_now != nullptr ? (*in_source_now)[p] != 0
-                                         : m.source && m.source->InsideBoundingVolume(m.x[p], m.time)) {
+                                         : source && source->InsideBoundingVolume(x[p], time)) {
               ++part.in_source;
-            } else if (m.target && m.target->InsideBoundingVolume(m.x[p], m.time)) {
+            } else if (target && target->InsideBoundingVolume(x[p], time)) {
               ++part.in_target;
             } else {
               ++part.in_flight;
@@ -1314,7 +1295,7 @@ struct Simulator::Impl {
           return part;
         },
         add);
-    c.total = static_cast<int>(m.x.size());
+    c.total = static_cast<int>(x.size());
     return c;
   }
 
@@ -1491,6 +1472,7 @@ StepReport Simulator::Step(double max_dt) {
   auto t0 = Clock::now();
   m.AdvectParticles(dt);
   m.UpdateActiveBox();
+  m.CutSlabs();
   report.seconds_advect = since(t0);
   m.time += dt;
   t0 = Clock::now();
