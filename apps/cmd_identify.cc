@@ -19,6 +19,7 @@
 #include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
 #include "pourplan/common/svg_plot.h"
+#include "pourplan/identify/fit.h"
 #include "pourplan/identify/sample_file.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/model_file.h"
@@ -32,6 +33,7 @@ struct IdentifyArgs {
   std::string container;
   std::string liquid = "water";
   int runs = 127;
+  int stop_test_pours = identify::kStopTestPours;
   unsigned seed = 1;
   double dx = 0.005;
   int jobs = 1;
@@ -76,162 +78,25 @@ void CheckOutputFolder(const std::string& option, const std::string& path) {
   }
 }
 
-// Plots of one held-out pour (Fig. Error and Fig. Synthesis of the paper).
-void WritePlots(const fs::path& dir, const identify::PourResult& pour,
-                const geometry::ContainerTables& tables, const model::ModelCoefficients& m) {
-  EnsureDirectory(dir);
-  const std::string which = "held-out pour " + std::to_string(pour.spec.index);
-  std::vector<double> t, v_meas, v_model, bern, theta, theta_liquid, dh, dh_dyn;
-  const std::vector<model::SpeedPrediction> predicted = model::PredictSpeeds(m, pour.samples, &tables);
-  for (std::size_t i = 0; i < pour.samples.size(); ++i) {
-    const model::PourSample& s = pour.samples[i];
-    t.push_back(s.time);
-    v_meas.push_back(model::IsOutflowSample(s) ? s.v_out : kNaN);
-    v_model.push_back(predicted[i].v_out);
-    bern.push_back(s.area > 0 ? model::BernoulliSpeed(s.dh_table) : kNaN);
-    theta.push_back(s.theta * 180 / kPi);
-    theta_liquid.push_back(predicted[i].theta_liquid * 180 / kPi);
-    dh.push_back(1e3 * s.dh_table);
-    dh_dyn.push_back(1e3 * s.dh_dynamic);
-  }
-  LinePlot speed{"Outflow speed, " + which,
-                 "time [s]",
-                 "speed [m/s]",
-                 {{"v_out simulated", t, v_meas, true},
-                  {"g(theta, vol)", t, v_model, false},
-                  {"sqrt(2 g dh)", t, bern, false}}};
-  WriteFileAtomically(dir / "error_speed.svg", RenderLinePlotSvg(speed));
-  LinePlot state{"Tilt and head, " + which,
-                 "time [s]",
-                 "theta [deg] / dh [mm]",
-                 {{"theta [deg]", t, theta, false},
-                  {"theta seen by the liquid [deg]", t, theta_liquid, false},
-                  {"dh tables [mm]", t, dh, false},
-                  {"dh dynamic [mm]", t, dh_dyn, false}}};
-  WriteFileAtomically(dir / "error_state.svg", RenderLinePlotSvg(state));
-  const model::VolumeReplay r = model::ReplayVolume(tables, m, pour.samples);
-  std::vector<double> sim_ml, pred_ml;
-  for (double v : r.simulated) sim_ml.push_back(1e6 * v);
-  for (double v : r.predicted) pred_ml.push_back(1e6 * v);
-  LinePlot volume{"Volume in the cup, " + which,
-                  "time [s]",
-                  "volume [ml]",
-                  {{"simulated", r.time, sim_ml, false}, {"predicted (Eq. Pred)", r.time, pred_ml, false}}};
-  WriteFileAtomically(dir / "synthesis_volume.svg", RenderLinePlotSvg(volume));
-}
-
-scene::ModelQuality Assess(const model::ModelCoefficients& m, const std::vector<model::PourSample>& training,
-                           const std::vector<const identify::PourResult*>& held,
-                           const geometry::ContainerTables& tables) {
-  scene::ModelQuality q;
-  q.training = model::EvaluateSpeed(m, training, &tables);
-  if (held.empty()) return q;
-  std::vector<model::PourSample> all;
-  double worst = 0, sum = 0;
-  for (const auto* p : held) {
-    all.insert(all.end(), p->samples.begin(), p->samples.end());
-    if (p->samples.empty()) continue;
-    const double e = model::ReplayVolume(tables, m, p->samples).max_error_fraction;
-    worst = std::max(worst, e);
-    sum += e;
-  }
-  q.held_out = model::EvaluateSpeed(m, all, &tables);
-  q.held_out_max_volume_error = worst;
-  q.held_out_mean_volume_error = sum / static_cast<double>(held.size());
-  return q;
-}
-
-// K-fold cross-validation of `form` over the training pours: pour r (in order) is in fold
-// r % K; each fold is replayed with the model refitted on the other folds. Leaves the
-// quality's cross-validation unset when there are fewer than 2 pours per fold or a fold's
-// fit has too few outflow samples (InputError from FitModel).
-constexpr int kCrossValidationFolds = 4;
-void CrossValidate(model::ModelForm form, const std::vector<const identify::PourResult*>& pours,
-                   const geometry::ContainerTables& tables, scene::ModelQuality* q) {
-  const int k = kCrossValidationFolds;
-  if (static_cast<int>(pours.size()) < 2 * k) return;
-  double worst = 0.0, sum = 0.0;
-  int replayed = 0;
-  for (int fold = 0; fold < k; ++fold) {
-    std::vector<model::PourSample> fit;
-    for (std::size_t r = 0; r < pours.size(); ++r) {
-      if (static_cast<int>(r % k) != fold)
-        fit.insert(fit.end(), pours[r]->samples.begin(), pours[r]->samples.end());
-    }
-    model::ModelCoefficients m;
-    try {
-      m = model::FitModel(fit, form, &tables);
-    } catch (const InputError&) {
-      return;
-    }
-    for (std::size_t r = static_cast<std::size_t>(fold); r < pours.size(); r += static_cast<std::size_t>(k)) {
-      if (pours[r]->samples.empty()) continue;
-      const double e = model::ReplayVolume(tables, m, pours[r]->samples).max_error_fraction;
-      worst = std::max(worst, e);
-      sum += e;
-      ++replayed;
-    }
-  }
-  if (replayed == 0) return;
-  q->cross_validation_folds = k;
-  q->cross_validation_max_volume_error = worst;
-  q->cross_validation_mean_volume_error = sum / replayed;
-}
-
-// Fits every form on the training pours, assesses them on the held-out ones, writes the model.
+// Fits every form, assesses it (identify::FitModelFile), writes the model and prints it.
 int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<model::ModelForm> use,
                 const std::string& output, const std::string& plots, int runs_requested, double wall_before,
                 bool json) {
-  const auto start = std::chrono::steady_clock::now();
-  const geometry::Container container(set.container);
-  const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);
-  std::vector<model::PourSample> training;
-  std::vector<const identify::PourResult*> held, training_pours;
-  for (const auto& p : set.pours) {
-    if (model::IsHeldOut(p.spec.index, held_out)) {
-      held.push_back(&p);
-    } else {
-      training.insert(training.end(), p.samples.begin(), p.samples.end());
-      training_pours.push_back(&p);
+  identify::FitOptions options;
+  options.held_out = held_out;
+  options.use = use;
+  options.runs_requested = runs_requested;
+  options.wall_seconds_before = wall_before;
+  const scene::ModelFile m = identify::FitModelFile(set, options);
+  scene::SaveModelFile(m, output);
+  if (!plots.empty()) {
+    if (const identify::PourResult* pour = identify::FirstHeldOutPour(set, held_out)) {
+      const geometry::ContainerTables tables =
+          geometry::ContainerTables::Build(geometry::Container(set.container));
+      identify::WritePourPlots(plots, *pour, "held-out pour " + std::to_string(pour->spec.index), tables,
+                               m.Selected());
     }
   }
-  scene::ModelFile m;
-  m.container_name = set.container.name;
-  m.container_hash = set.container_hash;
-  m.liquid = set.liquid;
-  m.dx = set.dx;
-  m.runs = static_cast<int>(set.pours.size());
-  m.runs_requested = runs_requested;
-  m.held_out_runs = static_cast<int>(held.size());
-  m.seed = set.seed;
-  for (const auto& p : set.pours) {
-    m.samples += static_cast<int>(p.samples.size());
-    for (const auto& s : p.samples) m.outflow_samples += model::IsOutflowSample(s);
-  }
-  for (model::ModelForm f : scene::kModelForms) {
-    scene::FittedForm& form = m.Form(f);
-    form.coefficients = model::FitModel(training, f, &tables);
-    form.quality = Assess(form.coefficients, training, held, tables);
-    CrossValidate(f, training_pours, tables, &form.quality);
-  }
-  // The planner uses the form asked for, or else the one that predicts the held-out volumes
-  // best (the paper's when nothing was held out); all stay in the file.
-  m.use = model::ModelForm::kPaper;
-  for (model::ModelForm f : scene::kModelForms) {
-    const scene::ModelQuality& q = m.Form(f).quality;
-    if (q.held_out && *q.held_out_max_volume_error < *m.Form(m.use).quality.held_out_max_volume_error)
-      m.use = f;
-  }
-  if (use) m.use = *use;
-  m.command = set.command;
-  m.wall_seconds =
-      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (m.runs < 127)
-    m.note = "made from " + std::to_string(m.runs) + " pours, fewer than the paper's and the default 127";
-  if (held.empty())
-    m.note += std::string(m.note.empty() ? "" : "; ") + "no pour held out: no held-out errors";
-  scene::SaveModelFile(m, output);
-  if (!plots.empty() && !held.empty()) WritePlots(plots, *held.front(), tables, m.Selected());
 
   auto line = [&](const char* name, const scene::ModelQuality& q) {
     std::printf("  %-9s training R2 %.3f, v_out RMSE %.3f m/s (%.1f %%)", name, q.training.r2,
@@ -247,6 +112,11 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
                   q.cross_validation_folds, 100 * *q.cross_validation_max_volume_error,
                   100 * *q.cross_validation_mean_volume_error);
     }
+    if (q.stop_test) {
+      std::printf("; stop test (%d pours): volume error max %.1f %%, final max %.1f %% mean %.1f %%",
+                  q.stop_test->pours, 100 * q.stop_test->max_volume_error,
+                  100 * q.stop_test->max_final_volume_error, 100 * q.stop_test->mean_final_volume_error);
+    }
     std::printf("\n");
   };
   if (json) {
@@ -259,8 +129,11 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
     j["held_out_runs"] = m.held_out_runs;
     j["samples"] = m.samples;
     j["outflow_samples"] = m.outflow_samples;
+    j["stop_test_pours"] = static_cast<int>(set.stop_test.size());
     j["simulation_seconds"] = set.wall_seconds;
-    j["seconds_per_pour"] = m.runs > 0 ? set.wall_seconds / m.runs : 0.0;
+    j["seconds_per_pour"] = m.runs + set.stop_test.size() > 0
+                                ? set.wall_seconds / static_cast<double>(m.runs + set.stop_test.size())
+                                : 0.0;
     j["wall_seconds"] = m.wall_seconds;
     j["use"] = model::ToString(m.use);
     for (model::ModelForm form : scene::kModelForms) {
@@ -286,6 +159,12 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
         f["cross_validation_folds"] = q->cross_validation_folds;
         f["cross_validation_max_volume_error"] = *q->cross_validation_max_volume_error;
         f["cross_validation_mean_volume_error"] = *q->cross_validation_mean_volume_error;
+      }
+      if (q->stop_test) {
+        f["stop_test"] = {{"pours", q->stop_test->pours},
+                          {"max_volume_error", q->stop_test->max_volume_error},
+                          {"max_final_volume_error", q->stop_test->max_final_volume_error},
+                          {"mean_final_volume_error", q->stop_test->mean_final_volume_error}};
       }
     }
     j["model_file"] = output;
@@ -319,6 +198,9 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   if (a.runs < 1 || a.runs > identify::kMaxRuns)
     throw InputError("--runs: expected 1 to " + std::to_string(identify::kMaxRuns) + " pours, found " +
                      std::to_string(a.runs));
+  if (a.stop_test_pours < 0 || a.stop_test_pours > identify::kStopTestPours)
+    throw InputError("--stop-test: expected 0 to " + std::to_string(identify::kStopTestPours) +
+                     " pours of the standing stop test, found " + std::to_string(a.stop_test_pours));
   if (a.jobs < 1 || a.jobs > 256)
     throw InputError("--jobs: expected 1 to 256, found " + std::to_string(a.jobs));
   CheckHeldOut(a.held_out);
@@ -334,9 +216,15 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   if (!a.samples.empty()) CheckOutputFolder("--samples", a.samples);
   const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);
 
-  std::vector<int> mine;
-  for (int i = 0; i < a.runs; ++i) {
-    if (i % shard_n == shard_i - 1) mine.push_back(i);
+  // The work: the run's training pours, then the standing stop test's; a shard takes every
+  // n-th of the two lists joined.
+  struct Item {
+    bool stop_test;
+    int index;
+  };
+  std::vector<Item> mine;
+  for (int k = 0; k < a.runs + a.stop_test_pours; ++k) {
+    if (k % shard_n == shard_i - 1) mine.push_back(k < a.runs ? Item{false, k} : Item{true, k - a.runs});
   }
   identify::SampleSet set;
   set.container = container.spec();
@@ -347,7 +235,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   set.runs = a.runs;
   set.shard = a.shard;
   set.command = command;
-  set.pours.resize(mine.size());
+  std::vector<identify::PourResult> results(mine.size());
 
   InstallInterruptHandler();
   const bool tty = isatty(2);
@@ -376,8 +264,10 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
       const int k = next.fetch_add(1);
       if (k >= static_cast<int>(mine.size())) return;
       try {
-        identify::PourSpec spec = identify::RandomPour(a.seed, mine[static_cast<std::size_t>(k)]);
-        set.pours[static_cast<std::size_t>(k)] = identify::SimulatePour(
+        const Item item = mine[static_cast<std::size_t>(k)];
+        const identify::PourSpec spec = item.stop_test ? identify::StopTestPour(item.index, &tables)
+                                                       : identify::RandomPour(a.seed, item.index, &tables);
+        results[static_cast<std::size_t>(k)] = identify::SimulatePour(
             container, tables, liquid, spec, a.dx, identify::kDefaultSampleSeconds,
             [] { return Interrupted(); },
             [&](double f) {
@@ -396,9 +286,10 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
       }
       std::lock_guard<std::mutex> lock(print);
       fraction[static_cast<std::size_t>(slot)] = 0.0;
-      const identify::PourResult& pour = set.pours[static_cast<std::size_t>(k)];
+      const identify::PourResult& pour = results[static_cast<std::size_t>(k)];
       if (!pour.failure.empty() && blew_up.empty())
-        blew_up = "pour " + std::to_string(pour.spec.index) + ": " + pour.failure;
+        blew_up = std::string(mine[static_cast<std::size_t>(k)].stop_test ? "stop-test pour " : "pour ") +
+                  std::to_string(pour.spec.index) + ": " + pour.failure;
       if (!pour.interrupted) ++done;
       report();
     }
@@ -407,6 +298,16 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   for (int j = 0; j < a.jobs; ++j) threads.emplace_back(worker, j);
   for (auto& t : threads) t.join();
   if (tty) std::fprintf(stderr, "\n");
+  // Finished pours into their lists (an interrupted one has no place in either).
+  auto keep = [&](bool all) {
+    identify::SampleSet out = set;
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      const identify::PourResult& p = results[k];
+      if (!all && (p.samples.empty() || p.interrupted)) continue;
+      (mine[k].stop_test ? out.stop_test : out.pours).push_back(p);
+    }
+    return out;
+  };
   if (!failure.empty()) throw InputError("identify: a pour failed: " + failure);
   if (!blew_up.empty()) {
     // A numerical failure, not bad input: nothing is fitted or written from a run with one.
@@ -417,24 +318,21 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
     // The finished pours are kept where samples were asked for (the shard's file or
     // --samples), so a long run's work is not lost; `identify merge` fits from them. No
     // model is written from an interrupted run.
-    const std::string keep = !a.shard.empty() ? a.output : a.samples;
-    if (!keep.empty() && done.load() > 0) {
-      identify::SampleSet finished = set;
-      finished.pours.clear();
-      for (const auto& p : set.pours) {
-        if (!p.samples.empty() && !p.interrupted) finished.pours.push_back(p);
-      }
+    const std::string keep_in = !a.shard.empty() ? a.output : a.samples;
+    if (!keep_in.empty() && done.load() > 0) {
+      identify::SampleSet finished = keep(false);
       finished.wall_seconds = elapsed();
-      identify::SaveSampleSet(finished, keep);
+      identify::SaveSampleSet(finished, keep_in);
       std::fprintf(stderr,
                    "pourplan identify: interrupted after %d of %zu pours; their samples -> %s, no model\n",
-                   done.load(), mine.size(), keep.c_str());
+                   done.load(), mine.size(), keep_in.c_str());
     } else {
       std::fprintf(stderr, "pourplan identify: interrupted after %d of %zu pours; nothing written\n",
                    done.load(), mine.size());
     }
     return kExitInterrupted;
   }
+  set = keep(true);
   set.wall_seconds = elapsed();
   if (!a.json) {
     std::printf("%zu pours simulated in %.0f s (%.1f s per pour, %d at a time)\n", mine.size(),
@@ -477,6 +375,9 @@ void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_
       ->capture_default_str();
   id->add_option("--runs", args->runs, "Training pours in the whole run")->capture_default_str();
   id->add_option("--seed", args->seed, "Seed of the random pours")->capture_default_str();
+  id->add_option("--stop-test", args->stop_test_pours,
+                 "Pours of the standing stop test to simulate and report (0: none)")
+      ->capture_default_str();
   id->add_option("--dx", args->dx, "Simulator cell size [m]")->capture_default_str();
   id->add_option("--jobs", args->jobs, "Pours simulated at a time")->capture_default_str();
   id->add_option("--shard", args->shard,

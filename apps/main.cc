@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   RegisterPlan(app, &action);
   RegisterValidate(app, &action);
   RegisterBench(app, &action);
+  RegisterModel(app, &action);
   std::string command_line = "pourplan";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];

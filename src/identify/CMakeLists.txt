@@ -1,6 +1,6 @@
-add_library(pourplan_identify pours.cc run_pour.cc sample_file.cc)
+add_library(pourplan_identify pours.cc run_pour.cc sample_file.cc fit.cc model_check.cc)
 add_library(pourplan::identify ALIAS pourplan_identify)
-target_link_libraries(pourplan_identify PUBLIC pourplan_fluid pourplan_model PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(pourplan_identify PUBLIC pourplan_fluid pourplan_model pourplan_scene PRIVATE nlohmann_json::nlohmann_json)
 pourplan_set_warnings(pourplan_identify)
 
 if(POURPLAN_BUILD_TESTS)

@@ -10,22 +10,25 @@
 
 namespace pourplan::identify {
 
-MonotoneProfile::MonotoneProfile(std::vector<double> times, std::vector<double> values)
+TiltProfile::TiltProfile(std::vector<double> times, std::vector<double> values)
     : t_(std::move(times)), y_(std::move(values)) {
   if (t_.size() < 2 || t_.size() != y_.size()) {
-    throw InputError("monotone profile: expected at least two knots with one value each");
+    throw InputError("tilt profile: expected at least two knots with one value each");
   }
-  for (std::size_t i = 1; i < t_.size(); ++i) {
-    if (!(t_[i] > t_[i - 1])) throw InputError("monotone profile: knot times must increase");
-    if (y_[i] < y_[i - 1]) throw InputError("monotone profile: knot values must not decrease");
+  for (std::size_t i = 0; i < t_.size(); ++i) {
+    if (!std::isfinite(t_[i]) || !std::isfinite(y_[i]))
+      throw InputError("tilt profile: knot times and values must be finite numbers");
+    if (i > 0 && !(t_[i] > t_[i - 1])) throw InputError("tilt profile: knot times must increase");
   }
-  // Fritsch & Carlson (1980): harmonic-mean slopes, zero at flat segments and at both ends.
+  // Fritsch & Carlson (1980): at a knot between two segments that rise (or two that fall) the
+  // weighted harmonic mean of their slopes, which keeps both monotone; zero where the tilt
+  // turns back or stops, and at both ends.
   const std::size_t n = t_.size();
   m_.assign(n, 0.0);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double d0 = (y_[i] - y_[i - 1]) / (t_[i] - t_[i - 1]);
     const double d1 = (y_[i + 1] - y_[i]) / (t_[i + 1] - t_[i]);
-    if (d0 > 0 && d1 > 0) {
+    if (d0 * d1 > 0) {
       const double w0 = 2 * (t_[i + 1] - t_[i]) + (t_[i] - t_[i - 1]);
       const double w1 = (t_[i + 1] - t_[i]) + 2 * (t_[i] - t_[i - 1]);
       m_[i] = (w0 + w1) / (w0 / d0 + w1 / d1);
@@ -33,7 +36,7 @@ MonotoneProfile::MonotoneProfile(std::vector<double> times, std::vector<double> 
   }
 }
 
-double MonotoneProfile::operator()(double t) const {
+double TiltProfile::operator()(double t) const {
   if (t <= t_.front()) return y_.front();
   if (t >= t_.back()) return y_.back();
   const std::size_t k = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
@@ -43,22 +46,121 @@ double MonotoneProfile::operator()(double t) const {
   return h00 * y_[k] + h10 * h * m_[k] + h01 * y_[k + 1] + h11 * h * m_[k + 1];
 }
 
-std::string PourSpec::Describe() const {
-  return "pour " + std::to_string(index) + ": to " + FormatNumber(final_theta * 180 / kPi) + " deg in " +
-         FormatNumber(tilt_seconds) + " s about the " + (pivot == fluid::TiltPivot::kLip ? "lip" : "centre") +
-         ", " + FormatNumber(100 * fill_fraction) + " % full";
+double TiltProfile::Rate(double t) const {
+  if (t <= t_.front() || t >= t_.back()) return 0.0;
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+  const double h = t_[k + 1] - t_[k], s = (t - t_[k]) / h;
+  const double d00 = 6 * s * (s - 1), d10 = (1 - s) * (1 - 3 * s);
+  const double d01 = -d00, d11 = s * (3 * s - 2);
+  return (d00 * y_[k] + d01 * y_[k + 1]) / h + d10 * m_[k] + d11 * m_[k + 1];
 }
 
-PourSpec RandomPour(unsigned seed, int index, const PourRanges& r) {
-  // One generator per pour, seeded from (seed, index) through seed_seq: pours do not depend on
-  // which others were drawn before them.
-  std::seed_seq sequence{seed, static_cast<unsigned>(index), 0x706f7572u};
-  std::mt19937_64 rng(sequence);
+double TiltProfile::Peak() const {
+  return *std::max_element(y_.begin(), y_.end());
+}
+
+const char* ToString(PourKind kind) {
+  return kind == PourKind::kStop ? "stop" : "tilt";
+}
+
+std::string PourSpec::Describe() const {
+  const std::string about = std::string(" about the ") +
+                            (pivot == fluid::TiltPivot::kLip ? "lip" : "centre") + ", " +
+                            FormatNumber(100 * fill_fraction) + " % full";
+  if (kind == PourKind::kStop) {
+    return "pour " + std::to_string(index) + ": stop pour to " + FormatNumber(RadToDeg(peak_theta)) +
+           " deg and back upright in " + FormatNumber(tilt_seconds) + " s" + about;
+  }
+  return "pour " + std::to_string(index) + ": to " + FormatNumber(RadToDeg(peak_theta)) + " deg in " +
+         FormatNumber(tilt_seconds) + " s" + about;
+}
+
+double OnsetTilt(const geometry::ContainerTables& tables, double fill_fraction) {
+  const double vol = fill_fraction * tables.bounding_volume();
+  const double step = tables.theta_step();
+  for (double theta = 0.0; theta <= kPi + 1e-12; theta += step) {
+    if (tables.Capacity(theta) < vol) return theta;
+  }
+  return kPi;
+}
+
+namespace {
+
+// One generator per pour, seeded from (seed, index, family) through seed_seq: pours do not
+// depend on which others were drawn before them, nor the families on each other.
+std::mt19937_64 PourGenerator(unsigned seed, int index, unsigned family) {
+  std::seed_seq sequence{seed, static_cast<unsigned>(index), family};
+  return std::mt19937_64(sequence);
+}
+
+constexpr unsigned kTiltFamily = 0x706f7572u;  // "pour": the draw of every pour before stop pours
+constexpr unsigned kStopFamily = 0x73746f70u;  // "stop"
+constexpr unsigned kMixFamily = 0x6d697821u;   // which family pour k is
+// The standing stop test's own seed and family: no training generator has this family, so
+// no --seed draws a test pour.
+constexpr unsigned kStopTestSeed = 0x74657374u, kStopTestFamily = 0x73746f74u;
+
+PourSpec DrawStopPour(std::mt19937_64& rng, int index, const geometry::ContainerTables* tables,
+                      const StopPourRanges& r) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  // A move of `angle` [rad] as one smoothstep with its peak rate log-uniform in the range:
+  // a cubic at rest at both ends peaks at 1.5 angle / duration.
+  auto move_seconds = [&](double angle) {
+    const double rate = DegToRad(r.min_rate_deg_s * std::pow(r.max_rate_deg_s / r.min_rate_deg_s, unit(rng)));
+    return std::max(1.5 * std::abs(angle) / rate, 0.02);
+  };
+  PourSpec p;
+  p.index = index;
+  p.kind = PourKind::kStop;
+  p.fill_fraction = between(r.min_fill, r.max_fill);
+  p.pivot = unit(rng) < 0.5 ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
+  const double lo = DegToRad(r.min_stop_deg), hi = DegToRad(r.max_stop_deg);
+  const double onset = tables ? OnsetTilt(*tables, p.fill_fraction) : lo;
+  // The first stop: anywhere from 15 deg short of the onset (liquid at the lip that may slop
+  // over) to the range's top.
+  const double first = between(std::clamp(onset - DegToRad(15.0), lo, hi), hi);
+  const double hold = between(0.0, r.max_hold_seconds);
+  const bool short_of_onset = first < onset + DegToRad(3.0);
+  const bool second =
+      first < hi - DegToRad(r.min_further_deg) && (unit(rng) < r.second_stage_share || short_of_onset);
+  std::vector<double> times = {0.0}, thetas = {0.0};
+  auto go = [&](double theta) {
+    times.push_back(times.back() + move_seconds(theta - thetas.back()));
+    thetas.push_back(theta);
+  };
+  auto stay = [&](double seconds) {
+    if (seconds < 1e-3) return;  // knots closer than 1 ms would only make the profile steep
+    times.push_back(times.back() + seconds);
+    thetas.push_back(thetas.back());
+  };
+  go(first);
+  stay(hold);
+  if (second) {
+    const double further = std::max(first + DegToRad(between(r.min_further_deg, r.max_further_deg)),
+                                    short_of_onset ? onset + DegToRad(5.0) : 0.0);
+    go(std::min(further, hi));
+    stay(between(0.0, r.max_second_hold_seconds));
+  }
+  go(0.0);
+  p.knot_times = times;
+  p.knot_thetas = thetas;
+  p.peak_theta = *std::max_element(thetas.begin(), thetas.end());
+  p.tilt_seconds = times.back();
+  p.hold_seconds = r.upright_seconds;
+  return p;
+}
+
+}  // namespace
+
+PourSpec RandomTiltPour(unsigned seed, int index, const PourRanges& r) {
+  std::mt19937_64 rng = PourGenerator(seed, index, kTiltFamily);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
   PourSpec p;
   p.index = index;
-  p.final_theta = DegToRad(between(r.min_final_deg, r.max_final_deg));
+  p.kind = PourKind::kTilt;
+  p.peak_theta = DegToRad(between(r.min_final_deg, r.max_final_deg));
   p.tilt_seconds = between(r.min_tilt_seconds, r.max_tilt_seconds);
   p.hold_seconds = r.hold_seconds;
   p.fill_fraction = between(r.min_fill, r.max_fill);
@@ -81,8 +183,8 @@ PourSpec RandomPour(unsigned seed, int index, const PourRanges& r) {
     total += increments.back();
   }
   std::vector<double> thetas = {0.0};
-  for (double w : increments) thetas.push_back(thetas.back() + p.final_theta * w / total);
-  thetas.back() = p.final_theta;
+  for (double w : increments) thetas.push_back(thetas.back() + p.peak_theta * w / total);
+  thetas.back() = p.peak_theta;
   // Knots closer than 1 ms would make the profile needlessly steep: merge them away.
   p.knot_times = {times.front()};
   p.knot_thetas = {thetas.front()};
@@ -92,6 +194,24 @@ PourSpec RandomPour(unsigned seed, int index, const PourRanges& r) {
     p.knot_thetas.push_back(thetas[k]);
   }
   return p;
+}
+
+PourSpec RandomStopPour(unsigned seed, int index, const geometry::ContainerTables* tables,
+                        const StopPourRanges& ranges) {
+  std::mt19937_64 rng = PourGenerator(seed, index, kStopFamily);
+  return DrawStopPour(rng, index, tables, ranges);
+}
+
+PourSpec RandomPour(unsigned seed, int index, const geometry::ContainerTables* tables, const PourDraw& draw) {
+  std::mt19937_64 rng = PourGenerator(seed, index, kMixFamily);
+  if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < draw.stop_share)
+    return RandomStopPour(seed, index, tables, draw.stop);
+  return RandomTiltPour(seed, index, draw.tilt);
+}
+
+PourSpec StopTestPour(int index, const geometry::ContainerTables* tables) {
+  std::mt19937_64 rng = PourGenerator(kStopTestSeed, index, kStopTestFamily);
+  return DrawStopPour(rng, index, tables, {});
 }
 
 }  // namespace pourplan::identify

@@ -49,7 +49,7 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
                         const Liquid& liquid, const PourSpec& spec, double dx, double sample_seconds,
                         const std::function<bool()>& cancelled, const std::function<void(double)>& progress) {
   const auto start = std::chrono::steady_clock::now();
-  const MonotoneProfile profile = spec.Profile();
+  const TiltProfile profile = spec.Profile();
   const fluid::TiltMotion motion = fluid::MakeTiltMotion(
       container, [&](double t) { return profile(t); }, spec.tilt_seconds, spec.pivot, dx, kStreamRoom);
   const Eigen::Vector3d pivot = fluid::TiltPivotPoint(container, spec.pivot);
@@ -64,13 +64,25 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
   result.seeded_volume = sim.FillSource(spec.fill_fraction * container.bounding_volume());
   result.particles = sim.Count().total;
   double vol = result.seeded_volume;
-  const double end = spec.total_seconds();
+  // A tilt pour is recorded for its motion and hold; a stop pour from there on until no
+  // liquid has left for kQuietSeconds (or kMaxSettleSeconds have passed), so that its
+  // samples hold the whole stream's stop.
+  double end = spec.total_seconds();
+  const double latest_end = spec.RecordsUntilStopped() ? end + kMaxSettleSeconds : end;
+  double last_outflow = 0.0;
   std::vector<char> in_b;
   // One sample per frame of `sample_seconds`: the simulator's own steps are short (the CFL
   // limit) and few particles leave in each, so v_out is the mean over the frame's leavers.
   double frame_start = sim.time(), speed_sum = 0.0;
   int left = 0;
-  while (sim.time() < end - 1e-9) {
+  while (true) {
+    if (sim.time() >= end - 1e-9) {
+      // Extended a frame at a time while the stream still runs.
+      if (!spec.RecordsUntilStopped() || sim.time() - last_outflow >= kQuietSeconds - 1e-9 ||
+          sim.time() >= latest_end - 1e-9)
+        break;
+      end = std::min(latest_end, sim.time() + sample_seconds);
+    }
     if (cancelled && cancelled()) {
       result.interrupted = true;
       break;
@@ -83,9 +95,10 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
     }
     ++result.steps;
     left += r.left_source;
+    if (r.left_source > 0) last_outflow = r.time;
     speed_sum += r.v_out * r.left_source;
     result.final_counts = r.counts;
-    if (progress) progress(sim.time() / end);
+    if (progress) progress(std::min(1.0, sim.time() / spec.total_seconds()));
     if (sim.time() < frame_end - 1e-9) continue;
     model::PourSample s;
     s.pour = spec.index;

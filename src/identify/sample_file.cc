@@ -51,30 +51,36 @@ void SaveSampleSet(const SampleSet& set, const std::filesystem::path& path) {
   j["wall_seconds"] = set.wall_seconds;
   j["command"] = set.command;
   j["columns"] = kColumns;
-  Json pours = Json::array();
-  for (const auto& p : set.pours) {
-    Json q;
-    q["index"] = p.spec.index;
-    q["final_theta"] = p.spec.final_theta;
-    q["tilt_seconds"] = p.spec.tilt_seconds;
-    q["hold_seconds"] = p.spec.hold_seconds;
-    q["fill_fraction"] = p.spec.fill_fraction;
-    q["pivot"] = p.spec.pivot == fluid::TiltPivot::kLip ? "lip" : "center";
-    q["knot_times"] = p.spec.knot_times;
-    q["knot_thetas"] = p.spec.knot_thetas;
-    q["seeded_volume_m3"] = p.seeded_volume;
-    q["particles"] = p.particles;
-    q["steps"] = p.steps;
-    q["wall_seconds"] = p.wall_seconds;
-    Json rows = Json::array();
-    for (const auto& s : p.samples) {
-      rows.push_back(Json::array({s.pour, s.time, s.dt, s.theta, s.vol, s.vol_before, Number(s.v_out), s.left,
-                                  s.dh_table, Number(s.dh_dynamic), s.area}));
+  j["draw"] = set.draw;
+  auto pours = [](const std::vector<PourResult>& list) {
+    Json out = Json::array();
+    for (const auto& p : list) {
+      Json q;
+      q["index"] = p.spec.index;
+      q["kind"] = ToString(p.spec.kind);
+      q["peak_theta"] = p.spec.peak_theta;
+      q["tilt_seconds"] = p.spec.tilt_seconds;
+      q["hold_seconds"] = p.spec.hold_seconds;
+      q["fill_fraction"] = p.spec.fill_fraction;
+      q["pivot"] = p.spec.pivot == fluid::TiltPivot::kLip ? "lip" : "center";
+      q["knot_times"] = p.spec.knot_times;
+      q["knot_thetas"] = p.spec.knot_thetas;
+      q["seeded_volume_m3"] = p.seeded_volume;
+      q["particles"] = p.particles;
+      q["steps"] = p.steps;
+      q["wall_seconds"] = p.wall_seconds;
+      Json rows = Json::array();
+      for (const auto& s : p.samples) {
+        rows.push_back(Json::array({s.pour, s.time, s.dt, s.theta, s.vol, s.vol_before, Number(s.v_out),
+                                    s.left, s.dh_table, Number(s.dh_dynamic), s.area}));
+      }
+      q["samples"] = std::move(rows);
+      out.push_back(std::move(q));
     }
-    q["samples"] = std::move(rows);
-    pours.push_back(std::move(q));
-  }
-  j["pours"] = std::move(pours);
+    return out;
+  };
+  j["pours"] = pours(set.pours);
+  j["stop_test_pours"] = pours(set.stop_test);
   WriteFileAtomically(path, j.dump() + "\n");
 }
 
@@ -170,96 +176,120 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
   }
   s.wall_seconds = number(j, "wall_seconds", "");
   s.command = text(j, "command", "");
-  const Json& pours = need(j, "pours", "");
-  if (!pours.is_array()) throw InputError(where + ": pours: expected a list");
-  for (std::size_t i = 0; i < pours.size(); ++i) {
-    const std::string at = "pours[" + std::to_string(i) + "].";
-    const Json& q = pours[i];
-    PourResult p;
-    const double index = number(q, "index", at);
-    if (!whole(index, 0, s.runs - 1))
-      bad(at + "index", "a pour of the run, 0 to " + std::to_string(s.runs - 1), index);
-    p.spec.index = static_cast<int>(index);
-    p.spec.final_theta = number(q, "final_theta", at);
-    p.spec.tilt_seconds = number(q, "tilt_seconds", at);
-    p.spec.hold_seconds = number(q, "hold_seconds", at);
-    p.spec.fill_fraction = number(q, "fill_fraction", at);
-    if (!(p.spec.final_theta > 0 && p.spec.final_theta <= kPi))
-      bad(at + "final_theta", "a tilt in (0, pi] rad", p.spec.final_theta);
-    if (!(p.spec.tilt_seconds > 0 && p.spec.tilt_seconds <= 600))
-      bad(at + "tilt_seconds", "a duration in (0, 600] s", p.spec.tilt_seconds);
-    if (!(p.spec.hold_seconds >= 0 && p.spec.hold_seconds <= 600))
-      bad(at + "hold_seconds", "a duration in [0, 600] s", p.spec.hold_seconds);
-    if (!(p.spec.fill_fraction > 0 && p.spec.fill_fraction <= 1))
-      bad(at + "fill_fraction", "a share of the container in (0, 1]", p.spec.fill_fraction);
-    const std::string pivot = text(q, "pivot", at);
-    if (pivot != "lip" && pivot != "center")
-      throw InputError(where + ": " + at + "pivot: expected lip or center, found '" + pivot + "'");
-    p.spec.pivot = pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
-    const Eigen::Vector3d turn = fluid::TiltPivotPoint(built, p.spec.pivot);
-    auto numbers = [&](const char* key) {
-      const Json& v = need(q, key, at);
-      std::vector<double> out;
-      if (v.is_array())
-        for (const Json& x : v)
-          if (x.is_number() && std::isfinite(x.get<double>())) out.push_back(x.get<double>());
-      if (!v.is_array() || out.size() != v.size() || out.size() < 2) {
-        throw InputError(where + ": " + at + key + ": expected a list of at least 2 finite numbers, found " +
-                         v.dump().substr(0, 80));
-      }
-      return out;
-    };
-    p.spec.knot_times = numbers("knot_times");
-    p.spec.knot_thetas = numbers("knot_thetas");
-    if (p.spec.knot_thetas.size() != p.spec.knot_times.size()) {
-      throw InputError(where + ": " + at + "knot_thetas: expected " +
-                       std::to_string(p.spec.knot_times.size()) + " values, one per knot time, found " +
-                       std::to_string(p.spec.knot_thetas.size()));
-    }
-    for (std::size_t k = 1; k < p.spec.knot_times.size(); ++k)
-      if (!(p.spec.knot_times[k] > p.spec.knot_times[k - 1]))
-        bad(at + "knot_times[" + std::to_string(k) + "]", "a time after the one before",
-            p.spec.knot_times[k]);
-    p.seeded_volume = number(q, "seeded_volume_m3", at);
-    const double particles = number(q, "particles", at), steps = number(q, "steps", at);
-    if (!whole(particles, 0, 1e9)) bad(at + "particles", "a whole number in [0, 1e9]", particles);
-    if (!whole(steps, 0, 1e9)) bad(at + "steps", "a whole number in [0, 1e9]", steps);
-    p.particles = static_cast<int>(particles);
-    p.steps = static_cast<int>(steps);
-    p.wall_seconds = number(q, "wall_seconds", at);
-    const Json& rows = need(q, "samples", at);
-    if (!rows.is_array()) throw InputError(where + ": " + at + "samples: expected a list of rows");
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const Json& row = rows[r];
-      if (!row.is_array() || row.size() != kColumns.size()) {
-        throw InputError(where + ": " + at + "samples[" + std::to_string(r) + "]: expected " +
-                         std::to_string(kColumns.size()) + " values (columns), found " + row.dump());
-      }
-      auto col = [&](std::size_t c) {
-        if (row[c].is_null()) return std::numeric_limits<double>::quiet_NaN();
-        if (!row[c].is_number()) {
-          throw InputError(where + ": " + at + "samples[" + std::to_string(r) + "][" + std::to_string(c) +
-                           "] (" + kColumns[c] + "): expected a number, found " + row[c].dump());
+  const double draw = j.contains("draw") ? number(j, "draw", "") : 1.0;
+  if (!whole(draw, 1, kPourDrawVersion))
+    bad("draw", "a pour draw 1 to " + std::to_string(kPourDrawVersion), draw);
+  s.draw = static_cast<int>(draw);
+  // One list of pours: the training pours ("pours", indices within the run) or the stop test
+  // ("stop_test_pours", indices within it; absent in files made before it).
+  auto read_pours = [&](const char* list, int count, std::vector<PourResult>* into) {
+    if (!j.contains(list) && std::string(list) == "stop_test_pours") return;
+    const Json& pours = need(j, list, "");
+    if (!pours.is_array()) throw InputError(where + ": " + list + ": expected a list");
+    for (std::size_t i = 0; i < pours.size(); ++i) {
+      const std::string at = std::string(list) + "[" + std::to_string(i) + "].";
+      const Json& q = pours[i];
+      PourResult p;
+      const double index = number(q, "index", at);
+      if (!whole(index, 0, count - 1))
+        bad(at + "index",
+            std::string(std::string(list) == "pours" ? "a pour of the run" : "a pour of the stop test") +
+                ", 0 to " + std::to_string(count - 1),
+            index);
+      p.spec.index = static_cast<int>(index);
+      const std::string kind = q.contains("kind") ? text(q, "kind", at) : "tilt";
+      if (kind != "tilt" && kind != "stop")
+        throw InputError(where + ": " + at + "kind: expected tilt or stop, found '" + kind + "'");
+      p.spec.kind = kind == "stop" ? PourKind::kStop : PourKind::kTilt;
+      // Files before stop pours call the largest tilt final_theta.
+      const char* peak_key =
+          q.contains("peak_theta") || !q.contains("final_theta") ? "peak_theta" : "final_theta";
+      p.spec.peak_theta = number(q, peak_key, at);
+      p.spec.tilt_seconds = number(q, "tilt_seconds", at);
+      p.spec.hold_seconds = number(q, "hold_seconds", at);
+      p.spec.fill_fraction = number(q, "fill_fraction", at);
+      if (!(p.spec.peak_theta > 0 && p.spec.peak_theta <= kPi))
+        bad(at + peak_key, "a tilt in (0, pi] rad", p.spec.peak_theta);
+      if (!(p.spec.tilt_seconds > 0 && p.spec.tilt_seconds <= 600))
+        bad(at + "tilt_seconds", "a duration in (0, 600] s", p.spec.tilt_seconds);
+      if (!(p.spec.hold_seconds >= 0 && p.spec.hold_seconds <= 600))
+        bad(at + "hold_seconds", "a duration in [0, 600] s", p.spec.hold_seconds);
+      if (!(p.spec.fill_fraction > 0 && p.spec.fill_fraction <= 1))
+        bad(at + "fill_fraction", "a share of the container in (0, 1]", p.spec.fill_fraction);
+      const std::string pivot = text(q, "pivot", at);
+      if (pivot != "lip" && pivot != "center")
+        throw InputError(where + ": " + at + "pivot: expected lip or center, found '" + pivot + "'");
+      p.spec.pivot = pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
+      const Eigen::Vector3d turn = fluid::TiltPivotPoint(built, p.spec.pivot);
+      auto numbers = [&](const char* key) {
+        const Json& v = need(q, key, at);
+        std::vector<double> out;
+        if (v.is_array())
+          for (const Json& x : v)
+            if (x.is_number() && std::isfinite(x.get<double>())) out.push_back(x.get<double>());
+        if (!v.is_array() || out.size() != v.size() || out.size() < 2) {
+          throw InputError(where + ": " + at + key +
+                           ": expected a list of at least 2 finite numbers, found " + v.dump().substr(0, 80));
         }
-        return row[c].get<double>();
+        return out;
       };
-      model::PourSample m;
-      m.pour = static_cast<int>(col(0));
-      m.time = col(1);
-      m.dt = col(2);
-      m.theta = col(3);
-      m.vol = col(4);
-      m.vol_before = col(5);
-      m.v_out = col(6);
-      m.left = static_cast<int>(col(7));
-      m.dh_table = col(8);
-      m.dh_dynamic = col(9);
-      m.area = col(10);
-      m.pivot = {turn.x(), turn.z()};
-      p.samples.push_back(m);
+      p.spec.knot_times = numbers("knot_times");
+      p.spec.knot_thetas = numbers("knot_thetas");
+      if (p.spec.knot_thetas.size() != p.spec.knot_times.size()) {
+        throw InputError(where + ": " + at + "knot_thetas: expected " +
+                         std::to_string(p.spec.knot_times.size()) + " values, one per knot time, found " +
+                         std::to_string(p.spec.knot_thetas.size()));
+      }
+      for (std::size_t k = 1; k < p.spec.knot_times.size(); ++k)
+        if (!(p.spec.knot_times[k] > p.spec.knot_times[k - 1]))
+          bad(at + "knot_times[" + std::to_string(k) + "]", "a time after the one before",
+              p.spec.knot_times[k]);
+      for (std::size_t k = 0; k < p.spec.knot_thetas.size(); ++k)
+        if (!(p.spec.knot_thetas[k] >= -1e-9 && p.spec.knot_thetas[k] <= kPi + 1e-9))
+          bad(at + "knot_thetas[" + std::to_string(k) + "]", "a tilt in [0, pi] rad", p.spec.knot_thetas[k]);
+      p.seeded_volume = number(q, "seeded_volume_m3", at);
+      const double particles = number(q, "particles", at), steps = number(q, "steps", at);
+      if (!whole(particles, 0, 1e9)) bad(at + "particles", "a whole number in [0, 1e9]", particles);
+      if (!whole(steps, 0, 1e9)) bad(at + "steps", "a whole number in [0, 1e9]", steps);
+      p.particles = static_cast<int>(particles);
+      p.steps = static_cast<int>(steps);
+      p.wall_seconds = number(q, "wall_seconds", at);
+      const Json& rows = need(q, "samples", at);
+      if (!rows.is_array()) throw InputError(where + ": " + at + "samples: expected a list of rows");
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        const Json& row = rows[r];
+        if (!row.is_array() || row.size() != kColumns.size()) {
+          throw InputError(where + ": " + at + "samples[" + std::to_string(r) + "]: expected " +
+                           std::to_string(kColumns.size()) + " values (columns), found " + row.dump());
+        }
+        auto col = [&](std::size_t c) {
+          if (row[c].is_null()) return std::numeric_limits<double>::quiet_NaN();
+          if (!row[c].is_number()) {
+            throw InputError(where + ": " + at + "samples[" + std::to_string(r) + "][" + std::to_string(c) +
+                             "] (" + kColumns[c] + "): expected a number, found " + row[c].dump());
+          }
+          return row[c].get<double>();
+        };
+        model::PourSample m;
+        m.pour = static_cast<int>(col(0));
+        m.time = col(1);
+        m.dt = col(2);
+        m.theta = col(3);
+        m.vol = col(4);
+        m.vol_before = col(5);
+        m.v_out = col(6);
+        m.left = static_cast<int>(col(7));
+        m.dh_table = col(8);
+        m.dh_dynamic = col(9);
+        m.area = col(10);
+        m.pivot = {turn.x(), turn.z()};
+        p.samples.push_back(m);
+      }
+      into->push_back(std::move(p));
     }
-    s.pours.push_back(std::move(p));
-  }
+  };
+  read_pours("pours", s.runs, &s.pours);
+  read_pours("stop_test_pours", kStopTestPours, &s.stop_test);
   return s;
 }
 
@@ -267,9 +297,10 @@ SampleSet MergeSampleSets(const std::vector<SampleSet>& shards, const std::vecto
   if (shards.empty()) throw InputError("identify merge: expected at least one sample file");
   SampleSet merged = shards.front();
   merged.pours.clear();
+  merged.stop_test.clear();
   merged.shard.clear();
   merged.wall_seconds = 0.0;
-  std::set<int> seen;
+  std::set<int> seen, seen_test;
   for (std::size_t i = 0; i < shards.size(); ++i) {
     const SampleSet& s = shards[i];
     const std::string& name = names.at(i);
@@ -287,16 +318,25 @@ SampleSet MergeSampleSets(const std::vector<SampleSet>& shards, const std::vecto
     differ("dx_m", FormatNumber(s.dx), FormatNumber(merged.dx));
     differ("seed", std::to_string(s.seed), std::to_string(merged.seed));
     differ("runs", std::to_string(s.runs), std::to_string(merged.runs));
+    differ("draw", std::to_string(s.draw), std::to_string(merged.draw));
     for (const auto& p : s.pours) {
       if (!seen.insert(p.spec.index).second) {
         throw InputError(name + ": pour " + std::to_string(p.spec.index) + " is also in another sample file");
       }
       merged.pours.push_back(p);
     }
+    for (const auto& p : s.stop_test) {
+      if (!seen_test.insert(p.spec.index).second) {
+        throw InputError(name + ": stop-test pour " + std::to_string(p.spec.index) +
+                         " is also in another sample file");
+      }
+      merged.stop_test.push_back(p);
+    }
     merged.wall_seconds += s.wall_seconds;
   }
-  std::sort(merged.pours.begin(), merged.pours.end(),
-            [](const PourResult& a, const PourResult& b) { return a.spec.index < b.spec.index; });
+  auto by_index = [](const PourResult& a, const PourResult& b) { return a.spec.index < b.spec.index; };
+  std::sort(merged.pours.begin(), merged.pours.end(), by_index);
+  std::sort(merged.stop_test.begin(), merged.stop_test.end(), by_index);
   return merged;
 }
 

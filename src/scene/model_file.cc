@@ -70,6 +70,12 @@ void WriteForm(std::ostringstream& o, const char* name, const model::ModelCoeffi
       << ", max_volume_error: " << Num(*q.cross_validation_max_volume_error)
       << ", mean_volume_error: " << Num(q.cross_validation_mean_volume_error.value_or(0)) << "}\n";
   }
+  if (q.stop_test) {
+    o << "    stop_test: {pours: " << q.stop_test->pours
+      << ", max_volume_error: " << Num(q.stop_test->max_volume_error)
+      << ", max_final_volume_error: " << Num(q.stop_test->max_final_volume_error)
+      << ", mean_final_volume_error: " << Num(q.stop_test->mean_final_volume_error) << "}\n";
+  }
 }
 
 model::FitQuality ReadQuality(const YamlReader& in, const YAML::Node& node, const std::string& key) {
@@ -93,7 +99,7 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
   in.ExpectMap(node, key,
                {"coefficients", "discharge", "discharge_tilt", "discharge_lead", "discharge_head",
                 "discharge_head_tilt", "discharge_tilt2", "spin_head", "slosh_frequency", "slosh_damping",
-                "lag_seconds", "training", "held_out", "cross_validation"});
+                "lag_seconds", "training", "held_out", "cross_validation", "stop_test"});
   const std::string ck = key + ".coefficients";
   const YAML::Node co = in.Require(node, key, "coefficients");
   in.ExpectMap(co, ck, {"a", "b", "c", "d", "e", "f", "sw", "sw2", "s2w"});
@@ -162,6 +168,25 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
         in.Number(in.Require(cv, cvk, "max_volume_error"), cvk + ".max_volume_error");
     q->cross_validation_mean_volume_error =
         in.Number(in.Require(cv, cvk, "mean_volume_error"), cvk + ".mean_volume_error");
+  }
+  if (node["stop_test"]) {  // optional: files made before it, or runs without it, have none
+    const YAML::Node st = node["stop_test"];
+    const std::string sk = key + ".stop_test";
+    in.ExpectMap(st, sk, {"pours", "max_volume_error", "max_final_volume_error", "mean_final_volume_error"});
+    ModelQuality::StopTest t;
+    const YAML::Node pours = in.Require(st, sk, "pours");
+    t.pours = in.Integer(pours, sk + ".pours");
+    if (t.pours < 1) in.Fail(pours, sk + ".pours", "expected at least 1 pour");
+    auto share = [&](const char* field) {
+      const YAML::Node v = in.Require(st, sk, field);
+      const double x = in.Number(v, sk + "." + field);
+      if (!(x >= 0)) in.Fail(v, sk + "." + field, "expected a share of the fill >= 0");
+      return x;
+    };
+    t.max_volume_error = share("max_volume_error");
+    t.max_final_volume_error = share("max_final_volume_error");
+    t.mean_final_volume_error = share("mean_final_volume_error");
+    q->stop_test = t;
   }
 }
 

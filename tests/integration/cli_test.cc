@@ -137,8 +137,8 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 }
 
 TEST_F(CliTest, EverySubcommandAnswersHelp) {
-  for (const char* sub :
-       {"tables", "demo", "robot", "simulate", "plan", "validate", "bench", "bench paper", "identify"}) {
+  for (const char* sub : {"tables", "demo", "robot", "simulate", "plan", "validate", "bench", "bench paper",
+                          "identify", "model check"}) {
     const CliRun h = Pourplan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -159,7 +159,7 @@ TEST_F(CliTest, AnUnknownCommandIsNamedWithTheChoices) {
   EXPECT_EQ(top.code, 2);
   EXPECT_EQ(top.err,
             "pourplan: error: pourplan: unknown command 'frobnicate', expected one of: tables, demo, robot, "
-            "simulate, plan, validate, bench, identify (see --help)\n");
+            "simulate, plan, validate, bench, model, identify (see --help)\n");
   const CliRun sub = Pourplan("tables frob");
   EXPECT_EQ(sub.code, 2);
   EXPECT_EQ(sub.err,
@@ -535,7 +535,7 @@ TEST_F(CliTest, DemoPlansAndValidatesOnTheBuiltinScene) {
 
 TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
   // Four coarse pours made as two shards, merged: the same model as the whole run makes.
-  const std::string common = "identify cylinder --runs 4 --dx 0.012 --held-out 0.25";
+  const std::string common = "identify cylinder --runs 4 --stop-test 2 --dx 0.012 --held-out 0.25";
   ASSERT_EQ(Pourplan(common + " --shard 1/2 -o a.json").code, 0);
   ASSERT_EQ(Pourplan(common + " --shard 2/2 -o b.json").code, 0);
   const CliRun merged =
@@ -549,6 +549,18 @@ TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
     // Three training pours are too few for 4 folds of at least 2: no cross-validation.
     EXPECT_FALSE(j["forms"][form].contains("cross_validation_max_volume_error")) << form;
   }
+  // The two stop-test pours went through the shards (one each) and were replayed, never fitted.
+  EXPECT_EQ(j["stop_test_pours"].get<int>(), 2);
+  for (const char* form : {"paper", "discharge", "lagged"}) {
+    ASSERT_TRUE(j["forms"][form].contains("stop_test")) << form;
+    const auto& st = j["forms"][form]["stop_test"];
+    EXPECT_EQ(st["pours"].get<int>(), 2);
+    EXPECT_GE(st["max_volume_error"].get<double>(), st["max_final_volume_error"].get<double>() - 1e-12);
+    EXPECT_GE(st["max_final_volume_error"].get<double>(),
+              st["mean_final_volume_error"].get<double>() - 1e-12);
+  }
+  EXPECT_NE(Slurp(dir_ / "merged.yaml").find("    stop_test: {pours: 2, max_volume_error: "),
+            std::string::npos);
   EXPECT_GE(j["forms"]["lagged"]["lag_seconds"].get<double>(), 0.0);
   EXPECT_EQ(j["forms"]["paper"]["lag_seconds"].get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(dir_ / "plots" / "synthesis_volume.svg"));
@@ -567,6 +579,9 @@ TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
   const CliRun paper = Pourplan("identify merge a.json b.json -o paper.yaml --held-out 0.25 --use paper");
   ASSERT_EQ(paper.code, 0) << paper.err;
   EXPECT_NE(Slurp(dir_ / "paper.yaml").find("use: paper"), std::string::npos);
+  EXPECT_EQ(w["stop_test_pours"].get<int>(), 2);
+  EXPECT_DOUBLE_EQ(w["forms"]["lagged"]["stop_test"]["max_volume_error"].get<double>(),
+                   j["forms"]["lagged"]["stop_test"]["max_volume_error"].get<double>());
   const CliRun bad = Pourplan("identify merge a.json b.json -o x.yaml --use cubic");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("--use: expected auto, paper, discharge or lagged, found 'cubic'"),
@@ -593,6 +608,68 @@ TEST_F(CliTest, IdentifyBadInput) {
   EXPECT_EQ(m.code, 2);
   EXPECT_NE(m.err.find("bad.json: schema: expected pourplan.samples/1"), std::string::npos) << m.err;
   EXPECT_FALSE(fs::exists(dir_ / "m.yaml"));
+}
+
+TEST_F(CliTest, ModelCheckComparesTheModelWithTheSimulatorOnATiltFile) {
+  // A pour and stop with the shipped cylinder model, simulated coarsely (dx 12 mm) for CI:
+  // both pour, both stop after the return, and the numbers hang together.
+  Write("stop.csv", "# tilt, hold, back upright\nt,theta_deg\n0,0\n0.7,105\n1.3,105\n1.9,0\n");
+  const std::string model = std::string(POURPLAN_DATA_DIR) + "/models/cylinder_water.yaml";
+  const CliRun r =
+      Pourplan("model check " + model + " --tilt stop.csv --fill-fraction 0.6 --dx 0.012 --json --plot p");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double fill = j["fill_m3"].get<double>(), sim = j["simulated_poured_m3"].get<double>(),
+               pred = j["predicted_poured_m3"].get<double>();
+  EXPECT_GT(sim, 0.2 * fill);
+  EXPECT_LT(sim, fill);
+  EXPECT_GT(pred, 0.2 * fill);
+  EXPECT_LE(pred, fill);
+  // The signed errors are the model minus the simulator of the volume left.
+  EXPECT_NEAR(j["final_volume_error"].get<double>(), (sim - pred) / fill, 1e-9);
+  EXPECT_GE(std::abs(j["max_volume_error"].get<double>()),
+            std::abs(j["final_volume_error"].get<double>()) - 1e-12);
+  for (const char* key : {"stop_seconds_simulated", "stop_seconds_predicted"}) {
+    ASSERT_TRUE(j[key].is_number()) << key;
+    EXPECT_GT(j[key].get<double>(), 1.3) << key;  // after the return began
+    EXPECT_LT(j[key].get<double>(), 2.4) << key;
+  }
+  EXPECT_FALSE(j["still_flowing"].get<bool>());
+  EXPECT_TRUE(fs::exists(dir_ / "p" / "volume.svg"));
+  const CliRun text = Pourplan("model check " + model + " --tilt stop.csv --fill-ml 100 --dx 0.02");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("the flow stopped: simulated "), std::string::npos) << text.out;
+}
+
+TEST_F(CliTest, ModelCheckBadInput) {
+  const std::string model = std::string(POURPLAN_DATA_DIR) + "/models/cylinder_water.yaml";
+  Write("ok.csv", "t,theta_deg\n0,0\n1,100\n");
+  Write("header.csv", "time,theta\n0,0\n1,100\n");
+  Write("back.csv", "t,theta_deg\n0,0\n1,100\n1,90\n");
+  Write("start.csv", "t,theta_deg\n0,20\n1,100\n");
+  Write("range.csv", "t,theta_deg\n0,0\n1,200\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--tilt header.csv --fill-fraction 0.5",
+       "header.csv:1: header: expected 't,theta_deg', found 'time,theta'"},
+      {"--tilt back.csv --fill-fraction 0.5", "back.csv:4: t: expected a time after 1 s, found 1"},
+      {"--tilt start.csv --fill-fraction 0.5", "start.csv:2: theta_deg: expected 0 in the first row"},
+      {"--tilt range.csv --fill-fraction 0.5",
+       "range.csv:3: theta_deg: expected a tilt in [0, 180] deg, found 200"},
+      {"--tilt ok.csv", "expected one of --fill-fraction or --fill-ml"},
+      {"--tilt ok.csv --fill-fraction 0.5 --fill-ml 100", "expected one of --fill-fraction or --fill-ml"},
+      {"--tilt ok.csv --fill-fraction 1.5", "--fill-fraction: expected a share of the container in (0, 1]"},
+      {"--tilt ok.csv --fill-fraction 0.5 --pivot rim", "--pivot: expected lip or center, found 'rim'"},
+      {"--tilt ok.csv --fill-fraction 0.5 --dx 0", "--dx: simulator options: dx"},
+      {"--tilt ok.csv --fill-fraction 0.5 --container oval", "--container oval: expected the geometry"},
+      {"--tilt missing.csv --fill-fraction 0.5", "missing.csv"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CliRun r = Pourplan("model check " + model + " " + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(Lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_EQ(Pourplan("model").code, 2);
 }
 
 }  // namespace

@@ -21,11 +21,14 @@ struct SampleSet {
   unsigned seed = 1;
   int runs = 0;                   ///< pours in the whole run (all shards)
   std::string shard;              ///< "i/n", or "" for a whole run
-  std::vector<PourResult> pours;  ///< in index order; each with its samples
-  double wall_seconds = 0.0;      ///< of making this set
-  std::string command;            ///< the command that made it
+  int draw = kPourDrawVersion;    ///< which draw the pours come from (identify::RandomPour)
+  std::vector<PourResult> pours;  ///< the training pours, in index order; each with its samples
+  /// The standing stop test's pours (identify::StopTestPour), in index order; never fitted.
+  std::vector<PourResult> stop_test;
+  double wall_seconds = 0.0;  ///< of making this set
+  std::string command;        ///< the command that made it
 
-  std::vector<model::PourSample> AllSamples() const;
+  std::vector<model::PourSample> AllSamples() const;  ///< of the training pours
 };
 
 /// The most pours one identification run may make.

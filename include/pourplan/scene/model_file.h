@@ -25,6 +25,16 @@ struct ModelQuality {
   int cross_validation_folds = 0;
   std::optional<double> cross_validation_max_volume_error;
   std::optional<double> cross_validation_mean_volume_error;
+  /// The standing stop test (identify::StopTestPour: pour-and-stop motions never fitted),
+  /// each pour replayed from its first measured volume; shares of its fill. None when the
+  /// run made no stop-test pours (and in files made before it).
+  struct StopTest {
+    int pours = 0;
+    double max_volume_error = 0.0;         ///< largest |predicted - simulated| over time, worst pour
+    double max_final_volume_error = 0.0;   ///< largest |predicted - simulated| poured at the end
+    double mean_final_volume_error = 0.0;  ///< ... its mean over the pours
+  };
+  std::optional<StopTest> stop_test;
 };
 
 /// One fitted form of the model and how well it did.

@@ -33,7 +33,7 @@ TEST(RunPourTest, DynamicHeadOfAFlatSurfaceIsItsHeightOverTheLip) {
 TEST(RunPourTest, ACoarsePourRecordsEveryStepAndBalancesItsVolume) {
   const geometry::Container c = Cup();
   const auto tables = geometry::ContainerTables::Build(c);
-  PourSpec spec = RandomPour(1, 0);
+  PourSpec spec = RandomTiltPour(1, 0);
   spec.hold_seconds = 0.3;
   const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
   // One sample per 1/60 s frame, each frame one or more simulator steps.
@@ -60,13 +60,46 @@ TEST(RunPourTest, ACoarsePourRecordsEveryStepAndBalancesItsVolume) {
   EXPECT_EQ(r.final_counts.in_solid, 0);
 }
 
+TEST(RunPourTest, AStopPourIsRecordedUntilItsFlowHasStopped) {
+  // Tilt to 95 deg, hold briefly, back upright: the stream stops after the return, and recording
+  // runs on until no liquid has left for kQuietSeconds, then ends.
+  const geometry::Container c = Cup();
+  const auto tables = geometry::ContainerTables::Build(c);
+  PourSpec spec;
+  spec.kind = PourKind::kStop;
+  spec.knot_times = {0.0, 0.5, 0.6, 1.0};
+  spec.knot_thetas = {0.0, DegToRad(95), DegToRad(95), 0.0};
+  spec.peak_theta = DegToRad(95);
+  spec.tilt_seconds = 1.0;
+  spec.hold_seconds = 0.0;
+  spec.fill_fraction = 0.6;
+  const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
+  ASSERT_FALSE(r.samples.empty());
+  double last_outflow = 0.0;
+  for (const auto& s : r.samples)
+    if (s.left > 0) last_outflow = s.time;
+  EXPECT_GT(last_outflow, 0.6);  // the stream ran into the return
+  const double end = r.samples.back().time;
+  EXPECT_GE(end, spec.total_seconds() - 1e-9);
+  EXPECT_GE(end - last_outflow, kQuietSeconds - 1e-9);
+  EXPECT_LE(end, std::max(spec.total_seconds(), last_outflow + kQuietSeconds + 1.0 / 60) + 1e-9);
+  // Some liquid poured, some is kept, and the upright cup holds what it kept.
+  const double kept = r.samples.back().vol;
+  EXPECT_GT(kept, 0.1 * r.seeded_volume);
+  EXPECT_LT(kept, 0.9 * r.seeded_volume);
+  for (const auto& s : r.samples)
+    if (s.time >= last_outflow) {
+      EXPECT_NEAR(s.vol, kept, 0.01 * kept);
+    }
+}
+
 TEST(RunPourTest, ASmallIdentificationPredictsAHeldOutPour) {
   // Six coarse pours: fit on four, test on two (the end-to-end check CI can afford).
   const geometry::Container c = Cup();
   const auto tables = geometry::ContainerTables::Build(c);
   std::vector<model::PourSample> train, held;
   for (int i = 0; i < 6; ++i) {
-    PourSpec spec = RandomPour(2, i);
+    PourSpec spec = RandomTiltPour(2, i);
     spec.hold_seconds = 0.3;
     const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.008);
     auto& into = model::IsHeldOut(i, 1.0 / 3.0) ? held : train;

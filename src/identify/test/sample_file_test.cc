@@ -9,6 +9,7 @@
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
+#include "pourplan/geometry/container_tables.h"
 
 namespace pourplan::identify {
 namespace {
@@ -25,7 +26,7 @@ SampleSet Example(int first, int count) {
   s.command = "pourplan identify cup";
   for (int i = first; i < first + count; ++i) {
     PourResult p;
-    p.spec = RandomPour(3, i);
+    p.spec = RandomTiltPour(3, i);
     p.seeded_volume = 1e-4;
     for (int k = 0; k < 3; ++k) {
       model::PourSample m;
@@ -65,6 +66,57 @@ TEST(SampleFileTest, RoundTripKeepsEverySampleAndNaN) {
         p.spec.pivot == fluid::TiltPivot::kLip ? Eigen::Vector2d(0.04, 0.12) : Eigen::Vector2d(0.0, 0.06);
     for (const auto& m : p.samples) EXPECT_EQ(m.pivot, expected);
   }
+}
+
+TEST(SampleFileTest, StopTestPoursAndStopPoursRoundTripAndMerge) {
+  SampleSet a = Example(0, 2), b = Example(2, 2);
+  const auto tables = geometry::ContainerTables::Build(geometry::Container(a.container));
+  for (int i = 0; i < 2; ++i) {
+    PourResult p = a.pours[static_cast<std::size_t>(i)];
+    p.spec = StopTestPour(i, &tables);
+    (i == 0 ? a : b).stop_test.push_back(p);
+  }
+  b.pours[0].spec = RandomStopPour(3, 2, &tables);
+  SaveSampleSet(a, Temp("st_a.json"));
+  SaveSampleSet(b, Temp("st_b.json"));
+  const SampleSet ra = LoadSampleSet(Temp("st_a.json")), rb = LoadSampleSet(Temp("st_b.json"));
+  EXPECT_EQ(ra.draw, kPourDrawVersion);
+  ASSERT_EQ(ra.stop_test.size(), 1u);
+  EXPECT_EQ(ra.stop_test[0].spec.kind, PourKind::kStop);
+  EXPECT_EQ(ra.stop_test[0].spec.knot_thetas, a.stop_test[0].spec.knot_thetas);
+  EXPECT_EQ(rb.pours[0].spec.kind, PourKind::kStop);
+  EXPECT_EQ(rb.pours[0].spec.peak_theta, b.pours[0].spec.peak_theta);
+  EXPECT_EQ(rb.pours[1].spec.kind, PourKind::kTilt);
+  const SampleSet merged = MergeSampleSets({rb, ra}, {"b.json", "a.json"});
+  ASSERT_EQ(merged.pours.size(), 4u);
+  ASSERT_EQ(merged.stop_test.size(), 2u);
+  EXPECT_EQ(merged.stop_test[1].spec.index, 1);
+  EXPECT_EQ(merged.AllSamples().size(), 12u);  // the training pours' only
+  EXPECT_THROW(MergeSampleSets({ra, ra}, {"a", "a2"}), InputError);
+  // Shards of different draws are not one run.
+  SampleSet old = b;
+  old.draw = 1;
+  try {
+    MergeSampleSets({a, old}, {"a.json", "old.json"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("old.json: draw: expected 2"), std::string::npos) << e.what();
+  }
+  // A file from before stop pours: no draw (1), no kinds (tilt), the largest tilt as final_theta.
+  nlohmann::json j = nlohmann::json::parse(ReadFile(Temp("st_a.json")));
+  j.erase("draw");
+  j.erase("stop_test_pours");
+  for (auto& q : j["pours"]) {
+    q["final_theta"] = q["peak_theta"];
+    q.erase("peak_theta");
+    q.erase("kind");
+  }
+  WriteFileAtomically(Temp("st_old.json"), j.dump());
+  const SampleSet before = LoadSampleSet(Temp("st_old.json"));
+  EXPECT_EQ(before.draw, 1);
+  EXPECT_TRUE(before.stop_test.empty());
+  EXPECT_EQ(before.pours[1].spec.peak_theta, a.pours[1].spec.peak_theta);
+  EXPECT_EQ(before.pours[1].spec.kind, PourKind::kTilt);
 }
 
 TEST(SampleFileTest, MergeJoinsShardsAndRefusesMismatches) {
@@ -143,6 +195,16 @@ TEST(SampleFileTest, ValuesIdentifyWouldRefuseAreRefusedWithTheKey) {
        "pours[0].knot_times: expected a list of at least 2 finite numbers, found \"soon\""},
       {[](nlohmann::json& j) { j["pours"][0]["knot_thetas"].push_back(1.0); },
        "pours[0].knot_thetas: expected"},
+      {[](nlohmann::json& j) { j["pours"][0]["knot_thetas"][1] = 4.0; },
+       "pours[0].knot_thetas[1]: expected a tilt in [0, pi] rad, found 4"},
+      {[](nlohmann::json& j) { j["pours"][0]["kind"] = "spill"; },
+       "pours[0].kind: expected tilt or stop, found 'spill'"},
+      {[](nlohmann::json& j) { j["draw"] = 3; }, "draw: expected a pour draw 1 to 2, found 3"},
+      {[](nlohmann::json& j) {
+         j["stop_test_pours"] = {j["pours"][0]};
+         j["stop_test_pours"][0]["index"] = 20;
+       },
+       "stop_test_pours[0].index: expected a pour of the stop test, 0 to 19, found 20"},
   };
   for (const Case& c : cases) {
     nlohmann::json j = good;

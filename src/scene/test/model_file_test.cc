@@ -55,6 +55,7 @@ ModelFile Example() {
   lagged.cross_validation_folds = 4;
   lagged.cross_validation_max_volume_error = 0.071;
   lagged.cross_validation_mean_volume_error = 0.031;
+  lagged.stop_test = ModelQuality::StopTest{20, 0.045, 0.018, 0.0075};
   m.command = "pourplan identify cylinder --liquid \"water\" -o m.yaml";
   m.wall_seconds = 1234.5;
   m.note = "made from 127 pours";
@@ -139,6 +140,23 @@ TEST_F(ModelFileTest, RoundTrip) {
   EXPECT_EQ(lagged.cross_validation_folds, 4);
   EXPECT_DOUBLE_EQ(*lagged.cross_validation_max_volume_error, 0.071);
   EXPECT_DOUBLE_EQ(*lagged.cross_validation_mean_volume_error, 0.031);
+  // So does the stop test.
+  EXPECT_FALSE(paper.quality.stop_test.has_value());
+  ASSERT_TRUE(lagged.stop_test.has_value());
+  EXPECT_EQ(lagged.stop_test->pours, 20);
+  EXPECT_DOUBLE_EQ(lagged.stop_test->max_volume_error, 0.045);
+  EXPECT_DOUBLE_EQ(lagged.stop_test->max_final_volume_error, 0.018);
+  EXPECT_DOUBLE_EQ(lagged.stop_test->mean_final_volume_error, 0.0075);
+  const std::string no_pours =
+      edited(ReadFile(dir_ / "m.yaml"), {{"stop_test: {pours: 20", "stop_test: {pours: 0"}});
+  try {
+    LoadModelFile(Write("st.yaml", no_pours));
+    ADD_FAILURE() << "a stop test of no pours was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("forms.lagged.stop_test.pours: expected at least 1 pour"),
+              std::string::npos)
+        << e.what();
+  }
   // A model from the full 127 pours has nothing to note: an empty note reads back empty.
   ModelFile plain = m;
   plain.note.clear();

@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// From recorded pours to a model file: every form fitted on the training pours, assessed on
+/// the held-out pours, in K-fold cross-validation over the training pours and on the standing
+/// stop test, and the form the planner takes chosen. What `pourplan identify` and `identify
+/// merge` do between simulating and writing; the commands only parse and print.
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "pourplan/identify/sample_file.h"
+#include "pourplan/scene/model_file.h"
+
+namespace pourplan::identify {
+
+struct FitOptions {
+  double held_out = 0.2;                ///< share of the training pours held out, [0, 1)
+  std::optional<model::ModelForm> use;  ///< the form the planner takes; none: the best held out
+  int runs_requested = 0;               ///< pours asked for (recorded; 0: the set's own)
+  double wall_seconds_before = 0.0;     ///< simulation time to add to the fit's own
+};
+
+/// Volume errors of a model replayed on whole pours (model::ReplayVolume, each from its
+/// first measured volume), as shares of each pour's fill.
+struct ReplayErrors {
+  int pours = 0;
+  double max_volume_error = 0.0, mean_volume_error = 0.0;              ///< over time: worst, mean
+  double max_final_volume_error = 0.0, mean_final_volume_error = 0.0;  ///< |poured| at the end
+};
+ReplayErrors Replay(const geometry::ContainerTables& tables, const model::ModelCoefficients& m,
+                    const std::vector<const PourResult*>& pours);
+
+/// K-fold cross-validation folds (pour r of the training pours, in order, is in fold r % K).
+inline constexpr int kCrossValidationFolds = 4;
+
+/// Fits and assesses every form (docs/identify.md) and fills a model file (all but
+/// `command`, which the caller sets). Throws InputError when the training pours have too few
+/// outflow samples for a fit.
+scene::ModelFile FitModelFile(const SampleSet& set, const FitOptions& options);
+
+/// The plots of one pour like the paper's figures: error_speed.svg, error_state.svg and
+/// synthesis_volume.svg in `dir` (made if missing).
+void WritePourPlots(const std::filesystem::path& dir, const PourResult& pour, const std::string& which,
+                    const geometry::ContainerTables& tables, const model::ModelCoefficients& m);
+/// The first held-out pour of `set` (as FitModelFile splits it), or none.
+const PourResult* FirstHeldOutPour(const SampleSet& set, double held_out);
+
+}  // namespace pourplan::identify
