@@ -27,7 +27,8 @@
 namespace pourplan::apps {
 namespace {
 namespace fs = std::filesystem;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Attempts at a pour whose simulation blows up (particle jitter 1, 2, 3).
+constexpr unsigned kJitterAttempts = 3;
 
 struct IdentifyArgs {
   std::string container;
@@ -244,7 +245,8 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   std::mutex print;
   std::vector<double> fraction(static_cast<std::size_t>(a.jobs), 0.0);
   std::string failure;
-  std::string blew_up;  // the first pour whose simulation blew up
+  std::string blew_up;              // the first pour whose simulation blew up at every attempt
+  std::vector<std::string> reruns;  // each attempt that blew up
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
@@ -265,20 +267,29 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
       if (k >= static_cast<int>(mine.size())) return;
       try {
         const Item item = mine[static_cast<std::size_t>(k)];
-        const identify::PourSpec spec = item.stop_test ? identify::StopTestPour(item.index, &tables)
-                                                       : identify::RandomPour(a.seed, item.index, &tables);
-        results[static_cast<std::size_t>(k)] = identify::SimulatePour(
-            container, tables, liquid, spec, a.dx, identify::kDefaultSampleSeconds,
-            [] { return Interrupted(); },
-            [&](double f) {
-              std::lock_guard<std::mutex> lock(print);
-              fraction[static_cast<std::size_t>(slot)] = f;
-              static auto last = std::chrono::steady_clock::now();
-              if (std::chrono::steady_clock::now() - last > std::chrono::milliseconds(250)) {
-                last = std::chrono::steady_clock::now();
-                report();
-              }
-            });
+        identify::PourSpec attempt = item.stop_test ? identify::StopTestPour(item.index, &tables)
+                                                    : identify::RandomPour(a.seed, item.index, &tables);
+        identify::PourResult& result = results[static_cast<std::size_t>(k)];
+        // A simulation that blows up is a rare event of one seeding (docs/identify.md): the
+        // same motion is rerun with another particle jitter, twice at most.
+        for (attempt.jitter_seed = 1; attempt.jitter_seed <= kJitterAttempts; ++attempt.jitter_seed) {
+          result = identify::SimulatePour(
+              container, tables, liquid, attempt, a.dx, identify::kDefaultSampleSeconds,
+              [] { return Interrupted(); },
+              [&](double f) {
+                std::lock_guard<std::mutex> lock(print);
+                fraction[static_cast<std::size_t>(slot)] = f;
+                static auto last = std::chrono::steady_clock::now();
+                if (std::chrono::steady_clock::now() - last > std::chrono::milliseconds(250)) {
+                  last = std::chrono::steady_clock::now();
+                  report();
+                }
+              });
+          if (result.failure.empty() || result.interrupted) break;
+          std::lock_guard<std::mutex> lock(print);
+          reruns.push_back(attempt.Describe() + " (particle jitter " + std::to_string(attempt.jitter_seed) +
+                           "): " + result.failure);
+        }
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(print);
         if (failure.empty()) failure = e.what();
@@ -288,8 +299,8 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
       fraction[static_cast<std::size_t>(slot)] = 0.0;
       const identify::PourResult& pour = results[static_cast<std::size_t>(k)];
       if (!pour.failure.empty() && blew_up.empty())
-        blew_up = std::string(mine[static_cast<std::size_t>(k)].stop_test ? "stop-test pour " : "pour ") +
-                  std::to_string(pour.spec.index) + ": " + pour.failure;
+        blew_up = std::string(mine[static_cast<std::size_t>(k)].stop_test ? "stop-test " : "") +
+                  pour.spec.Describe() + ": " + pour.failure;
       if (!pour.interrupted) ++done;
       report();
     }
@@ -303,22 +314,30 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
     identify::SampleSet out = set;
     for (std::size_t k = 0; k < mine.size(); ++k) {
       const identify::PourResult& p = results[k];
-      if (!all && (p.samples.empty() || p.interrupted)) continue;
+      if (!all && (p.samples.empty() || p.interrupted || !p.failure.empty())) continue;
       (mine[k].stop_test ? out.stop_test : out.pours).push_back(p);
     }
     return out;
   };
   if (!failure.empty()) throw InputError("identify: a pour failed: " + failure);
+  for (const std::string& r : reruns) std::fprintf(stderr, "pourplan identify: warning: %s\n", r.c_str());
+  // After a blow-up or an interrupt the finished pours are kept where samples were asked for
+  // (the shard's file or --samples), so a long run's work is not lost; `identify merge` fits
+  // from them. No model is written from such a run.
+  const std::string keep_in = !a.shard.empty() ? a.output : a.samples;
   if (!blew_up.empty()) {
-    // A numerical failure, not bad input: nothing is fitted or written from a run with one.
-    std::fprintf(stderr, "pourplan identify: %s; nothing written\n", blew_up.c_str());
+    // A numerical failure, not bad input.
+    const identify::SampleSet finished = keep(false);
+    if (!keep_in.empty() && !(finished.pours.empty() && finished.stop_test.empty())) {
+      identify::SaveSampleSet(finished, keep_in);
+      std::fprintf(stderr, "pourplan identify: %s; the samples of the %zu other pours -> %s, no model\n",
+                   blew_up.c_str(), finished.pours.size() + finished.stop_test.size(), keep_in.c_str());
+    } else {
+      std::fprintf(stderr, "pourplan identify: %s; nothing written\n", blew_up.c_str());
+    }
     return kExitFailure;
   }
   if (Interrupted()) {
-    // The finished pours are kept where samples were asked for (the shard's file or
-    // --samples), so a long run's work is not lost; `identify merge` fits from them. No
-    // model is written from an interrupted run.
-    const std::string keep_in = !a.shard.empty() ? a.output : a.samples;
     if (!keep_in.empty() && done.load() > 0) {
       identify::SampleSet finished = keep(false);
       finished.wall_seconds = elapsed();

@@ -15,6 +15,7 @@
 #include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
 #include "pourplan/common/svg_plot.h"
+#include "pourplan/identify/fit.h"
 #include "pourplan/identify/model_check.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/model_file.h"
@@ -24,7 +25,7 @@ namespace pourplan::apps {
 namespace {
 
 struct CheckArgs {
-  std::string model, tilt, container, pivot = "lip", plot;
+  std::string model, tilt, samples, container, pivot = "lip", plot;
   std::optional<double> fill_fraction, fill_ml, dx;
   bool json = false;
 };
@@ -33,8 +34,51 @@ nlohmann::ordered_json Seconds(const std::optional<double>& t) {
   return t ? nlohmann::ordered_json(*t) : nlohmann::ordered_json(nullptr);
 }
 
+// --samples: the model replayed on recorded pours (a sample file's training pours and stop
+// test), no simulation.
+int RunReplay(const CheckArgs& a, const scene::ModelFile& mf) {
+  const identify::SampleSet set = identify::LoadSampleSet(a.samples);
+  if (set.container_hash != mf.container_hash) {
+    throw InputError(a.samples + ": container.hash: expected " + mf.container_hash + " (the model's " +
+                     mf.container_name + "), found " + set.container_hash);
+  }
+  const geometry::ContainerTables tables =
+      geometry::ContainerTables::Build(geometry::Container(set.container));
+  nlohmann::ordered_json j;
+  j["model"] = a.model;
+  j["form"] = model::ToString(mf.use);
+  j["samples"] = a.samples;
+  if (!a.json) {
+    std::printf("%s (%s form) replayed on %s (volume error: model minus simulator, share of the fill)\n",
+                a.model.c_str(), model::ToString(mf.use), a.samples.c_str());
+  }
+  for (const auto& [name, list] :
+       {std::pair<const char*, const std::vector<identify::PourResult>*>{"pours", &set.pours},
+        {"stop_test_pours", &set.stop_test}}) {
+    std::vector<const identify::PourResult*> pours;
+    for (const auto& p : *list) pours.push_back(&p);
+    const identify::ReplayErrors e = identify::Replay(tables, mf.Selected(), pours);
+    j[name] = {{"pours", e.pours},
+               {"max_volume_error", e.max_volume_error},
+               {"mean_volume_error", e.mean_volume_error},
+               {"max_final_volume_error", e.max_final_volume_error},
+               {"mean_final_volume_error", e.mean_final_volume_error}};
+    if (!a.json && e.pours > 0) {
+      std::printf(
+          "  %-15s %3d pours: over time max %.2f %% mean %.2f %%; at the end max %.2f %% mean %.2f %%\n",
+          name, e.pours, 100 * e.max_volume_error, 100 * e.mean_volume_error, 100 * e.max_final_volume_error,
+          100 * e.mean_final_volume_error);
+    }
+  }
+  if (a.json) std::printf("%s\n", j.dump(2).c_str());
+  return kExitOk;
+}
+
 int RunCheck(const CheckArgs& a) {
   const scene::ModelFile mf = scene::LoadModelFile(a.model);
+  if (a.tilt.empty() == a.samples.empty())
+    throw InputError("model check: expected one of --tilt or --samples");
+  if (!a.samples.empty()) return RunReplay(a, mf);
   const geometry::Container container =
       scene::LoadContainerArgument(a.container.empty() ? mf.container_name : a.container);
   if (container.content_hash() != mf.container_hash) {
@@ -174,7 +218,9 @@ void RegisterModel(CLI::App& app, Action* action) {
   CLI::App* check = model->add_subcommand(
       "check", "Simulate a tilt motion in the full simulator and compare the model's prediction of it");
   check->add_option("model", a->model, "Model file (YAML)")->required();
-  check->add_option("--tilt", a->tilt, "Tilt file (CSV: t,theta_deg)")->required();
+  check->add_option("--tilt", a->tilt, "Tilt file (CSV: t,theta_deg) to simulate and predict");
+  check->add_option("--samples", a->samples,
+                    "Or: a sample file (identify --samples) whose recorded pours to replay, no simulation");
   check->add_option("--fill-fraction", a->fill_fraction, "Fill, share of the container's volume");
   check->add_option("--fill-ml", a->fill_ml, "Fill [ml]");
   check->add_option("--pivot", a->pivot, "Point the container turns about: lip or center")

@@ -146,6 +146,17 @@ scene::ModelFile FitModelFile(const SampleSet& set, const FitOptions& options) {
     m.note = "made from " + std::to_string(m.runs) + " pours, fewer than the paper's and the default 127";
   if (held.empty())
     m.note += std::string(m.note.empty() ? "" : "; ") + "no pour held out: no held-out errors";
+  std::string reruns;
+  for (const auto* list : {&set.pours, &set.stop_test}) {
+    for (const auto& p : *list) {
+      if (p.spec.jitter_seed == 1) continue;
+      reruns += std::string(reruns.empty() ? "" : ", ") + (list == &set.stop_test ? "stop-test " : "") +
+                std::to_string(p.spec.index);
+    }
+  }
+  if (!reruns.empty())
+    m.note += std::string(m.note.empty() ? "" : "; ") + "pours " + reruns +
+              " rerun with another particle jitter after their simulation blew up";
   if (set.draw < kPourDrawVersion)
     m.note += std::string(m.note.empty() ? "" : "; ") + "training pours of draw " + std::to_string(set.draw) +
               " (no stop pours)";

@@ -57,6 +57,7 @@ PourResult SimulatePour(const geometry::Container& container, const geometry::Co
   o.dx = dx;
   o.density = liquid.density;
   o.viscosity = liquid.viscosity;
+  o.seed = spec.jitter_seed;
   auto cup = std::make_shared<fluid::ContainerSolid>("source", container, motion.trajectory);
   fluid::Simulator sim(o, motion.domain, cup, nullptr, {});
   PourResult result;

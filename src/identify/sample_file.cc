@@ -65,6 +65,7 @@ void SaveSampleSet(const SampleSet& set, const std::filesystem::path& path) {
       q["pivot"] = p.spec.pivot == fluid::TiltPivot::kLip ? "lip" : "center";
       q["knot_times"] = p.spec.knot_times;
       q["knot_thetas"] = p.spec.knot_thetas;
+      if (p.spec.jitter_seed != 1) q["jitter_seed"] = p.spec.jitter_seed;
       q["seeded_volume_m3"] = p.seeded_volume;
       q["particles"] = p.particles;
       q["steps"] = p.steps;
@@ -247,6 +248,12 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
       for (std::size_t k = 0; k < p.spec.knot_thetas.size(); ++k)
         if (!(p.spec.knot_thetas[k] >= -1e-9 && p.spec.knot_thetas[k] <= kPi + 1e-9))
           bad(at + "knot_thetas[" + std::to_string(k) + "]", "a tilt in [0, pi] rad", p.spec.knot_thetas[k]);
+      if (q.contains("jitter_seed")) {  // absent: 1
+        const double jitter = number(q, "jitter_seed", at);
+        if (!whole(jitter, 1, 4294967295.0))
+          bad(at + "jitter_seed", "a whole number in [1, 4294967295]", jitter);
+        p.spec.jitter_seed = static_cast<unsigned>(jitter);
+      }
       p.seeded_volume = number(q, "seeded_volume_m3", at);
       const double particles = number(q, "particles", at), steps = number(q, "steps", at);
       if (!whole(particles, 0, 1e9)) bad(at + "particles", "a whole number in [0, 1e9]", particles);

@@ -50,6 +50,9 @@ struct PourSpec {
   double fill_fraction = 0.0;  ///< of |B|
   fluid::TiltPivot pivot = fluid::TiltPivot::kLip;
   std::vector<double> knot_times, knot_thetas;  ///< the profile's knots
+  /// The simulator's particle-jitter seed. 1; identify reruns a pour whose simulation blew up
+  /// with 2, then 3 (the same motion; a different seeding of the same liquid).
+  unsigned jitter_seed = 1;
   TiltProfile Profile() const { return TiltProfile(knot_times, knot_thetas); }
   /// The least recorded: motion and hold. A stop pour's recording goes on from there until
   /// no liquid has left for kQuietSeconds (at most kMaxSettleSeconds more).
