@@ -146,7 +146,6 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
       f["discharge_head_tilt"] = m.Form(form).coefficients.discharge_head_tilt;
       f["discharge_tilt2"] = m.Form(form).coefficients.discharge_tilt2;
       f["spin_head"] = m.Form(form).coefficients.spin_head;
-      f["head_offset"] = m.Form(form).coefficients.head_offset;
       f["slosh_frequency"] = m.Form(form).coefficients.slosh_frequency;
       f["slosh_damping"] = m.Form(form).coefficients.slosh_damping;
       f["training_r2"] = q->training.r2;
@@ -187,10 +186,10 @@ int FitAndWrite(const identify::SampleSet& set, double held_out, std::optional<m
   }
   std::printf(
       "  uses: %s (lagged: kappa = %.3f %+.3f w %+.3f (theta - phi) %+.3f s %+.3f s w %+.3f w^2, %s, "
-      "centrifugal head %s, head offset %.2f mm); %.0f s in all\n",
+      "centrifugal head %s); %.0f s in all\n",
       model::ToString(m.use), lagged.discharge, lagged.discharge_tilt, lagged.discharge_lead,
       lagged.discharge_head, lagged.discharge_head_tilt, lagged.discharge_tilt2, lag,
-      lagged.spin_head > 0 ? "in" : "off", 1e3 * lagged.head_offset, m.wall_seconds);
+      lagged.spin_head > 0 ? "in" : "off", m.wall_seconds);
   return kExitOk;
 }
 

@@ -117,10 +117,12 @@ PourSpec DrawStopPour(std::mt19937_64& rng, int index, const geometry::Container
   p.pivot = unit(rng) < 0.5 ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
   const double lo = DegToRad(r.min_stop_deg), hi = DegToRad(r.max_stop_deg);
   const double onset = tables ? OnsetTilt(*tables, p.fill_fraction) : lo;
-  // The first stop: anywhere from 15 deg short of the onset (liquid at the lip that may slop
-  // over) to the range's top.
-  const double first = between(std::clamp(onset - DegToRad(15.0), lo, hi), hi);
-  const double hold = between(0.0, r.max_hold_seconds);
+  // The first stop: from 15 deg short of the onset (liquid at the lip that may slop over;
+  // the training draw) to the range's top, each end within the range.
+  const double first_lo = std::clamp(onset + DegToRad(r.min_stop_over_onset_deg), lo, hi);
+  const double first_hi = std::clamp(onset + DegToRad(r.max_stop_over_onset_deg), first_lo, hi);
+  const double first = between(first_lo, first_hi);
+  const double hold = between(r.min_hold_seconds, r.max_hold_seconds);
   const bool short_of_onset = first < onset + DegToRad(3.0);
   const bool second =
       first < hi - DegToRad(r.min_further_deg) && (unit(rng) < r.second_stage_share || short_of_onset);
@@ -209,9 +211,21 @@ PourSpec RandomPour(unsigned seed, int index, const geometry::ContainerTables* t
   return RandomTiltPour(seed, index, draw.tilt);
 }
 
+StopPourRanges StopTestRanges() {
+  StopPourRanges r;
+  r.min_stop_over_onset_deg = 3.0;
+  r.max_stop_over_onset_deg = 45.0;
+  r.min_hold_seconds = 0.2;
+  r.max_hold_seconds = 1.5;
+  r.second_stage_share = 0.2;
+  r.max_further_deg = 30.0;
+  r.min_fill = 0.2;
+  return r;
+}
+
 PourSpec StopTestPour(int index, const geometry::ContainerTables* tables) {
   std::mt19937_64 rng = PourGenerator(kStopTestSeed, index, kStopTestFamily);
-  return DrawStopPour(rng, index, tables, {});
+  return DrawStopPour(rng, index, tables, StopTestRanges());
 }
 
 }  // namespace pourplan::identify

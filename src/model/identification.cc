@@ -55,7 +55,7 @@ std::vector<SpeedInput> SpeedInputs(const ModelCoefficients& m, const std::vecto
     StepLiquidTilt(m, &tilt, s.theta, s.dt);
     const double phi = tilt.phi;
     double vol = std::min(s.vol_before, tables->bounding_volume());
-    if ((m.spin_head != 0 && s.pivot.allFinite()) || m.head_offset != 0) {  // as Rollout reads the tables
+    if (m.spin_head != 0 && s.pivot.allFinite()) {  // as Rollout reads the tables
       vol = SpinReadVolume(*tables, m, s.theta, first ? s.theta : samples[i - 1].theta, s.dt, phi, 0.0, vol,
                            s.pivot);
     }
@@ -438,39 +438,32 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       // volume error from 2.5 % to 2.0 % (docs/identify.md).
       int residuals = 0;
       for (const auto& pour : pours) residuals += static_cast<int>(pour.size());
-      // With `offset`, the head offset too (in mm among the unknowns, from 0).
-      auto refine = [&](const ModelCoefficients& base, bool offset) {
+      auto refine = [&](const ModelCoefficients& base) {
         const bool second = base.slosh_frequency > 0;
-        const int n_lag = second ? 2 : 1, n_offset = offset ? 1 : 0;
+        const int n_lag = second ? 2 : 1;
         const Eigen::VectorXd k = KappaOf(base, true);  // the head terms start at 0
-        Eigen::VectorXd z0(n_lag + n_offset + k.size());
+        Eigen::VectorXd z0(n_lag + k.size());
         if (second) {
           z0.head(2) << std::log(base.slosh_frequency), base.slosh_damping;
         } else {
           z0(0) = std::log(base.lag_seconds);
         }
-        if (offset) z0(n_lag) = 0.0;
         z0.tail(k.size()) = k;
-        auto refined_at = [&, base, second, n_lag, n_offset](const Eigen::VectorXd& z) {
+        auto refined_at = [&, base, second, n_lag](const Eigen::VectorXd& z) {
           ModelCoefficients trial = WithLag(base, second, z);
-          trial.head_offset = n_offset > 0 ? 1e-3 * std::clamp(z(n_lag), -10.0, 10.0) : 0.0;
           trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
-          return WithKappa(trial, z.tail(z.size() - n_lag - n_offset));
+          return WithKappa(trial, z.tail(z.size() - n_lag));
         };
         const WholePourResiduals f(static_cast<int>(z0.size()), residuals, *tables, pours, refined_at);
         return refined_at(MinimiseReplayError(f, z0, 25));
       };
-      // Of the six (first- or second-order lag; without the head terms, with them, with them
-      // and the head offset; 4, 5, 7, 8, 8 and 9 unknowns fitted on whole pours) the one Akaike's criterion
-      // prefers, counting one observation per pour (a pour's samples are far from independent): the least n
-      // ln(cost) + 2 unknowns. A liquid that follows a first-order lag keeps it.
+      // Of the four (first- or second-order lag, with or without the head terms; 4, 5, 7 and
+      // 8 unknowns fitted on whole pours) the one Akaike's criterion prefers, counting one
+      // observation per pour (a pour's samples are far from independent): the least
+      // n ln(cost) + 2 unknowns. A liquid that follows a first-order lag keeps it.
       const double n = static_cast<double>(pours.size());
-      const std::pair<ModelCoefficients, int> candidates[] = {{m, 4},
-                                                              {second_order, 5},
-                                                              {refine(m, false), 7},
-                                                              {refine(second_order, false), 8},
-                                                              {refine(m, true), 8},
-                                                              {refine(second_order, true), 9}};
+      const std::pair<ModelCoefficients, int> candidates[] = {
+          {m, 4}, {second_order, 5}, {refine(m), 7}, {refine(second_order), 8}};
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [c, unknowns] : candidates) {
         const double aic = n * std::log(ReplayCost(*tables, c, pours)) + 2.0 * unknowns;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/format.h"
@@ -157,9 +156,7 @@ double SpinReadVolume(const geometry::ContainerTables& tables, const ModelCoeffi
                       const Eigen::Vector2d& pivot, double* head, double* d_dtheta) {
   const double omega = (theta - previous_theta) / dt;
   double h_theta = 0.0, h_omega = 0.0, v_head = 0.0, v_phi = 0.0;
-  const bool spin = m.spin_head != 0 && pivot.allFinite();
-  const double h =
-      (spin ? m.spin_head * SpinHead(tables, theta, omega, pivot, &h_theta, &h_omega) : 0.0) + m.head_offset;
+  const double h = m.spin_head * SpinHead(tables, theta, omega, pivot, &h_theta, &h_omega);
   const double read = HeadShiftedVolume(tables, phi, vol, h, &v_head, &v_phi);
   if (head != nullptr) *head = h;
   if (d_dtheta != nullptr) *d_dtheta = v_head * m.spin_head * (h_theta + h_omega / dt) + v_phi * gain;
@@ -181,11 +178,7 @@ std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const 
     throw InputError("rollout: vol0: expected [0, " + FormatNumber(tables.bounding_volume()) +
                      "] m^3, found " + FormatNumber(vol0));
   }
-  // The lagged form reads the tables at a head-shifted volume: the centrifugal head where
-  // the pivot is known, and its head offset.
   const bool spin = m.form == ModelForm::kLagged && m.spin_head != 0 && !pivot.empty();
-  const bool shift = spin || (m.form == ModelForm::kLagged && m.head_offset != 0);
-  const Eigen::Vector2d no_pivot = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<RolloutStep> out(theta.size());
   double vol = vol0;
   // The liquid starts at rest, caught up with the cup.
@@ -203,11 +196,11 @@ std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const 
     r.theta_liquid = phi;
     // The volume the tables are read at, and its partial with respect to theta_{i+1}.
     double read_vol = vol, d_read_vol = 0.0;
-    if (shift) {
-      if (spin && !pivot[i].allFinite())
+    if (spin) {
+      if (!pivot[i].allFinite())
         throw InputError("rollout: pivot[" + std::to_string(i) + "]: expected a finite point");
       read_vol = SpinReadVolume(tables, m, theta[i], i > 0 ? theta[i - 1] : theta[i], dt[i], phi, gain, vol,
-                                spin ? pivot[i] : no_pivot, &r.spin_head, &d_read_vol);
+                                pivot[i], &r.spin_head, &d_read_vol);
     }
     const geometry::TableSample t = tables.Lookup(phi, read_vol);
     r.area = t.area_m2;

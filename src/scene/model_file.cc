@@ -1,7 +1,6 @@
 #include "pourplan/scene/model_file.h"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -54,7 +53,6 @@ void WriteForm(std::ostringstream& o, const char* name, const model::ModelCoeffi
       << "    discharge_head_tilt: " << Num(c.discharge_head_tilt) << "\n"
       << "    discharge_tilt2: " << Num(c.discharge_tilt2) << "\n"
       << "    spin_head: " << Num(c.spin_head) << "\n"
-      << "    head_offset: " << Num(c.head_offset) << "\n"
       << "    slosh_frequency: " << Num(c.slosh_frequency) << "\n"
       << "    slosh_damping: " << Num(c.slosh_damping) << "\n";
   }
@@ -100,8 +98,8 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
   const YAML::Node node = in.Require(forms, "forms", name);
   in.ExpectMap(node, key,
                {"coefficients", "discharge", "discharge_tilt", "discharge_lead", "discharge_head",
-                "discharge_head_tilt", "discharge_tilt2", "spin_head", "head_offset", "slosh_frequency",
-                "slosh_damping", "lag_seconds", "training", "held_out", "cross_validation", "stop_test"});
+                "discharge_head_tilt", "discharge_tilt2", "spin_head", "slosh_frequency", "slosh_damping",
+                "lag_seconds", "training", "held_out", "cross_validation", "stop_test"});
   const std::string ck = key + ".coefficients";
   const YAML::Node co = in.Require(node, key, "coefficients");
   in.ExpectMap(co, ck, {"a", "b", "c", "d", "e", "f", "sw", "sw2", "s2w"});
@@ -129,11 +127,6 @@ void ReadForm(const YamlReader& in, const YAML::Node& forms, model::ModelForm fo
       c->spin_head = in.Number(node["spin_head"], key + ".spin_head");
       if (!(c->spin_head >= 0 && c->spin_head <= 2))
         in.Fail(node["spin_head"], key + ".spin_head", "expected a gain in [0, 2] (1: the physical head)");
-    }
-    if (node["head_offset"]) {  // absent before version 6: 0, no head offset
-      c->head_offset = in.Number(node["head_offset"], key + ".head_offset");
-      if (!(std::abs(c->head_offset) <= 0.01))
-        in.Fail(node["head_offset"], key + ".head_offset", "expected a head in [-0.01, 0.01] m");
     }
     if (node["slosh_frequency"]) {  // absent before version 4: 0, the first-order lag
       c->slosh_frequency = in.Number(node["slosh_frequency"], key + ".slosh_frequency");
@@ -233,9 +226,8 @@ ModelFile LoadModelFile(const fs::path& path) {
   // Version 1 (two forms, no lag) is not read: its samples can be refitted with
   // `pourplan identify merge SAMPLES -o MODEL`. Version 2 is version 3 without the lagged
   // form's cross terms and lead term, version 3 is version 4 without its centrifugal head
-  // and second-order lag, version 4 is version 5 without kappa's head terms, version 5 is
-  // version 6 without the head offset and the stop test (each read as 0 or absent: the model
-  // it was fitted as).
+  // and second-order lag, version 4 is version 5 without kappa's head terms (each read as 0:
+  // the model it was fitted as); version 6 adds the stop test's figures (absent: none).
   const int v = in.Integer(version, "version");
   if (v < 2 || v > 6)
     in.Fail(version, "version", "expected 2 to 6 (remake older models with pourplan identify merge)");

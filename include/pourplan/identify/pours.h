@@ -79,8 +79,10 @@ struct PourRanges {
 /// one smoothstep whose peak rate is log-uniform in [min_rate, max_rate].
 struct StopPourRanges {
   double min_stop_deg = 40.0, max_stop_deg = 150.0;
-  double max_hold_seconds = 2.0;    ///< each hold uniform in [0, this]
-  double second_stage_share = 0.3;  ///< share that tilt further after the first hold
+  /// The first stop also lies within these of the fill's onset tilt (OnsetTilt) [deg].
+  double min_stop_over_onset_deg = -15.0, max_stop_over_onset_deg = 180.0;
+  double min_hold_seconds = 0.0, max_hold_seconds = 2.0;  ///< the first hold, uniform
+  double second_stage_share = 0.3;                        ///< share that tilt further after the first hold
   double min_further_deg = 10.0, max_further_deg = 50.0;
   double max_second_hold_seconds = 1.0;
   double min_rate_deg_s = 45.0, max_rate_deg_s = 400.0;
@@ -115,7 +117,11 @@ PourSpec RandomPour(unsigned seed, int index, const geometry::ContainerTables* t
 
 /// The standing stop test: kStopTestPours stop pours drawn from a fixed seed of their own
 /// (never the training draw's), never used in a fit; identify reports the model on them.
+/// Pours that stop while liquid is left, as a planner's `amount` mode does (StopTestRanges):
+/// the first stop 3-45 deg past the fill's onset, held 0.2-1.5 s, a second stage with odds
+/// 0.2 (10-30 deg further), fills 20-95 %, rates and pivots as the training stop pours.
 inline constexpr int kStopTestPours = 20;
+StopPourRanges StopTestRanges();
 PourSpec StopTestPour(int index, const geometry::ContainerTables* tables);
 
 }  // namespace pourplan::identify

@@ -72,12 +72,6 @@ struct ModelCoefficients {
   /// liquid's head over the lip: 1 (the physical head) or 0 (none; every form but kLagged,
   /// and models identified before it was added).
   double spin_head = 0.0;
-  /// kLagged: a head [m] added to the liquid's over the lip wherever the tables are read (with
-  /// the centrifugal head): the level the simulated liquid drains to lies this far below the
-  /// level the tables' watershed stops at, so a held cup keeps pouring a little past the
-  /// tables' capacity and its stream outlasts a return to upright (0 in the other forms and
-  /// in models identified before it was added).
-  double head_offset = 0.0;
   /// kappa at the liquid's tilt phi with the container `lead` = theta - phi ahead of it and
   /// the Bernoulli speed `s` [m/s] of the head over the lip, at least 0.02 (1 for kPaper).
   double Kappa(double phi, double lead = 0.0, double s = 0.0) const;
@@ -131,9 +125,8 @@ double HeadShiftedVolume(const geometry::ContainerTables& tables, double phi, do
 /// The volume the lagged form reads the tables at in a step to `theta` from `previous_theta`
 /// over dt, its liquid at `phi` (which moves with theta by `gain`) and `vol` in the cup, the
 /// container turning about `pivot`: HeadShiftedVolume(phi, vol, head) with head =
-/// spin_head * SpinHead(theta, (theta - previous_theta) / dt, pivot) + head_offset (pass
-/// previous_theta = theta at a pour's first step: at rest; a pivot that is not finite: no
-/// centrifugal head). Rollout and the fit both read the tables through
+/// spin_head * SpinHead(theta, (theta - previous_theta) / dt, pivot) (pass previous_theta =
+/// theta at a pour's first step: at rest). Rollout and the fit both read the tables through
 /// it. `head` and the partial with respect to theta (previous_theta and vol fixed) when asked.
 double SpinReadVolume(const geometry::ContainerTables& tables, const ModelCoefficients& m, double theta,
                       double previous_theta, double dt, double phi, double gain, double vol,
@@ -170,8 +163,7 @@ struct RolloutStep {
 /// ([x, z], container frame); with it and a model whose spin_head is not 0, each step adds
 /// the centrifugal head at the turning rate (theta_{i+1} - theta_i) / dt_i (0 at the first
 /// step: the container starts at rest), and A, dh, e and g are read at
-/// HeadShiftedVolume(phi_{i+1}, vol_i, head); the partials then include the head's. A lagged
-/// model's head_offset is added to that head with or without a pivot.
+/// HeadShiftedVolume(phi_{i+1}, vol_i, head); the partials then include the head's.
 /// Throws InputError when the sizes differ, a dt is not positive or vol0 is out of [0, |B|].
 std::vector<RolloutStep> Rollout(const geometry::ContainerTables& tables, const ModelCoefficients& m,
                                  const std::vector<double>& theta, const std::vector<double>& dt, double vol0,

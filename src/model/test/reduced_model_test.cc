@@ -115,7 +115,7 @@ TEST(ReducedModelTest, PartialsAtFixedVolumeMatchFiniteDifferences) {
   // The lagged form also with the centrifugal head of a turn about the middle of the cup
   // (its turning rate, (theta_2 - theta_1) / dt, moves with the last tilt too).
   // And the lagged form with the second-order lag (its gain: 1 - e_c - zeta w e_s).
-  for (int variant = 0; variant < 5; ++variant) {
+  for (int variant = 0; variant < 4; ++variant) {
     const ModelForm form = variant == 0 ? ModelForm::kPaper : ModelForm::kLagged;
     ModelCoefficients m = Example();
     m.form = form;
@@ -132,10 +132,8 @@ TEST(ReducedModelTest, PartialsAtFixedVolumeMatchFiniteDifferences) {
     std::vector<Eigen::Vector2d> pivot;
     if (variant == 2) {
       m.spin_head = 1.0;
-      m.head_offset = 0.0015;  // and a head offset on top
       pivot.assign(2, Eigen::Vector2d(0.0, 0.5 * CupTables().height()));
     }
-    if (variant == 4) m.head_offset = -0.001;  // the offset alone, no pivot
     if (variant == 3) {
       m.lag_seconds = 0.0;
       m.slosh_frequency = 20.0;
@@ -215,32 +213,6 @@ TEST(ReducedModelTest, SpinHeadIsTheCentrifugalPotentialBetweenLipAndSurface) {
   off.spin_head = 0.0;
   EXPECT_EQ(left_after(off, about_middle), plain);
   EXPECT_THROW(Rollout(t, m, theta, 0.01, vol0, std::vector<Eigen::Vector2d>(3, lip)), InputError);
-}
-
-TEST(ReducedModelTest, AHeadOffsetDrainsAHeldCupPastTheTablesCapacity) {
-  // Held at 80 deg from above its capacity: without an offset the cup drains towards the
-  // tables' capacity and never past it; with a head offset h it drains towards the volume
-  // whose level is h below that, about h S less (S the free surface's area), and only the
-  // lagged form reads it.
-  const auto& t = CupTables();
-  const double theta = DegToRad(80) + 0.002, cap = t.Capacity(theta);
-  ModelCoefficients m = Example();
-  m.form = ModelForm::kLagged;
-  m.discharge = 0.7;
-  m.lag_seconds = 0.03;
-  const std::vector<double> hold(600, theta);
-  const double vol0 = std::min(cap + 0.1 * t.bounding_volume(), t.bounding_volume());
-  const double plain = Rollout(t, m, hold, 0.01, vol0).back().vol;
-  EXPECT_GE(plain, cap - 1e-12);
-  m.head_offset = 0.002;
-  const double offset = Rollout(t, m, hold, 0.01, vol0).back().vol;
-  const double area = 1.0 / t.Lookup(theta, cap).d_level_d_vol;
-  EXPECT_LT(offset, cap - 0.5 * 0.002 * area);
-  EXPECT_GT(offset, cap - 1.5 * 0.002 * area);
-  ModelCoefficients discharge = m;
-  discharge.form = ModelForm::kDischarge;
-  discharge.lag_seconds = 0.0;
-  EXPECT_GE(Rollout(t, discharge, hold, 0.01, vol0).back().vol, cap - 1e-12);
 }
 
 TEST(ReducedModelTest, LaggedLiquidCatchesUpWithATiltAsAFirstOrderLag) {

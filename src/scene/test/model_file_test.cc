@@ -49,7 +49,6 @@ ModelFile Example() {
   m.Form(model::ModelForm::kLagged).coefficients.discharge_head_tilt = 2.25;
   m.Form(model::ModelForm::kLagged).coefficients.discharge_tilt2 = -1.5;
   m.Form(model::ModelForm::kLagged).coefficients.spin_head = 1.0;
-  m.Form(model::ModelForm::kLagged).coefficients.head_offset = 0.0015;
   m.Form(model::ModelForm::kLagged).coefficients.slosh_frequency = 12.5;
   m.Form(model::ModelForm::kLagged).coefficients.slosh_damping = 0.5;
   ModelQuality& lagged = m.Form(model::ModelForm::kLagged).quality;
@@ -108,16 +107,13 @@ TEST_F(ModelFileTest, RoundTrip) {
     }
     return text;
   };
-  EXPECT_DOUBLE_EQ(r.Selected().head_offset, 0.0015);
-  EXPECT_DOUBLE_EQ(r.Form(model::ModelForm::kDischarge).coefficients.head_offset, 0.0);
-  // A version-5 file (no head offset) reads as the same model with it at 0.
-  const std::string v5 =
-      edited(ReadFile(dir_ / "m.yaml"), {{"version: 6", "version: 5"}, {"    head_offset: 0.0015\n", ""}});
-  EXPECT_DOUBLE_EQ(LoadModelFile(Write("v5.yaml", v5)).Selected().head_offset, 0.0);
+  // A version-5 file (no stop test) reads the same.
+  const std::string v5 = edited(ReadFile(dir_ / "m.yaml"), {{"version: 6", "version: 5"}});
+  EXPECT_DOUBLE_EQ(LoadModelFile(Write("v5.yaml", v5)).Selected().discharge_head, 0.5);
   const std::string v4 = edited(v5, {{"version: 5", "version: 4"},
-                                     {"    discharge_head: 0.5\n", ""},
-                                     {"    discharge_head_tilt: 2.25\n", ""},
-                                     {"    discharge_tilt2: -1.5\n", ""}});
+                                                            {"    discharge_head: 0.5\n", ""},
+                                                            {"    discharge_head_tilt: 2.25\n", ""},
+                                                            {"    discharge_tilt2: -1.5\n", ""}});
   const ModelFile four = LoadModelFile(Write("v4.yaml", v4));
   EXPECT_DOUBLE_EQ(four.Selected().discharge_head, 0.0);
   EXPECT_DOUBLE_EQ(four.Selected().discharge_head_tilt, 0.0);
