@@ -113,6 +113,17 @@ TEST(PoursTest, ARunMixesStopAndTiltPoursAndTheStopTestIsItsOwn) {
   EXPECT_EQ(t.kind, PourKind::kStop);
   for (unsigned seed = 0; seed < 4; ++seed)
     EXPECT_NE(RandomStopPour(seed, 3, &tables).knot_times, t.knot_times);
+  // The test's pours stop while liquid is left: the first stop just past the fill's onset.
+  for (int i = 0; i < kStopTestPours; ++i) {
+    const PourSpec p = StopTestPour(i, &tables);
+    const double onset = OnsetTilt(tables, p.fill_fraction);
+    EXPECT_GE(p.fill_fraction, 0.2);
+    EXPECT_GE(p.knot_thetas[1], std::min(onset + DegToRad(3), DegToRad(150)) - 1e-9) << p.Describe();
+    EXPECT_LE(p.knot_thetas[1], std::max(onset + DegToRad(45), DegToRad(40)) + 1e-9) << p.Describe();
+    EXPECT_EQ(p.knot_thetas[2], p.knot_thetas[1]);  // a hold of 0.2-1.5 s
+    EXPECT_GE(p.knot_times[2] - p.knot_times[1], 0.2 - 1e-12);
+    EXPECT_LE(p.knot_times[2] - p.knot_times[1], 1.5 + 1e-12);
+  }
 }
 
 TEST(PoursTest, APourDependsOnlyOnSeedAndIndex) {
