@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 6
+version: 5
 container: {name: "cylinder", hash: "fa2564389b154dc3"}
 liquid: {name: "water", density: 1000, viscosity: 0.001}
 dx_m: 0.005
@@ -7,74 +7,71 @@ runs: 127
 runs_requested: 127
 held_out_runs: 25
 seed: 1
-samples: 31437
-outflow_samples: 12767
+samples: 22704
+outflow_samples: 13370
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 0.5681939192, b: 0.6665388938, c: -0.5278554398, d: 1.358831258, e: -3.994472773, f: 4.058676957}
+    coefficients: {a: -0.3776060736, b: 3.102644452, c: -2.09679885, d: 1.624094007, e: -5.064393978, f: 5.008414661}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10147
-      r2: 0.7388275524
-      v_out_rmse_m_s: 0.08416594403
-      v_out_relative_rmse: 0.1331910923
+      samples: 10520
+      r2: 0.8116019923
+      v_out_rmse_m_s: 0.06226635781
+      v_out_relative_rmse: 0.1003367641
     held_out:
-      samples: 2620
-      r2: 0.802102299
-      v_out_rmse_m_s: 0.08588141242
-      v_out_relative_rmse: 0.1313414566
-      max_volume_error: 0.8314904484
-      mean_volume_error: 0.2935556871
-    cross_validation: {folds: 4, max_volume_error: 0.9137545654, mean_volume_error: 0.3094018671}
-    stop_test: {pours: 20, max_volume_error: 0.7579891688, max_final_volume_error: 0.04641127854, mean_final_volume_error: 0.02072076067}
+      samples: 2850
+      r2: 0.812442252
+      v_out_rmse_m_s: 0.06166893703
+      v_out_relative_rmse: 0.1008073609
+      max_volume_error: 0.3585646965
+      mean_volume_error: 0.2213834529
+    cross_validation: {folds: 4, max_volume_error: 0.4721162243, mean_volume_error: 0.2470873231}
   discharge:
-    coefficients: {a: 0.5681939192, b: 0.6665388938, c: -0.5278554398, d: 1.358831258, e: -3.994472773, f: 4.058676957}
-    discharge: 0.4892661352
-    discharge_tilt: -0.4909806969
+    coefficients: {a: -0.3776060736, b: 3.102644452, c: -2.09679885, d: 1.624094007, e: -5.064393978, f: 5.008414661}
+    discharge: 0.4689764609
+    discharge_tilt: -0.4360364349
     lag_seconds: 0
     training:
-      samples: 10147
-      r2: 0.7388275524
-      v_out_rmse_m_s: 0.08416594403
-      v_out_relative_rmse: 0.1331910923
+      samples: 10520
+      r2: 0.8116019923
+      v_out_rmse_m_s: 0.06226635781
+      v_out_relative_rmse: 0.1003367641
     held_out:
-      samples: 2620
-      r2: 0.802102299
-      v_out_rmse_m_s: 0.08588141242
-      v_out_relative_rmse: 0.1313414566
-      max_volume_error: 0.3826823024
-      mean_volume_error: 0.09279738447
-    cross_validation: {folds: 4, max_volume_error: 0.5383849729, mean_volume_error: 0.09851822293}
-    stop_test: {pours: 20, max_volume_error: 0.3752039151, max_final_volume_error: 0.07308501803, mean_final_volume_error: 0.02993686483}
+      samples: 2850
+      r2: 0.812442252
+      v_out_rmse_m_s: 0.06166893703
+      v_out_relative_rmse: 0.1008073609
+      max_volume_error: 0.07856023673
+      mean_volume_error: 0.04015826683
+    cross_validation: {folds: 4, max_volume_error: 0.09871909494, mean_volume_error: 0.03991673582}
   lagged:
-    coefficients: {a: 0.5708358686, b: 1.168746729, c: -0.9959875245, d: -1.576502168, e: -3.685060373, f: 7.566238213, sw: 4.725174599, sw2: -2.840993863, s2w: -0.7860775102}
-    discharge: 0.557779166
-    discharge_tilt: -3.165084105
-    discharge_lead: 0.5223026901
-    discharge_head: 0.04012845322
-    discharge_head_tilt: 2.070705878
-    discharge_tilt2: 2.167165771
+    coefficients: {a: -0.2885307164, b: 3.25453143, c: -2.347610925, d: 2.613887853, e: -8.805650066, f: 8.386118715, sw: -3.344698982, sw2: 2.709536812, s2w: 2.90292425}
+    discharge: 0.3453480458
+    discharge_tilt: -3.635821094
+    discharge_lead: -1.723671951
+    discharge_head: 0.4524707144
+    discharge_head_tilt: 2.615541321
+    discharge_tilt2: 2.768089784
     spin_head: 1
-    slosh_frequency: 10.01345188
-    slosh_damping: 0.4980736658
-    lag_seconds: 0
+    slosh_frequency: 0
+    slosh_damping: 0
+    lag_seconds: 0.05713423737
     training:
-      samples: 10147
-      r2: 0.815984896
-      v_out_rmse_m_s: 0.07064793222
-      v_out_relative_rmse: 0.1117990818
+      samples: 10520
+      r2: 0.8573326102
+      v_out_rmse_m_s: 0.0541848241
+      v_out_relative_rmse: 0.08731408269
     held_out:
-      samples: 2620
-      r2: 0.7450469806
-      v_out_rmse_m_s: 0.09747851031
-      v_out_relative_rmse: 0.1490773052
-      max_volume_error: 0.129313419
-      mean_volume_error: 0.04422135725
-    cross_validation: {folds: 4, max_volume_error: 0.2157435995, mean_volume_error: 0.04015907729}
-    stop_test: {pours: 20, max_volume_error: 0.09975122529, max_final_volume_error: 0.03148929303, mean_final_volume_error: 0.01326387409}
-command: "pourplan identify cylinder --liquid water --runs 127 --jobs 2 --samples /tmp/s13/cylinder_water.samples.json -o /tmp/s13/cylinder_water.yaml (shards merged by: pourplan identify merge cylinder_water.v2.samples.json -o cylinder_water.v2.yaml --plots plots_cyl)"
-wall_seconds: 1843.074639
-note: "pours 79 rerun with another particle jitter after their simulation blew up"
+      samples: 2850
+      r2: 0.8663329464
+      v_out_rmse_m_s: 0.05206083693
+      v_out_relative_rmse: 0.08510144374
+      max_volume_error: 0.03829629314
+      mean_volume_error: 0.01805913918
+    cross_validation: {folds: 4, max_volume_error: 0.05836654843, mean_volume_error: 0.0202912713}
+command: "pourplan identify cylinder --liquid water --runs 127 --dx 0.005 --jobs 2 --samples /tmp/m127b/cylinder_water_samples.json -o /tmp/m127b/cylinder_water.yaml --plots /tmp/m127b/cylinder_water_plots --json (shards merged by: pourplan identify merge /tmp/m127b/cylinder_water_samples.json -o /tmp/s8/ship/cylinder_water.yaml --plots /tmp/s8/ship/cylinder_water_plots --json)"
+wall_seconds: 1369.829253
+note: ""
