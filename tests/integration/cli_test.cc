@@ -600,6 +600,11 @@ TEST_F(CliTest, IdentifyBadInput) {
   EXPECT_NE(l.err.find("lava: file not found, expected a liquid file or a built-in name (viscous, water)"),
             std::string::npos)
       << l.err;
+  const CliRun st = Pourplan("identify cylinder --stop-test 21 -o m.yaml");
+  EXPECT_EQ(st.code, 2);
+  EXPECT_NE(st.err.find("--stop-test: expected 0 to 20 pours of the standing stop test, found 21"),
+            std::string::npos)
+      << st.err;
   const CliRun o = Pourplan("identify cylinder");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("-o: expected the model file to write"), std::string::npos) << o.err;
