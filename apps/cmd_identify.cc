@@ -4,9 +4,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <limits>
+#include <filesystem>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,8 +16,6 @@
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
-#include "pourplan/common/math.h"
-#include "pourplan/common/svg_plot.h"
 #include "pourplan/identify/fit.h"
 #include "pourplan/identify/sample_file.h"
 #include "pourplan/scene/container_file.h"
