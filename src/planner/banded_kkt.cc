@@ -79,7 +79,19 @@ bool BandedKkt::Init(const Sparse& P, const Sparse& G, int block_size, int num_b
     }
     if (hi >= 0 && hi - lo > bw_) return false;
   }
+  single_row_.assign(static_cast<std::size_t>(ns), -1);
+  for (int s = 0; s < ns; ++s) {
+    if (!p_slack_x_[static_cast<std::size_t>(s)].empty()) continue;
+    int with_primaries = 0, last = -1;
+    for (int r : slack_rows_[static_cast<std::size_t>(s)])
+      if (!rows_[static_cast<std::size_t>(r)].x.empty()) {
+        ++with_primaries;
+        last = r;
+      }
+    if (with_primaries == 1) single_row_[static_cast<std::size_t>(s)] = last;
+  }
   band_.assign(static_cast<std::size_t>(np_) * (bw_ + 1), 0.0);
+  column_.assign(static_cast<std::size_t>(bw_ + 1), 0.0);
   kss_.assign(static_cast<std::size_t>(ns), 0.0);
   kxs_.assign(static_cast<std::size_t>(ns), {});
   return true;
@@ -90,21 +102,42 @@ bool BandedKkt::Factorize(const Eigen::VectorXd& w, double reg) {
   for (const Entry& e : p_entries_) At(e.i, e.j) += e.v;
   for (int i = 0; i < np_; ++i) At(i, i) += reg;
   const int ns = n_ - np_;
-  // Rows over primaries only: w g g^T.
+  // Rows over primaries only: w g g^T (a row's entries ascend, so b <= a below).
+  auto add_outer = [this](const std::vector<std::pair<int, double>>& g, double weight) {
+    for (std::size_t ia = 0; ia < g.size(); ++ia) {
+      const double wa = weight * g[ia].second;
+      double* row = &band_[Index(g[ia].first, 0)];  // row[j] = K(a, j) for j in the band
+      for (std::size_t ib = 0; ib <= ia; ++ib) row[g[ib].first] += wa * g[ib].second;
+    }
+  };
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    if (row.slack >= 0) continue;
-    const double wr = w[static_cast<Eigen::Index>(r)];
-    for (const auto& [a, ga] : row.x)
-      for (const auto& [b, gb] : row.x)
-        if (a >= b) At(a, b) += wr * ga * gb;
+    if (row.slack < 0) add_outer(row.x, w[static_cast<Eigen::Index>(r)]);
   }
   // Each slack: its pivot k_ss and coupling k_xs, then the Schur complement k_xs k_xs^T / k_ss.
   for (int s = 0; s < ns; ++s) {
-    double kss = p_slack_diag_[static_cast<std::size_t>(s)] + reg;
-    // k_xs over a slack's few primaries (a row's or two): a short list, reused.
-    auto& c = kxs_[static_cast<std::size_t>(s)];
+    const auto su = static_cast<std::size_t>(s);
+    auto& c = kxs_[su];
     c.clear();
+    const int single = single_row_[su];
+    if (single >= 0) {
+      // One row over primaries, g, with the slack's coefficient a and weight w, and P not
+      // coupling the slack: w g g^T - (w a)^2 g g^T / k_ss = w (k_ss - w a^2) / k_ss g g^T,
+      // k_ss - w a^2 summed without that row (no cancellation when it dominates k_ss).
+      double rest = p_slack_diag_[su] + reg;
+      for (int r : slack_rows_[su])
+        if (r != single) rest += w[r] * rows_[static_cast<std::size_t>(r)].slack_coef * rows_[static_cast<std::size_t>(r)].slack_coef;
+      const Row& row = rows_[static_cast<std::size_t>(single)];
+      const double wr = w[single], a = row.slack_coef;
+      const double kss = rest + wr * a * a;
+      if (!(kss > 0)) return false;
+      kss_[su] = kss;
+      for (const auto& [v, g] : row.x) c.emplace_back(v, wr * a * g);
+      add_outer(row.x, wr * rest / kss);
+      continue;
+    }
+    double kss = p_slack_diag_[su] + reg;
+    // k_xs over a slack's few primaries (a row's or two): a short list, reused.
     auto add = [&c](int v, double value) {
       for (auto& [u, x] : c)
         if (u == v) {
@@ -113,36 +146,35 @@ bool BandedKkt::Factorize(const Eigen::VectorXd& w, double reg) {
         }
       c.emplace_back(v, value);
     };
-    for (const auto& [v, p] : p_slack_x_[static_cast<std::size_t>(s)]) add(v, p);
-    for (int r : slack_rows_[static_cast<std::size_t>(s)]) {
+    for (const auto& [v, p] : p_slack_x_[su]) add(v, p);
+    for (int r : slack_rows_[su]) {
       const Row& row = rows_[static_cast<std::size_t>(r)];
       const double wr = w[r];
       kss += wr * row.slack_coef * row.slack_coef;
       for (const auto& [a, ga] : row.x) add(a, wr * row.slack_coef * ga);
-      for (const auto& [a, ga] : row.x)
-        for (const auto& [b, gb] : row.x)
-          if (a >= b) At(a, b) += wr * ga * gb;
+      add_outer(row.x, wr);
     }
     if (!(kss > 0)) return false;
-    kss_[static_cast<std::size_t>(s)] = kss;
+    kss_[su] = kss;
     for (const auto& [a, ka] : c)
       for (const auto& [b, kb] : c)
         if (a >= b) At(a, b) -= ka * kb / kss;
   }
-  // Banded Cholesky in place: K = L L^T, L's column j stored where K's was.
+  // Banded Cholesky in place, right-looking: K = L L^T, L's row i stored where K's was. After
+  // column j's pivot, its entries (copied out contiguously) update the rows below it, each
+  // row's window j + 1 .. i contiguous in the by-rows layout.
+  std::vector<double>& col = column_;
   for (int j = 0; j < np_; ++j) {
-    double d = At(j, j);
-    const int k0 = std::max(0, j - bw_);
-    for (int k = k0; k < j; ++k) d -= At(j, k) * At(j, k);
+    const double d = At(j, j);
     if (!(d > 0) || !std::isfinite(d)) return false;
-    d = std::sqrt(d);
-    At(j, j) = d;
-    const int i1 = std::min(np_ - 1, j + bw_);
-    for (int i = j + 1; i <= i1; ++i) {
-      double v = At(i, j);
-      const int kk = std::max(k0, i - bw_);
-      for (int k = kk; k < j; ++k) v -= At(i, k) * At(j, k);
-      At(i, j) = v / d;
+    const double ljj = std::sqrt(d), inv = 1.0 / ljj;
+    At(j, j) = ljj;
+    const int m = std::min(bw_, np_ - 1 - j);
+    for (int t = 1; t <= m; ++t) col[static_cast<std::size_t>(t)] = At(j + t, j) *= inv;
+    for (int t = 1; t <= m; ++t) {
+      const double l = col[static_cast<std::size_t>(t)];
+      double* row = &band_[Index(j + t, j + 1)];  // row j + t, columns j + 1 .. j + t
+      for (int k = 0; k < t; ++k) row[k] -= l * col[static_cast<std::size_t>(k + 1)];
     }
   }
   return true;
@@ -156,16 +188,17 @@ Eigen::VectorXd BandedKkt::Solve(const Eigen::VectorXd& b) const {
     const double f = b[np_ + s] / kss_[static_cast<std::size_t>(s)];
     for (const auto& [a, ka] : kxs_[static_cast<std::size_t>(s)]) y[a] -= ka * f;
   }
-  // L y' = y, then L^T x = y'.
+  // L y' = y by rows, then L^T x = y' by columns of L^T (rows of L): both contiguous.
   for (int i = 0; i < np_; ++i) {
-    double v = y[i];
-    for (int k = std::max(0, i - bw_); k < i; ++k) v -= At(i, k) * y[k];
+    const int lo = std::max(0, i - bw_);
+    const double* li = &band_[Index(i, lo)];
+    const double v = y[i] - Eigen::Map<const Eigen::VectorXd>(li, i - lo).dot(y.segment(lo, i - lo));
     y[i] = v / At(i, i);
   }
   for (int i = np_ - 1; i >= 0; --i) {
-    double v = y[i];
-    for (int k = i + 1; k <= std::min(np_ - 1, i + bw_); ++k) v -= At(k, i) * y[k];
-    y[i] = v / At(i, i);
+    y[i] /= At(i, i);
+    const int lo = std::max(0, i - bw_);
+    y.segment(lo, i - lo) -= y[i] * Eigen::Map<const Eigen::VectorXd>(&band_[Index(i, lo)], i - lo);
   }
   Eigen::VectorXd x(n_);
   x.head(np_) = y;

@@ -27,8 +27,12 @@ class BandedKkt {
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
 
  private:
-  double& At(int i, int j) { return band_[static_cast<std::size_t>(j) * (bw_ + 1) + (i - j)]; }  // i >= j
-  double At(int i, int j) const { return band_[static_cast<std::size_t>(j) * (bw_ + 1) + (i - j)]; }
+  // The lower band by rows: row i holds columns i - bw .. i contiguously (the columns before 0
+  // of the first rows are zero padding), so that the factorization's and the forward solve's
+  // inner products run over contiguous memory.
+  std::size_t Index(int i, int j) const { return static_cast<std::size_t>(i) * (bw_ + 1) + (j - i + bw_); }
+  double& At(int i, int j) { return band_[Index(i, j)]; }  // i >= j
+  double At(int i, int j) const { return band_[Index(i, j)]; }
 
   struct Entry {
     int i, j;  // primaries, i >= j
@@ -49,10 +53,12 @@ class BandedKkt {
   std::vector<std::vector<std::pair<int, double>>> p_slack_x_;  // per slack: P(slack, primary)
   std::vector<Row> rows_;
   std::vector<std::vector<int>> slack_rows_;  // per slack: the rows it appears in
-  // Per factorization: the band (lower, column-major), each slack's pivot and coupling.
+  std::vector<int> single_row_;  // per slack: its only row over primaries when P does not couple it, else -1
+  // Per factorization: the band (lower, by rows), each slack's pivot and coupling.
   std::vector<double> band_;
   std::vector<double> kss_;
   std::vector<std::vector<std::pair<int, double>>> kxs_;
+  std::vector<double> column_;  // the factorization's current column below the pivot
 };
 
 }  // namespace pourplan::planner

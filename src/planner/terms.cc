@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <vector>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/math.h"
@@ -298,43 +301,55 @@ void AddCollisionConstraints(const PlanProblem& problem, Evaluation& ev,
   robot::DistanceOptions dist;
   const double band = o.collision_margin_m + o.collision_check_distance_m;
   dist.cutoff = std::max(band, request.clearance_cutoff_m);
-  robot::KinematicsData sub_kin;
-  for (int i = 1; i < n; ++i) {
-    for (int k = 1; k <= subs + 1; ++k) {
-      const double s = static_cast<double>(k) / (subs + 1);
-      const robot::KinematicsData* data = &kin[static_cast<std::size_t>(i)];
-      if (k <= subs) {
-        const Eigen::VectorXd q =
-            (1 - s) * ev.q[static_cast<std::size_t>(i - 1)] + s * ev.q[static_cast<std::size_t>(i)];
-        robot::ForwardKinematics(problem.robot, q, sub_kin, problem.base_pose);
-        data = &sub_kin;
-      }
-      for (const auto& d : robot::ComputeDistances(problem.bodies, *data, problem.world, dist)) {
-        if (problem
-                .constant_pair[static_cast<std::size_t>(d.robot_body)][static_cast<std::size_t>(d.obstacle)])
-          continue;
-        ev.min_clearance_m = std::min(ev.min_clearance_m, d.distance);
-        const double c = d.distance - o.collision_margin_m;
-        if (c >= o.collision_check_distance_m) continue;
-        LinearConstraint lc;
-        lc.kind = ConstraintKind::kCollision;
-        lc.value = c;
-        lc.key = Key(lc.kind, i, k, d.robot_body, d.obstacle);
-        lc.what = problem.bodies.name(d.robot_body) + " / " + problem.world.name(d.obstacle) +
-                  (k <= subs ? " between waypoints " + std::to_string(i - 1) + " and " + std::to_string(i)
-                             : " at waypoint " + std::to_string(i));
-        if (request.gradients) {
-          const Eigen::VectorXd grad = robot::DistanceGradient(problem.robot, problem.bodies, *data, d);
-          lc.waypoint_b = i;
-          lc.grad_b = s * grad;
-          if (k <= subs && i - 1 >= 1) {
-            lc.waypoint_a = i - 1;
-            lc.grad_a = (1 - s) * grad;
-          }
+  // The waypoints are independent: queried in parallel, each into its own list, and joined in
+  // waypoint order, so that the constraints and their order do not depend on the threads.
+  std::vector<std::vector<LinearConstraint>> per(static_cast<std::size_t>(std::max(n, 1)));
+  std::vector<double> clearance(per.size(), std::numeric_limits<double>::infinity());
+  tbb::parallel_for(tbb::blocked_range<int>(1, std::max(n, 1), 4), [&](const tbb::blocked_range<int>& range) {
+    robot::KinematicsData sub_kin;
+    for (int i = range.begin(); i < range.end(); ++i) {
+      auto& list = per[static_cast<std::size_t>(i)];
+      double& min_clearance = clearance[static_cast<std::size_t>(i)];
+      for (int k = 1; k <= subs + 1; ++k) {
+        const double s = static_cast<double>(k) / (subs + 1);
+        const robot::KinematicsData* data = &kin[static_cast<std::size_t>(i)];
+        if (k <= subs) {
+          const Eigen::VectorXd q =
+              (1 - s) * ev.q[static_cast<std::size_t>(i - 1)] + s * ev.q[static_cast<std::size_t>(i)];
+          robot::ForwardKinematics(problem.robot, q, sub_kin, problem.base_pose);
+          data = &sub_kin;
         }
-        out->push_back(std::move(lc));
+        for (const auto& d : robot::ComputeDistances(problem.bodies, *data, problem.world, dist)) {
+          if (problem
+                  .constant_pair[static_cast<std::size_t>(d.robot_body)][static_cast<std::size_t>(d.obstacle)])
+            continue;
+          min_clearance = std::min(min_clearance, d.distance);
+          const double c = d.distance - o.collision_margin_m;
+          if (c >= o.collision_check_distance_m) continue;
+          LinearConstraint lc;
+          lc.kind = ConstraintKind::kCollision;
+          lc.value = c;
+          lc.key = Key(lc.kind, i, k, d.robot_body, d.obstacle);
+          lc.what = problem.bodies.name(d.robot_body) + " / " + problem.world.name(d.obstacle) +
+                    (k <= subs ? " between waypoints " + std::to_string(i - 1) + " and " + std::to_string(i)
+                               : " at waypoint " + std::to_string(i));
+          if (request.gradients) {
+            const Eigen::VectorXd grad = robot::DistanceGradient(problem.robot, problem.bodies, *data, d);
+            lc.waypoint_b = i;
+            lc.grad_b = s * grad;
+            if (k <= subs && i - 1 >= 1) {
+              lc.waypoint_a = i - 1;
+              lc.grad_a = (1 - s) * grad;
+            }
+          }
+          list.push_back(std::move(lc));
+        }
       }
     }
+  });
+  for (std::size_t i = 1; i < per.size(); ++i) {
+    ev.min_clearance_m = std::min(ev.min_clearance_m, clearance[i]);
+    for (auto& lc : per[i]) out->push_back(std::move(lc));
   }
 }
 
