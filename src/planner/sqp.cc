@@ -140,6 +140,9 @@ void AddRowTriplets(const LinearConstraint& c, int row, int dofs, double scale, 
       if (c.grad_b[j] != 0.0) t->emplace_back(row, (c.waypoint_b - 1) * dofs + j, scale * c.grad_b[j]);
 }
 
+// The bound rows a QP keeps: those within max(floor, factor x the last step) of binding.
+constexpr double kScreenFloor = 0.05, kScreenFactor = 3.0;
+
 class Sqp {
  public:
   Sqp(const PlanProblem& problem, const SqpOptions& options, QpSolver& qp, const IterationCallback& callback)
@@ -246,6 +249,7 @@ class Sqp {
         continue;
       }
       row.step_norm = dx.size() ? dx.lpNorm<Eigen::Infinity>() : 0.0;
+      last_step_ = row.step_norm;
       bool converged = false;
       if (predicted <= 1e-12 * std::max(1.0, std::abs(merit_))) {
         // The model sees no decrease: a stationary point of the merit at this penalty.
@@ -310,84 +314,122 @@ class Sqp {
 
     const Eigen::VectorXd lo = problem_.robot.LowerLimits(), hi = problem_.robot.UpperLimits();
     const Eigen::VectorXd vmax = problem_.robot.VelocityLimits() * problem_.dt();
-    const int rows = n + n + (l1 ? 2 * mc : mc);
-    std::vector<Triplet> A;
-    Eigen::VectorXd l(rows), u(rows);
-    int r = 0;
-    for (int i = 1; i < N; ++i) {  // joint limits on q_i + dq_i
-      for (int j = 0; j < dofs; ++j, ++r) {
+    // Joint limits on q_i + dq_i and |q_i - q_{i-1}| <= v_max dt: 2n rows, most of them far
+    // from binding. A row whose bound lies more than `screen` from dx = 0 is left out of the
+    // QP; after the solve every row left out is checked, and those the step breaks are put in
+    // and the QP solved again. The QP is convex, so a solution of the smaller one that meets
+    // the rows left out is a solution of the whole.
+    struct BoundRow {
+      int v;
+      bool diff;  // q_i - q_{i-1} (i > 1) rather than q_i alone
+      double l, u;
+    };
+    std::vector<BoundRow> bounds;
+    bounds.reserve(static_cast<std::size_t>(2 * n));
+    for (int i = 1; i < N; ++i)
+      for (int j = 0; j < dofs; ++j) {
         const int v = (i - 1) * dofs + j;
-        A.emplace_back(r, v, 1.0);
-        l[r] = lo[j] - x_[v];
-        u[r] = hi[j] - x_[v];
+        bounds.push_back({v, false, lo[j] - x_[v], hi[j] - x_[v]});
       }
-    }
-    for (int i = 1; i < N; ++i) {  // |q_i - q_{i-1}| <= v_max dt
-      for (int j = 0; j < dofs; ++j, ++r) {
+    for (int i = 1; i < N; ++i)
+      for (int j = 0; j < dofs; ++j) {
         const int v = (i - 1) * dofs + j;
         const double prev = i == 1 ? problem_.q_start[j] : x_[v - dofs];
-        A.emplace_back(r, v, 1.0);
-        if (i > 1) A.emplace_back(r, v - dofs, -1.0);
         const double dq = x_[v] - prev;
-        l[r] = -vmax[j] - dq;
-        u[r] = vmax[j] - dq;
+        bounds.push_back({v, i > 1, -vmax[j] - dq, vmax[j] - dq});
       }
-    }
-    for (int c = 0; c < mc; ++c) {
-      const LinearConstraint& con = cons[static_cast<std::size_t>(c)];
-      const int s = n + c;
-      if (l1) {
-        // t >= 0 and t + a^T dx >= -c; cost eta t.
-        q[s] = pen_.eta;
-        A.emplace_back(r, s, 1.0);
-        l[r] = 0.0;
-        u[r] = kInf;
+    const double screen = std::max(kScreenFloor, kScreenFactor * last_step_);
+    std::vector<char> in(bounds.size());
+    for (std::size_t b = 0; b < bounds.size(); ++b) in[b] = std::min(-bounds[b].l, bounds[b].u) <= screen;
+    Eigen::VectorXd sol;
+    QpSummary qs;
+    row->qp_iterations = 0;
+    row->qp_seconds = 0.0;
+    for (int attempt = 0;; ++attempt) {
+      int rows = l1 ? 2 * mc : mc;
+      for (char c : in) rows += c;
+      std::vector<Triplet> A;
+      Eigen::VectorXd l(rows), u(rows);
+      int r = 0;
+      for (std::size_t b = 0; b < bounds.size(); ++b) {
+        if (!in[b]) continue;
+        A.emplace_back(r, bounds[b].v, 1.0);
+        if (bounds[b].diff) A.emplace_back(r, bounds[b].v - dofs, -1.0);
+        l[r] = bounds[b].l;
+        u[r] = bounds[b].u;
         ++r;
-        A.emplace_back(r, s, 1.0);
-        AddRowTriplets(con, r, dofs, 1.0, &A);
-        l[r] = -con.value;
-        u[r] = kInf;
-        ++r;
-      } else {
-        // s >= 0; cost mu/2 (c + a^T dx - s)^2 - lambda (c + a^T dx - s).
-        const double lam = pen_.Lambda(con.key), mu = pen_.mu;
-        const double lin = mu * con.value - lam;
-        std::vector<std::pair<int, double>> a;
-        if (con.waypoint_a >= 1)
-          for (int j = 0; j < dofs; ++j) a.emplace_back((con.waypoint_a - 1) * dofs + j, con.grad_a[j]);
-        if (con.waypoint_b >= 1)
-          for (int j = 0; j < dofs; ++j) a.emplace_back((con.waypoint_b - 1) * dofs + j, con.grad_b[j]);
-        for (const auto& [vi, gi] : a) {
-          q[vi] += lin * gi;
-          for (const auto& [vj, gj] : a) P.emplace_back(vi, vj, mu * gi * gj);
-          P.emplace_back(vi, s, -mu * gi);
-          P.emplace_back(s, vi, -mu * gi);
+      }
+      for (int c = 0; c < mc; ++c) {
+        const LinearConstraint& con = cons[static_cast<std::size_t>(c)];
+        const int s = n + c;
+        if (l1) {
+          // t >= 0 and t + a^T dx >= -c; cost eta t.
+          if (attempt == 0) q[s] = pen_.eta;
+          A.emplace_back(r, s, 1.0);
+          l[r] = 0.0;
+          u[r] = kInf;
+          ++r;
+          A.emplace_back(r, s, 1.0);
+          AddRowTriplets(con, r, dofs, 1.0, &A);
+          l[r] = -con.value;
+          u[r] = kInf;
+          ++r;
+        } else {
+          if (attempt == 0) {
+            // s >= 0; cost mu/2 (c + a^T dx - s)^2 - lambda (c + a^T dx - s).
+            const double lam = pen_.Lambda(con.key), mu = pen_.mu;
+            const double lin = mu * con.value - lam;
+            std::vector<std::pair<int, double>> a;
+            if (con.waypoint_a >= 1)
+              for (int j = 0; j < dofs; ++j) a.emplace_back((con.waypoint_a - 1) * dofs + j, con.grad_a[j]);
+            if (con.waypoint_b >= 1)
+              for (int j = 0; j < dofs; ++j) a.emplace_back((con.waypoint_b - 1) * dofs + j, con.grad_b[j]);
+            for (const auto& [vi, gi] : a) {
+              q[vi] += lin * gi;
+              for (const auto& [vj, gj] : a) P.emplace_back(vi, vj, mu * gi * gj);
+              P.emplace_back(vi, s, -mu * gi);
+              P.emplace_back(s, vi, -mu * gi);
+            }
+            P.emplace_back(s, s, mu);
+            q[s] = -lin;
+          }
+          A.emplace_back(r, s, 1.0);
+          l[r] = 0.0;
+          u[r] = kInf;
+          ++r;
         }
-        P.emplace_back(s, s, mu);
-        q[s] = -lin;
-        A.emplace_back(r, s, 1.0);
-        l[r] = 0.0;
-        u[r] = kInf;
-        ++r;
       }
+      POURPLAN_DEMAND(r == rows);
+      QpProblem qp;
+      qp.P.resize(nv, nv);
+      qp.P.setFromTriplets(P.begin(), P.end());
+      qp.q = q;
+      qp.A.resize(rows, nv);
+      qp.A.setFromTriplets(A.begin(), A.end());
+      qp.l = l;
+      qp.u = u;
+      qp.block_size = dofs;
+      qp.num_blocks = N - 1;
+      qp.block_bandwidth = 2;
+      sol = Eigen::VectorXd::Zero(nv);
+      Eigen::VectorXd y;
+      qs = qp_.Solve(qp, &sol, &y);
+      row->qp_iterations += qs.iterations;
+      row->qp_seconds += qs.seconds;
+      summary_.qp_seconds += qs.seconds;
+      if (qs.status == QpStatus::kNumericalFailure || qs.status == QpStatus::kPrimalInfeasible) break;
+      bool broken = false;
+      for (std::size_t b = 0; b < bounds.size(); ++b) {
+        if (in[b]) continue;
+        const BoundRow& br = bounds[b];
+        const double value = sol[br.v] - (br.diff ? sol[br.v - dofs] : 0.0);
+        if (value < br.l || value > br.u) {
+          in[b] = 1;
+          broken = true;
+        }
+      }
+      if (!broken) break;
     }
-    POURPLAN_DEMAND(r == rows);
-    QpProblem qp;
-    qp.P.resize(nv, nv);
-    qp.P.setFromTriplets(P.begin(), P.end());
-    qp.q = q;
-    qp.A.resize(rows, nv);
-    qp.A.setFromTriplets(A.begin(), A.end());
-    qp.l = l;
-    qp.u = u;
-    qp.block_size = dofs;
-    qp.num_blocks = N - 1;
-    qp.block_bandwidth = 2;
-    Eigen::VectorXd sol = Eigen::VectorXd::Zero(nv), y;
-    const QpSummary qs = qp_.Solve(qp, &sol, &y);
-    row->qp_iterations = qs.iterations;
-    row->qp_seconds = qs.seconds;
-    summary_.qp_seconds += qs.seconds;
     if (qs.status == QpStatus::kNumericalFailure || qs.status == QpStatus::kPrimalInfeasible) {
       *dx = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
       return 0.0;
@@ -435,6 +477,9 @@ class Sqp {
   SqpSummary summary_;
   PenaltyState pen_;
   LmDamping damping_;
+  // The last QP step's largest entry [rad]: the next QP leaves out the joint-limit and
+  // velocity rows farther than a few such steps from binding (none before the first).
+  double last_step_ = std::numeric_limits<double>::infinity();
   Eigen::VectorXd x_;
   Evaluation ev_;
   double merit_ = 0.0, scale_ = 1.0;
