@@ -126,7 +126,9 @@ bool BandedKkt::Factorize(const Eigen::VectorXd& w, double reg) {
       // k_ss - w a^2 summed without that row (no cancellation when it dominates k_ss).
       double rest = p_slack_diag_[su] + reg;
       for (int r : slack_rows_[su])
-        if (r != single) rest += w[r] * rows_[static_cast<std::size_t>(r)].slack_coef * rows_[static_cast<std::size_t>(r)].slack_coef;
+        if (r != single)
+          rest += w[r] * rows_[static_cast<std::size_t>(r)].slack_coef *
+                  rows_[static_cast<std::size_t>(r)].slack_coef;
       const Row& row = rows_[static_cast<std::size_t>(single)];
       const double wr = w[single], a = row.slack_coef;
       const double kss = rest + wr * a * a;

@@ -2,13 +2,13 @@
 
 #include "terms.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <vector>
 
 #include "pourplan/common/error.h"
@@ -320,8 +320,8 @@ void AddCollisionConstraints(const PlanProblem& problem, Evaluation& ev,
           data = &sub_kin;
         }
         for (const auto& d : robot::ComputeDistances(problem.bodies, *data, problem.world, dist)) {
-          if (problem
-                  .constant_pair[static_cast<std::size_t>(d.robot_body)][static_cast<std::size_t>(d.obstacle)])
+          if (problem.constant_pair[static_cast<std::size_t>(d.robot_body)]
+                                   [static_cast<std::size_t>(d.obstacle)])
             continue;
           min_clearance = std::min(min_clearance, d.distance);
           const double c = d.distance - o.collision_margin_m;
@@ -400,7 +400,8 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
       const double m = miss.norm();
       lc.value = f * (problem.target_radius - o.collision_margin_m - m);
       lc.key = Key(lc.kind, step, 1, -1, -1);
-      lc.what = "slow edge of the stream of " + where + " (dropping from the opening) lands inside the target's rim";
+      lc.what = "slow edge of the stream of " + where +
+                " (dropping from the opening) lands inside the target's rim";
       if (s.d_exit.cols() > 0) {
         lc.waypoint_b = wp;
         lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_exit.topRows<2>())

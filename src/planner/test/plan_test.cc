@@ -39,9 +39,11 @@ void ExpectLandsInside(const PlanProblem& problem, const PlanResult& r) {
     EXPECT_TRUE(s.inside) << "step " << i << " misses by " << s.miss.transpose();
     EXPECT_LT(s.miss.head<2>().norm(), problem.target_radius) << i;
     // Its slow edge too: the liquid leaving near the free surface drops from the opening.
-    const double f = std::min(1.0, r.evaluation.rollout[i].poured / (problem.options.flow_share * problem.fill_m3));
+    const double f =
+        std::min(1.0, r.evaluation.rollout[i].poured / (problem.options.flow_share * problem.fill_m3));
     if (f >= 1.0) {
-      EXPECT_LT((s.exit - problem.target_opening).head<2>().norm(), problem.target_radius) << "exit of step " << i;
+      EXPECT_LT((s.exit - problem.target_opening).head<2>().norm(), problem.target_radius)
+          << "exit of step " << i;
     }
   }
   EXPECT_GT(pouring, 5);
@@ -62,6 +64,17 @@ TEST(PlanTest, DemoSceneAroundTheBlockWithoutCollision) {
   ExpectLandsInside(setup.problem, r);
   // The guiding term: the cup ends near theta_final.
   EXPECT_NEAR(r.evaluation.tilt.back().theta, kPi / 2, DegToRad(5));
+}
+
+// Around the block in 1.2 s the joints' speed limits bind: each QP leaves out the bound rows
+// far from binding and puts back any its step breaks, so the plan still keeps every limit.
+TEST(PlanTest, AFastMotionKeepsTheVelocityLimitsItRunsInto) {
+  const scene::PlanSetup setup =
+      DemoSetup([](std::string t) { return Replace(t, "duration_s: 8.0", "duration_s: 1.2"); });
+  const PlanResult r = Plan(setup.problem, setup.planner);
+  ASSERT_TRUE(Usable(r)) << r.summary.FullReport();
+  ExpectSafe(setup.problem, r);
+  EXPECT_GT(r.evaluation.max_velocity_ratio, 0.99) << "the limits should bind in this motion";
 }
 
 TEST(PlanTest, FreeSceneEveryOutflowingStreamLandsInTheOpening) {
