@@ -97,6 +97,7 @@ Row RunRow(const fs::path& file, double dx, bool dx_given, bool tty) {
   const scene::LoadedPlan plan = scene::ParsePlan(plan_json, row.name);
   scene::ValidationOptions o;
   o.dx_m = dx_given ? dx : s.validation.dx_m;
+  o.dx_origin = dx_given ? "--dx" : row.name + ": validation.dx_m";
   o.settle_s = s.validation.settle_s;
   o.max_settle_s = std::max(o.settle_s, 5.0);
   row.report = scene::ValidatePlan(s, plan, o, [&](const fluid::StepReport& step, double end) {
@@ -238,6 +239,7 @@ int RunBench(const BenchArgs& a) {
   std::sort(files.begin(), files.end());
   if (files.empty())
     throw InputError(dir.string() + ": expected scene files (*.yaml) matching '" + a.only + "'");
+  CheckOutputDirectory(a.out, "-o", {"paper.json", "paper.md"});
   EnsureDirectory(a.out);
   // Every scene loads before any work starts: a bad one is a located error up front.
   for (const auto& f : files) (void)scene::LoadSceneFile(f);

@@ -62,6 +62,13 @@ int RunDemo(const DemoArgs& a) {
               s.target.pose.xyz.x(), s.target.pose.xyz.y(), s.target.pose.xyz.z(), target.lip_radius() * 100);
   std::printf("  scene   %zu obstacles%s\n", s.obstacles.size(), s.table ? ", a table" : "");
 
+  // Everything that can be refused is, before any output: the plan's setup loads the model,
+  // and every file the demo writes must be new or a regular file.
+  scene::PlanSetup setup = scene::BuildPlanSetup(s);
+  std::vector<std::string> outputs = TablePlotNames(source.name());
+  for (const char* f : {"plan.json", "plan_poses.csv", "report.json", "report.html"}) outputs.push_back(f);
+  outputs.push_back(source.name() + ".tables.json");
+  CheckOutputDirectory(a.out_dir, "--out", outputs);
   EnsureDirectory(a.out_dir);
   geometry::TableBuildSummary summary;
   const auto tables = geometry::ContainerTables::Build(source, {}, &summary);
@@ -117,7 +124,6 @@ int RunDemo(const DemoArgs& a) {
   }
   // The planner (the paper's Algorithm 1) on the scene, with the same reduced model.
   {
-    scene::PlanSetup setup = scene::BuildPlanSetup(s);
     const planner::PlanResult plan = planner::Plan(setup.problem, setup.planner);
     scene::PlanFileInfo info;
     info.scene_file = scene_file.string();
@@ -151,6 +157,7 @@ int RunDemo(const DemoArgs& a) {
     const scene::LoadedPlan loaded = scene::ParsePlan(j, plan_file.string());
     scene::ValidationOptions o;
     o.dx_m = a.dx_given ? a.dx : s.validation.dx_m;
+    o.dx_origin = a.dx_given ? "--dx" : scene_file.string() + ": validation.dx_m";
     o.settle_s = s.validation.settle_s;
     o.max_settle_s = std::max(o.settle_s, 5.0);
     InstallInterruptHandler();

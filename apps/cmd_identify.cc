@@ -68,12 +68,11 @@ void CheckHeldOut(double share) {
     throw InputError("--held-out: expected a fraction in [0, 1), found " + FormatNumber(share));
 }
 
-void CheckOutputFolder(const std::string& option, const std::string& path) {
-  const fs::path parent = fs::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    throw InputError(option + ": " + path + ": expected a path in an existing folder");
-  }
+// Every output path, before any work: the model, the samples and the plots' folder.
+void CheckOutputs(const std::string& output, const std::string& samples, const std::string& plots) {
+  CheckOutputFile(output, "-o");
+  if (!samples.empty()) CheckOutputFile(samples, "--samples");
+  if (!plots.empty()) CheckOutputDirectory(plots, "--plots", identify::PourPlotNames());
 }
 
 // Fits every form, assesses it (identify::FitModelFile), writes the model and prints it.
@@ -210,8 +209,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
   check.Validate();
   int shard_i = 1, shard_n = 1;
   if (!a.shard.empty()) std::tie(shard_i, shard_n) = identify::ParseShard(a.shard, "--shard");
-  CheckOutputFolder("-o", a.output);
-  if (!a.samples.empty()) CheckOutputFolder("--samples", a.samples);
+  CheckOutputs(a.output, a.samples, a.plots);
   const geometry::ContainerTables tables = geometry::ContainerTables::Build(container);
 
   // The work: the run's training pours, then the standing stop test's; a shard takes every
@@ -367,7 +365,7 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
 int RunMerge(const MergeArgs& a, const std::string& command) {
   CheckHeldOut(a.held_out);
   const std::optional<model::ModelForm> use = ParseUse(a.use);
-  CheckOutputFolder("-o", a.output);
+  CheckOutputs(a.output, "", a.plots);
   std::vector<identify::SampleSet> shards;
   for (const auto& s : a.shards) shards.push_back(identify::LoadSampleSet(s));
   identify::SampleSet merged = identify::MergeSampleSets(shards, a.shards);

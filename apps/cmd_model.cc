@@ -118,6 +118,7 @@ int RunCheck(const CheckArgs& a) {
   const scene::TiltSamples tilt = scene::LoadTiltFile(a.tilt);
   if (!a.plot.empty() && SameFile(a.plot, a.tilt))
     throw InputError("--plot: " + a.plot + ": expected a folder");
+  if (!a.plot.empty()) CheckOutputDirectory(a.plot, "--plot", {"volume.svg"});
 
   identify::PourSpec spec;
   spec.kind = identify::PourKind::kStop;

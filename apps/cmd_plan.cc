@@ -35,6 +35,7 @@ int RunPlan(const PlanArgs& a) {
   // Nothing the user gave is overwritten: the outputs may not be an input.
   for (const std::string* out : {&a.out, &a.poses}) {
     if (out->empty()) continue;
+    CheckOutputFile(*out, out == &a.out ? "-o" : "--poses");
     if (SameFile(*out, a.scene) || (s.liquid.model && SameFile(*out, *s.liquid.model)))
       throw InputError(*out +
                        ": expected an output file, found an input of this run (the scene or its model)");

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "pourplan/common/error.h"
+#include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
 #include "pourplan/geometry/container_tables.h"
@@ -39,7 +40,21 @@ geometry::TableOptions ToTableOptions(const TableCliOptions& o) {
   t.theta_step_deg = o.theta_step_deg;
   t.volume_samples = o.volume_samples;
   t.slice_cells = o.slice_cells;
-  t.Validate();
+  try {
+    t.Validate();
+  } catch (const InputError& e) {
+    // The library names its fields ("table options: volume_samples: ..."); a user typed flags.
+    std::string m = e.what();
+    const std::string prefix = "table options: ";
+    if (m.rfind(prefix, 0) == 0) m = m.substr(prefix.size());
+    for (const auto& [field, flag] :
+         {std::pair<std::string, std::string>{"theta_step_deg", "--theta-step-deg"},
+          {"volume_samples", "--volume-samples"},
+          {"slice_cells", "--slice-cells"}}) {
+      if (m.rfind(field + ":", 0) == 0) m = flag + m.substr(field.size());
+    }
+    throw InputError(m);
+  }
   return t;
 }
 
@@ -55,7 +70,8 @@ int RunBuild(const BuildArgs& a) {
   const geometry::Container container = scene::LoadContainerArgument(a.container);
   const geometry::TableOptions options = ToTableOptions(a.table);
   const fs::path out = a.output.empty() ? fs::path(container.name() + ".tables.json") : fs::path(a.output);
-  CheckOutputFolder(out, "-o");
+  CheckOutputFile(out, "-o");
+  if (!a.plot_dir.empty()) CheckOutputDirectory(a.plot_dir, "--plot", TablePlotNames(container.name()));
   geometry::TableBuildSummary summary;
   const auto tables = geometry::ContainerTables::Build(container, options, &summary);
   tables.Save(out);

@@ -50,12 +50,14 @@ int RunValidate(const ValidateArgs& a) {
   scene::CheckPlanMatchesScene(sc, plan, a.plan);
   for (const std::string* out : {&a.out}) {
     if (out->empty()) continue;
+    CheckOutputFile(*out, "-o");
     if (SameFile(*out, a.scene) || SameFile(*out, a.plan))
       throw InputError(*out +
                        ": expected an output file, found an input of this run (the scene or the plan)");
   }
   scene::ValidationOptions o;
   o.dx_m = a.dx_given ? a.dx : sc.validation.dx_m;
+  o.dx_origin = a.dx_given ? "--dx" : a.scene + ": validation.dx_m";
   o.settle_s = a.settle_given ? a.settle_seconds : sc.validation.settle_s;
   o.max_settle_s = a.max_settle_given ? a.max_settle_seconds : std::max(o.settle_s, 5.0);
   if (a.transfer == "apic") {
@@ -68,6 +70,7 @@ int RunValidate(const ValidateArgs& a) {
   ValidateValidationOptions(o);
   if (!a.frames_dir.empty() && (SameFile(a.frames_dir, a.scene) || SameFile(a.frames_dir, a.plan)))
     throw InputError(a.frames_dir + ": expected a folder for frames, found an input file");
+  if (!a.frames_dir.empty()) CheckOutputDirectory(a.frames_dir, "--out");
 
   InstallInterruptHandler();
   const bool tty = isatty(2) && !a.json;

@@ -14,7 +14,7 @@ namespace pourplan::apps {
 std::vector<std::filesystem::path> WriteTablePlots(const geometry::ContainerTables& tables,
                                                    const std::filesystem::path& dir);
 
-/// Throws InputError when `path`'s folder does not exist (checked before any work is done).
-void CheckOutputFolder(const std::filesystem::path& path, const std::string& option);
+/// The names WriteTablePlots gives the plots of `container_name` (checked before any work).
+std::vector<std::string> TablePlotNames(const std::string& container_name);
 
 }  // namespace pourplan::apps

@@ -1,7 +1,9 @@
 #include "pourplan/geometry/container.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -31,6 +33,33 @@ double OffsetRadiusAtHeight(const Eigen::Vector2d& a, const Eigen::Vector2d& b, 
 
 std::optional<SpecProblem> CheckContainerSpec(const ContainerSpec& spec) {
   if (spec.name.empty()) return SpecProblem{"name", -1, "expected a non-empty name, found ''"};
+  // The name becomes part of output file names (NAME.tables.json, NAME_area.svg): letters,
+  // digits and a few marks only, so that it can neither leave the output folder (`../x`) nor
+  // carry bytes a file system or terminal would mangle.
+  {
+    const std::string& n = spec.name;
+    auto plain = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; };
+    bool ok = n.size() <= static_cast<std::size_t>(kMaxContainerNameLength) && plain(n.front());
+    for (char c : n) ok = ok && (plain(c) || c == '_' || c == '-' || c == '.' || c == '+');
+    if (!ok) {
+      std::string shown;
+      for (char c : n.substr(0, 80)) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u >= 0x20 && u < 0x7f) {
+          shown += c;
+        } else {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\x%02x", u);
+          shown += buf;
+        }
+      }
+      return SpecProblem{
+          "name", -1,
+          "expected letters, digits, '_', '-', '.' or '+', starting with a letter or digit, at most " +
+              std::to_string(kMaxContainerNameLength) + " characters, found '" + shown +
+              (n.size() > 80 ? "...'" : "'")};
+    }
+  }
   const auto& p = spec.profile;
   if (p.size() < 2 || p.size() > static_cast<std::size_t>(kMaxProfilePoints)) {
     return SpecProblem{"profile", -1,

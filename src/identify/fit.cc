@@ -169,9 +169,14 @@ const PourResult* FirstHeldOutPour(const SampleSet& set, double held_out) {
   return nullptr;
 }
 
+std::vector<std::string> PourPlotNames() {
+  return {"error_speed.svg", "error_state.svg", "synthesis_volume.svg"};
+}
+
 void WritePourPlots(const std::filesystem::path& dir, const PourResult& pour, const std::string& which,
                     const geometry::ContainerTables& tables, const model::ModelCoefficients& m) {
   EnsureDirectory(dir);
+  const std::vector<std::string> names = PourPlotNames();
   std::vector<double> t, v_meas, v_model, bern, theta, theta_liquid, dh, dh_dyn;
   const std::vector<model::SpeedPrediction> predicted = model::PredictSpeeds(m, pour.samples, &tables);
   for (std::size_t i = 0; i < pour.samples.size(); ++i) {
@@ -191,7 +196,7 @@ void WritePourPlots(const std::filesystem::path& dir, const PourResult& pour, co
                  {{"v_out simulated", t, v_meas, true},
                   {"g(theta, vol)", t, v_model, false},
                   {"sqrt(2 g dh)", t, bern, false}}};
-  WriteFileAtomically(dir / "error_speed.svg", RenderLinePlotSvg(speed));
+  WriteFileAtomically(dir / names[0], RenderLinePlotSvg(speed));
   LinePlot state{"Tilt and head, " + which,
                  "time [s]",
                  "theta [deg] / dh [mm]",
@@ -199,7 +204,7 @@ void WritePourPlots(const std::filesystem::path& dir, const PourResult& pour, co
                   {"theta seen by the liquid [deg]", t, theta_liquid, false},
                   {"dh tables [mm]", t, dh, false},
                   {"dh dynamic [mm]", t, dh_dyn, false}}};
-  WriteFileAtomically(dir / "error_state.svg", RenderLinePlotSvg(state));
+  WriteFileAtomically(dir / names[1], RenderLinePlotSvg(state));
   const model::VolumeReplay r = model::ReplayVolume(tables, m, pour.samples);
   std::vector<double> sim_ml, pred_ml;
   for (double v : r.simulated) sim_ml.push_back(1e6 * v);
@@ -208,7 +213,7 @@ void WritePourPlots(const std::filesystem::path& dir, const PourResult& pour, co
                   "time [s]",
                   "volume [ml]",
                   {{"simulated", r.time, sim_ml, false}, {"predicted (Eq. Pred)", r.time, pred_ml, false}}};
-  WriteFileAtomically(dir / "synthesis_volume.svg", RenderLinePlotSvg(volume));
+  WriteFileAtomically(dir / names[2], RenderLinePlotSvg(volume));
 }
 
 }  // namespace pourplan::identify

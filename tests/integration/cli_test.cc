@@ -129,11 +129,59 @@ TEST_F(CliTest, BadInputIsOneLineExitTwoAndNoOutputFile) {
 
   const CliRun opt = Pourplan("tables build cylinder --volume-samples 2");
   EXPECT_EQ(opt.code, 2);
-  EXPECT_EQ(opt.err, "pourplan: error: table options: volume_samples: expected 3 to 1001, found 2\n");
+  EXPECT_EQ(opt.err, "pourplan: error: --volume-samples: expected 3 to 1001, found 2\n");
 
   const CliRun usage = Pourplan("tables query cylinder --theta-deg abc --volume 1e-4");
   EXPECT_EQ(usage.code, 2);
   EXPECT_EQ(Lines(usage.err), 1) << usage.err;
+}
+
+// Every output is checked before any work, and only regular files are written: a symbolic
+// link, a named pipe or a folder where a file goes is refused (the atomic rename would put a
+// regular file in its place), and nothing else of the run is written.
+TEST_F(CliTest, OutputsAreCheckedBeforeAnyWorkAndOnlyRegularFilesAreWritten) {
+  Write("keep.txt", "the user's file\n");
+  fs::create_symlink(dir_ / "keep.txt", dir_ / "link.json");
+  const CliRun link = Pourplan("tables build cylinder -o link.json --slice-cells 32");
+  EXPECT_EQ(link.code, 2);
+  EXPECT_EQ(link.err,
+            "pourplan: error: -o link.json: expected a regular file or a new path, found a symbolic link\n");
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+  EXPECT_EQ(Slurp(dir_ / "keep.txt"), "the user's file\n");
+
+  ASSERT_EQ(std::system(("mkfifo '" + (dir_ / "pipe.json").string() + "'").c_str()), 0);
+  const CliRun pipe = Pourplan("plan " POURPLAN_DATA_DIR "/scenes/demo.yaml -o pipe.json");
+  EXPECT_EQ(pipe.code, 2);
+  EXPECT_EQ(pipe.err,
+            "pourplan: error: -o pipe.json: expected a regular file or a new path, found a named pipe\n");
+
+  // The plot folder is a file: refused before the tables are built or -o is written.
+  const CliRun plot = Pourplan("tables build cylinder -o out.json --plot keep.txt --slice-cells 32");
+  EXPECT_EQ(plot.code, 2);
+  EXPECT_EQ(plot.err, "pourplan: error: --plot keep.txt: expected a folder or a new path, found a file\n");
+  EXPECT_FALSE(fs::exists(dir_ / "out.json"));
+
+  // One of the demo's files is a link: nothing is written, not even the tables.
+  fs::create_directories(dir_ / "demo");
+  fs::create_symlink(dir_ / "keep.txt", dir_ / "demo" / "report.html");
+  const CliRun demo = Pourplan("demo --out demo --dx 0.012");
+  EXPECT_EQ(demo.code, 2);
+  EXPECT_EQ(demo.err,
+            "pourplan: error: --out demo: report.html: expected a regular file or a new path, found a "
+            "symbolic link\n");
+  EXPECT_FALSE(fs::exists(dir_ / "demo" / "cylinder.tables.json"));
+  EXPECT_EQ(Slurp(dir_ / "keep.txt"), "the user's file\n");
+
+  // A container's name goes into file names: one that would leave the folder is refused.
+  Write("escape.yaml",
+        "name: ../escaped\nprofile:\n  - [0.04, 0.0]\n  - [0.05, 0.1]\nwall_thickness: 0.003\n"
+        "base_thickness: 0.004\n");
+  const CliRun name = Pourplan("tables build escape.yaml --slice-cells 32");
+  EXPECT_EQ(name.code, 2);
+  EXPECT_EQ(name.err,
+            "pourplan: error: escape.yaml:1: name: expected letters, digits, '_', '-', '.' or '+', starting "
+            "with a letter or digit, at most 64 characters, found '../escaped'\n");
+  EXPECT_FALSE(fs::exists(dir_.parent_path() / "escaped.tables.json"));
 }
 
 TEST_F(CliTest, EverySubcommandAnswersHelp) {
@@ -236,7 +284,12 @@ TEST_F(CliTest, SimulateBadInput) {
   EXPECT_EQ(f.err, "pourplan: error: --fill-fraction: expected a fraction in (0, 1], found 1.5\n");
   const CliRun d = Pourplan("simulate tilt cylinder --dx -1");
   EXPECT_EQ(d.code, 2);
-  EXPECT_EQ(d.err, "pourplan: error: simulator options: dx: expected a cell size > 0 m, found -1\n");
+  EXPECT_EQ(d.err, "pourplan: error: --dx: expected a cell size > 0 m, found -1\n");
+  // Too fine for the box: the flag and its value, not the library's field.
+  const CliRun fine = Pourplan("simulate tilt cylinder --dx 1e-300");
+  EXPECT_EQ(fine.code, 2);
+  EXPECT_EQ(fine.err.rfind("pourplan: error: --dx 1e-300: expected at most 6e+07 cells in the domain", 0), 0u)
+      << fine.err;
   const CliRun p = Pourplan("simulate tilt cylinder --pivot top");
   EXPECT_EQ(p.code, 2);
   EXPECT_EQ(p.err, "pourplan: error: --pivot: expected lip or center, found 'top'\n");
@@ -324,7 +377,7 @@ TEST_F(CliTest, SimulateSceneBadInput) {
     const CliRun d = Pourplan("simulate scene " + scene + " --poses poses.csv --dx " + dx);
     EXPECT_EQ(d.code, 2) << dx;
     EXPECT_EQ(Lines(d.err), 1) << d.err;
-    EXPECT_NE(d.err.find("dx: expected a cell size > 0 m"), std::string::npos) << d.err;
+    EXPECT_EQ(d.err, "pourplan: error: --dx: expected a cell size > 0 m, found " + std::string(dx) + "\n");
   }
 }
 

@@ -41,6 +41,8 @@ struct SpecProblem {
 inline constexpr double kMinContainerSize = 0.002;
 inline constexpr double kMaxContainerSize = 2.0;
 inline constexpr double kMaxWallThickness = 0.1;
+/// The longest container name (it becomes part of output file names).
+inline constexpr int kMaxContainerNameLength = 64;
 /// The most [r, z] points a profile may have (every distance query walks them all).
 inline constexpr int kMaxProfilePoints = 1000;
 

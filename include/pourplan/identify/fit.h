@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "pourplan/identify/sample_file.h"
@@ -43,6 +44,8 @@ scene::ModelFile FitModelFile(const SampleSet& set, const FitOptions& options);
 /// synthesis_volume.svg in `dir` (made if missing).
 void WritePourPlots(const std::filesystem::path& dir, const PourResult& pour, const std::string& which,
                     const geometry::ContainerTables& tables, const model::ModelCoefficients& m);
+/// The names of the files WritePourPlots writes (for checking the folder before any work).
+std::vector<std::string> PourPlotNames();
 /// The first held-out pour of `set` (as FitModelFile splits it), or none.
 const PourResult* FirstHeldOutPour(const SampleSet& set, double held_out);
 
