@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "commands.h"
 #include "interrupt.h"
@@ -52,6 +54,7 @@ struct RunSummary {
 RunSummary Run(fluid::Simulator& sim, double end_time, const Outputs& o) {
   std::ofstream csv;
   if (!o.out_dir.empty()) {
+    CheckOutputDirectory(o.out_dir, "--out", {"steps.csv"});
     EnsureDirectory(o.out_dir);
     csv.open(fs::path(o.out_dir) / "steps.csv");
     if (!csv) throw InputError(o.out_dir + ": cannot write steps.csv");
@@ -154,6 +157,22 @@ int ExitCode(const RunSummary& s) {
   return Interrupted() ? static_cast<int>(kExitInterrupted) : static_cast<int>(kExitOk);
 }
 
+// The simulator's errors about dx ("simulator options: dx: ...", "simulator: dx: ..." when
+// the box holds too many cells), in the words of where dx came from ("--dx: ...", and
+// "--dx 1e-05: ..." where the message does not give the value).
+template <class F>
+auto NamingDx(const std::string& origin, double dx, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    const std::string m = e.what(), option = "simulator options: dx: ", cells = "simulator: dx: ";
+    if (m.rfind(option, 0) == 0) throw InputError(origin + ": " + m.substr(option.size()));
+    if (m.rfind(cells, 0) == 0)
+      throw InputError(origin + " " + FormatNumber(dx) + ": " + m.substr(cells.size()));
+    throw;
+  }
+}
+
 void ValidateOutputs(const Outputs& o) {
   if (!(o.fps > 0 && o.fps <= 1000)) Bad("--fps", "a frame rate in (0, 1000]", o.fps);
 }
@@ -187,8 +206,9 @@ int RunTilt(const TiltArgs& a) {
     Bad("--tilt-seconds", "a time in (0, 600] s", a.tilt_seconds);
   if (!(a.hold_seconds >= 0 && a.hold_seconds <= kMaxSimulatedSeconds))
     Bad("--hold-seconds", "a time in [0, 600] s", a.hold_seconds);
-  if (!(a.viscosity >= 0 && a.viscosity <= 1e4))
-    Bad("--viscosity", "a dynamic viscosity in [0, 1e4] Pa s", a.viscosity);
+  if (!(a.viscosity >= 0 && a.viscosity <= fluid::kMaxLiquidViscosity))
+    Bad("--viscosity", "a dynamic viscosity in [0, " + FormatNumber(fluid::kMaxLiquidViscosity) + "] Pa s",
+        a.viscosity);
   ValidateOutputs(a.out);
   if (a.pivot != "lip" && a.pivot != "center") {
     throw InputError("--pivot: expected lip or center, found '" + a.pivot + "'");
@@ -197,13 +217,17 @@ int RunTilt(const TiltArgs& a) {
   options.dx = a.dx;
   options.viscosity = a.viscosity;
   options.transfer = ParseTransfer(a.transfer);
-  options.Validate();
+  NamingDx("--dx", a.dx, [&] { options.Validate(); });
 
   const fluid::TiltMotion motion =
       fluid::MakeTiltMotion(container, DegToRad(a.to_deg), a.tilt_seconds,
                             a.pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter, a.dx);
   auto source = std::make_shared<fluid::ContainerSolid>("source", container, motion.trajectory);
-  fluid::Simulator sim(options, motion.domain, source, nullptr, {});
+  const auto made = NamingDx("--dx", a.dx, [&] {
+    return std::make_unique<fluid::Simulator>(options, motion.domain, source, nullptr,
+                                              std::vector<std::shared_ptr<const fluid::Solid>>{});
+  });
+  fluid::Simulator& sim = *made;
   sim.FillSource(a.fill_fraction * container.bounding_volume());
   const RunSummary s = Run(sim, a.tilt_seconds + a.hold_seconds, a.out);
   if (a.out.json) {
@@ -250,9 +274,16 @@ int RunScene(const SceneArgs& a) {
   options.density = sc.liquid.density;
   options.viscosity = sc.liquid.viscosity;
   options.transfer = ParseTransfer(a.transfer);
-  options.Validate();
+  const std::string dx_origin = a.dx_option != nullptr && a.dx_option->count() > 0
+                                    ? std::string("--dx")
+                                    : a.scene + ": validation.dx_m";
+  NamingDx(dx_origin, dx, [&] { options.Validate(); });
   const scene::FluidWorld world = scene::BuildFluidWorld(sc, poses.Trajectory(), dx);
-  fluid::Simulator sim(options, world.domain, world.source, world.target, world.obstacles);
+  const auto made = NamingDx(dx_origin, dx, [&] {
+    return std::make_unique<fluid::Simulator>(options, world.domain, world.source, world.target,
+                                              world.obstacles);
+  });
+  fluid::Simulator& sim = *made;
   sim.FillSource(sc.source.fill_volume_m3);
   const double end_time = poses.times.back() + settle;
   const RunSummary s = Run(sim, end_time, a.out);

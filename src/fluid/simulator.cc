@@ -99,9 +99,11 @@ void SimulatorOptions::Validate() const {
   if (!(flip_ratio >= 0 && flip_ratio <= 1)) fail("flip_ratio", "a number in [0, 1]", flip_ratio);
   if (particles_per_cell < 1 || particles_per_cell > 64)
     fail("particles_per_cell", "1 to 64", particles_per_cell);
-  if (!(density > 0)) fail("density", "a density > 0 kg/m^3", density);
-  if (!(viscosity >= 0 && viscosity <= 1e4))
-    fail("viscosity", "a dynamic viscosity in [0, 1e4] Pa s", viscosity);
+  if (!(density > 0 && density <= kMaxLiquidDensity))
+    fail("density", "a density in (0, " + FormatNumber(kMaxLiquidDensity) + "] kg/m^3", density);
+  if (!(viscosity >= 0 && viscosity <= kMaxLiquidViscosity))
+    fail("viscosity", "a dynamic viscosity in [0, " + FormatNumber(kMaxLiquidViscosity) + "] Pa s",
+         viscosity);
   if (!(pcg_tolerance > 0 && pcg_tolerance < 1)) fail("pcg_tolerance", "a number in (0, 1)", pcg_tolerance);
   if (pcg_max_iterations < 1) fail("pcg_max_iterations", "at least 1", pcg_max_iterations);
   if (!(density_correction >= 0 && density_correction <= 1))

@@ -10,6 +10,7 @@
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
+#include "pourplan/fluid/simulator.h"
 
 namespace pourplan::identify {
 namespace {
@@ -19,6 +20,7 @@ constexpr const char* kSchema = "pourplan.samples/1";
 // One row per step; NaN (no dynamic head) is written as null.
 const std::vector<std::string> kColumns = {"pour",  "time", "dt",       "theta",      "vol", "vol_before",
                                            "v_out", "left", "dh_table", "dh_dynamic", "area"};
+constexpr std::size_t kDynamicHeadColumn = 9;
 
 Json Number(double v) {
   return std::isfinite(v) ? Json(v) : Json(nullptr);
@@ -158,10 +160,13 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
     throw InputError(where + ": " + field + ": expected " + expected + ", found " + FormatNumber(found));
   };
   auto whole = [](double v, double lo, double hi) { return v >= lo && v <= hi && v == std::floor(v); };
-  if (!(s.liquid.density > 0) || !std::isfinite(s.liquid.density))
-    bad("liquid.density", "a density > 0 kg/m^3", s.liquid.density);
-  if (!(s.liquid.viscosity >= 0 && s.liquid.viscosity <= 1e4))
-    bad("liquid.viscosity", "a dynamic viscosity in [0, 1e4] Pa s", s.liquid.viscosity);
+  if (!(s.liquid.density > 0 && s.liquid.density <= fluid::kMaxLiquidDensity))
+    bad("liquid.density", "a density in (0, " + FormatNumber(fluid::kMaxLiquidDensity) + "] kg/m^3",
+        s.liquid.density);
+  if (!(s.liquid.viscosity >= 0 && s.liquid.viscosity <= fluid::kMaxLiquidViscosity))
+    bad("liquid.viscosity",
+        "a dynamic viscosity in [0, " + FormatNumber(fluid::kMaxLiquidViscosity) + "] Pa s",
+        s.liquid.viscosity);
   s.dx = number(j, "dx_m", "");
   if (!(s.dx > 0) || !std::isfinite(s.dx)) bad("dx_m", "a cell size > 0 m", s.dx);
   const double seed = number(j, "seed", ""), runs = number(j, "runs", "");
@@ -269,13 +274,29 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
           throw InputError(where + ": " + at + "samples[" + std::to_string(r) + "]: expected " +
                            std::to_string(kColumns.size()) + " values (columns), found " + row.dump());
         }
+        auto cell = [&](std::size_t c) {
+          return where + ": " + at + "samples[" + std::to_string(r) + "][" + std::to_string(c) + "] (" +
+                 kColumns[c] + ")";
+        };
         auto col = [&](std::size_t c) {
-          if (row[c].is_null()) return std::numeric_limits<double>::quiet_NaN();
-          if (!row[c].is_number()) {
-            throw InputError(where + ": " + at + "samples[" + std::to_string(r) + "][" + std::to_string(c) +
-                             "] (" + kColumns[c] + "): expected a number, found " + row[c].dump());
+          // Only the dynamic head may be missing (null: no free surface was fitted at the lip).
+          if (row[c].is_null() && c == kDynamicHeadColumn) return std::numeric_limits<double>::quiet_NaN();
+          if (!row[c].is_number() || !std::isfinite(row[c].get<double>())) {
+            throw InputError(cell(c) + ": expected a finite number" +
+                             (c == kDynamicHeadColumn ? std::string(" or null") : std::string()) +
+                             ", found " + row[c].dump());
           }
-          return row[c].get<double>();
+          const double v = row[c].get<double>();
+          const bool whole_number = c == 0 || c == 7;  // pour, left: whole numbers >= 0
+          if ((whole_number && (v < 0 || v != std::floor(v) || v > 1e9)) || (c == 2 && !(v > 0)) ||
+              ((c == 4 || c == 5 || c == 10) && v < 0)) {
+            throw InputError(cell(c) + ": expected " +
+                             (whole_number ? std::string("a whole number >= 0")
+                              : c == 2     ? "a time step > 0 s"
+                                           : "a value >= 0") +
+                             ", found " + row[c].dump());
+          }
+          return v;
         };
         model::PourSample m;
         m.pour = static_cast<int>(col(0));

@@ -3,6 +3,7 @@
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/format.h"
+#include "pourplan/fluid/simulator.h"
 #include "pourplan/robot/collision.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/scene.h"
@@ -127,8 +128,19 @@ TargetSpec ReadTarget(const YamlReader& in, const YAML::Node& node) {
 LiquidSpec ReadLiquid(const YamlReader& in, const YAML::Node& node) {
   in.ExpectMap(node, "liquid", {"density", "viscosity", "model"});
   LiquidSpec l;
-  l.density = Positive(in, in.Require(node, "liquid", "density"), "liquid.density", "kg/m^3");
-  l.viscosity = Positive(in, in.Require(node, "liquid", "viscosity"), "liquid.viscosity", "Pa s");
+  // The simulator's own ranges, checked here so that the error names the file and line.
+  const YAML::Node rho = in.Require(node, "liquid", "density");
+  l.density = Positive(in, rho, "liquid.density", "kg/m^3");
+  if (!(l.density <= fluid::kMaxLiquidDensity))
+    in.Fail(rho, "liquid.density",
+            "expected a density in (0, " + FormatNumber(fluid::kMaxLiquidDensity) + "] kg/m^3, found " +
+                FormatNumber(l.density));
+  const YAML::Node mu = in.Require(node, "liquid", "viscosity");
+  l.viscosity = Positive(in, mu, "liquid.viscosity", "Pa s");
+  if (!(l.viscosity <= fluid::kMaxLiquidViscosity))
+    in.Fail(mu, "liquid.viscosity",
+            "expected a dynamic viscosity in (0, " + FormatNumber(fluid::kMaxLiquidViscosity) +
+                "] Pa s, found " + FormatNumber(l.viscosity));
   if (node["model"]) l.model = ExistingFile(in, node["model"], "liquid.model");
   return l;
 }

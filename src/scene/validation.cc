@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <memory>
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
@@ -184,7 +185,18 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   sim_options.transfer = options.transfer;
   sim_options.Validate();
   const FluidWorld world = BuildFluidWorld(scene, motion, options.dx_m);
-  fluid::Simulator sim(sim_options, world.domain, world.source, world.target, world.obstacles);
+  // A dx too fine for the scene's box is found only here: the error names where dx came from.
+  std::unique_ptr<fluid::Simulator> made;
+  try {
+    made = std::make_unique<fluid::Simulator>(sim_options, world.domain, world.source, world.target,
+                                              world.obstacles);
+  } catch (const InputError& e) {
+    const std::string m = e.what(), prefix = "simulator: dx: ";
+    if (m.rfind(prefix, 0) != 0) throw;
+    throw InputError((options.dx_origin.empty() ? std::string("validation dx") : options.dx_origin) + " " +
+                     FormatNumber(options.dx_m) + ": " + m.substr(prefix.size()));
+  }
+  fluid::Simulator& sim = *made;
 
   ValidationReport r;
   r.dx_m = options.dx_m;

@@ -112,6 +112,10 @@ struct StepReport {
 inline constexpr double kMaxCells = 6e7;
 /// The fastest a wall (the source, the target) may move [m/s]; a motion beyond it is refused.
 inline constexpr double kMaxWallSpeed = 20.0;
+/// The liquids the simulator takes: density in (0, kMaxLiquidDensity] kg/m^3 (mercury is
+/// 13 534), dynamic viscosity in [0, kMaxLiquidViscosity] Pa s (honey 2-10, pitch beyond).
+inline constexpr double kMaxLiquidDensity = 1e5;
+inline constexpr double kMaxLiquidViscosity = 1e4;
 
 class Simulator {
  public:

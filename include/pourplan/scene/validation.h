@@ -24,6 +24,9 @@ inline constexpr const char* kValidationFormat = "pourplan.validation/1";
 
 struct ValidationOptions {
   double dx_m = 0.005;  ///< simulator cell size [m], in [0.001, 0.05]
+  /// Where dx_m came from, for errors about it ("--dx", "scene.yaml: validation.dx_m");
+  /// empty: "validation dx".
+  std::string dx_origin;
   /// Simulated at least this long after the motion ends [s], in [0, 30]: the hold the planner
   /// predicted (a cup left tilted keeps pouring) and the liquid's fall.
   double settle_s = 1.5;

@@ -33,7 +33,7 @@ SampleSet Example(int first, int count) {
       m.pour = i;
       m.time = 0.01 * (k + 1);
       m.dt = 0.01;
-      m.v_out = k == 1 ? std::nan("") : 0.5;
+      m.v_out = k == 1 ? 0.0 : 0.5;
       m.dh_dynamic = k == 2 ? std::nan("") : 0.002;
       m.left = k;
       p.samples.push_back(m);
@@ -57,7 +57,7 @@ TEST(SampleFileTest, RoundTripKeepsEverySampleAndNaN) {
   ASSERT_EQ(r.pours.size(), 2u);
   EXPECT_EQ(r.pours[1].spec.knot_times, s.pours[1].spec.knot_times);
   ASSERT_EQ(r.AllSamples().size(), 6u);
-  EXPECT_TRUE(std::isnan(r.pours[0].samples[1].v_out));
+  EXPECT_EQ(r.pours[0].samples[1].v_out, 0.0);
   EXPECT_TRUE(std::isnan(r.pours[0].samples[2].dh_dynamic));
   EXPECT_EQ(r.pours[0].samples[2].left, 2);
   // Each sample knows the point its pour turned about (for the centrifugal head).
@@ -173,9 +173,16 @@ TEST(SampleFileTest, ValuesIdentifyWouldRefuseAreRefusedWithTheKey) {
   };
   const std::vector<Case> cases = {
       {[](nlohmann::json& j) { j["liquid"]["density"] = -1000; },
-       "liquid.density: expected a density > 0 kg/m^3, found -1000"},
+       "liquid.density: expected a density in (0, 100000] kg/m^3, found -1000"},
       {[](nlohmann::json& j) { j["liquid"]["viscosity"] = 1e5; },
-       "liquid.viscosity: expected a dynamic viscosity in [0, 1e4] Pa s, found 100000"},
+       "liquid.viscosity: expected a dynamic viscosity in [0, 10000] Pa s, found 100000"},
+      // Only the dynamic head may be missing (null); any other cell names the pour, row and column.
+      {[](nlohmann::json& j) { j["pours"][0]["samples"][1][6] = nullptr; },
+       "pours[0].samples[1][6] (v_out): expected a finite number, found null"},
+      {[](nlohmann::json& j) { j["pours"][0]["samples"][0][2] = 0.0; },
+       "pours[0].samples[0][2] (dt): expected a time step > 0 s, found 0.0"},
+      {[](nlohmann::json& j) { j["pours"][0]["samples"][0][7] = 1.5; },
+       "pours[0].samples[0][7] (left): expected a whole number >= 0, found 1.5"},
       {[](nlohmann::json& j) { j["dx_m"] = 0; }, "dx_m: expected a cell size > 0 m, found 0"},
       {[](nlohmann::json& j) { j["runs"] = 0; },
        "runs: expected a whole number of pours in [1, 100000], found 0"},

@@ -134,6 +134,11 @@ TEST_F(SceneFileTest, EachBadInputHasOneClearMessage) {
             "scene.yaml:16: obstacles[0].size: expected a list of 3 numbers, found 2");
   EXPECT_EQ(ErrorOf(Replace(kScene, "density: 1000", "density: -5")),
             "scene.yaml:14: liquid.density: expected a value > 0 kg/m^3, found -5");
+  // The simulator's ranges, located in the scene rather than reported by the simulator.
+  EXPECT_EQ(ErrorOf(Replace(kScene, "density: 1000", "density: 1e9")),
+            "scene.yaml:14: liquid.density: expected a density in (0, 100000] kg/m^3, found 1e+09");
+  EXPECT_EQ(ErrorOf(Replace(kScene, "viscosity: 0.001", "viscosity: 1e5")),
+            "scene.yaml:14: liquid.viscosity: expected a dynamic viscosity in (0, 10000] Pa s, found 100000");
   EXPECT_EQ(ErrorOf(Replace(kScene, "xyz: [0.5, 0.2, 0]", "xyz: [0.5, zero, 0]")),
             "scene.yaml:13: target.pose.xyz[1]: expected a number, found 'zero'");
   EXPECT_EQ(ErrorOf(Replace(kScene, "  grasp: {xyz: [0, 0, 0.05], rpy: [0, 0, 0]}\n", "")),
