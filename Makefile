@@ -6,12 +6,16 @@
 #   make bench-sim      the simulator's pour benchmark (minutes), bench/results/simulator.json
 #   make bench-identify a full 127-pour identification of the cylinder with water (about 22
 #                       minutes here), bench/results/identify.json
+#   make fuzz           clang + libFuzzer on every loader, FUZZ_SECONDS each (default 600),
+#                       two at a time; not part of `make test` (docs/cli.md "Fuzzing")
 JOBS ?= $(shell nproc)
 BUILD ?= build
 BUILD_ASAN ?= build-asan
+BUILD_FUZZ ?= build-fuzz
+FUZZ_SECONDS ?= 600
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPOURPLAN_WERROR=ON
 
-.PHONY: all deps configure build run test test-sanitize bench bench-sim bench-identify format clean
+.PHONY: all deps configure build run test test-sanitize bench bench-sim bench-identify fuzz format clean
 
 all: build
 
@@ -52,8 +56,17 @@ bench-identify: build
 	  --samples $(BUILD)/identify_cylinder_water_samples.json -o $(BUILD)/identify_cylinder_water.yaml \
 	  > bench/results/identify.json
 
+fuzz:
+	@bash scripts/install-deps.sh --fuzz
+	@cmake -S . -B $(BUILD_FUZZ) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DPOURPLAN_FUZZ=ON -DPOURPLAN_SANITIZE=ON -DPOURPLAN_BUILD_TESTS=OFF -DPOURPLAN_BUILD_BENCH=OFF \
+	  > $(BUILD_FUZZ).configure.log 2>&1 || (cat $(BUILD_FUZZ).configure.log; exit 1)
+	@cmake --build $(BUILD_FUZZ) -j $(JOBS)
+	bash scripts/fuzz.sh $(BUILD_FUZZ) $(FUZZ_SECONDS) $(JOBS)
+
 format:
 	@find apps bench include src tests -name '*.h' -o -name '*.cc' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD).configure.log $(BUILD_ASAN).configure.log
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ) $(BUILD).configure.log $(BUILD_ASAN).configure.log \
+	  $(BUILD_FUZZ).configure.log

@@ -24,6 +24,11 @@ PACKAGES=(
   pkgconf           # finds Ipopt (ipopt.pc)
 )
 
+# `--fuzz`: also clang and its libFuzzer runtime (make fuzz only).
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES+=(clang libclang-rt-dev)
+fi
+
 missing=()
 for pkg in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
