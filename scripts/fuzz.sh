@@ -22,8 +22,11 @@ run_one() {
     urdf) extra="$ROOT/data/robots" ;;
   esac
   mkdir -p "$OUT/corpus/$loader"
+  # Only the first folder is written to; the seeds and the built-in data are only read.
+  local seeds=""
+  [ -d "$ROOT/tests/fuzz/corpus/$loader" ] && seeds="$ROOT/tests/fuzz/corpus/$loader"
   # -timeout: an input taking 10 s is a hang; -rss_limit_mb: one taking 4 GB is unbounded.
-  "$BUILD/tests/fuzz/fuzz_$loader" "$OUT/corpus/$loader" "$ROOT/tests/fuzz/corpus/$loader" $extra \
+  "$BUILD/tests/fuzz/fuzz_$loader" "$OUT/corpus/$loader" $seeds $extra \
     -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="$OUT/artifacts/$loader-" > "$OUT/$loader.log" 2>&1 || true
 }

@@ -212,6 +212,9 @@ std::optional<ContainerTables> ContainerTables::Load(const std::filesystem::path
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path.string() + ": malformed JSON at byte " + std::to_string(e.byte) +
                      ": expected a table file written by 'pourplan tables build'");
+  } catch (const nlohmann::json::exception& e) {  // a number beyond a double (1e400)
+    throw InputError(path.string() + ": expected a table file written by 'pourplan tables build' (" +
+                     e.what() + ")");
   }
   auto field = [&](const char* key) -> const nlohmann::json& {
     if (!j.is_object() || !j.contains(key)) {

@@ -109,7 +109,8 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
   Json j;
   try {
     j = Json::parse(ReadFile(path));
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double (1e400).
     throw InputError(where + ": expected a JSON sample file (" + e.what() + ")");
   }
   auto need = [&](const Json& o, const char* key, const std::string& at) -> const Json& {

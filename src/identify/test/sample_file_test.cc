@@ -161,6 +161,9 @@ TEST(SampleFileTest, MalformedFilesAreRefusedWithTheKey) {
   }
   WriteFileAtomically(Temp("bad2.json"), "not json");
   EXPECT_THROW(LoadSampleSet(Temp("bad2.json")), InputError);
+  // A number beyond a double is the parser's out_of_range, not its parse_error: bad input too.
+  WriteFileAtomically(Temp("bad3.json"), "{\"dx_m\": 1e400}");
+  EXPECT_THROW(LoadSampleSet(Temp("bad3.json")), InputError);
 }
 
 TEST(SampleFileTest, ValuesIdentifyWouldRefuseAreRefusedWithTheKey) {
