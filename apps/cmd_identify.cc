@@ -358,8 +358,17 @@ int RunIdentify(const IdentifyArgs& a, const std::string& command) {
                 a.shard.c_str(), mine.size(), a.output.c_str());
     return kExitOk;
   }
-  if (!a.samples.empty()) identify::SaveSampleSet(set, a.samples);
-  return FitAndWrite(set, a.held_out, use, a.output, a.plots, a.runs, set.wall_seconds, a.json);
+  if (a.samples.empty())
+    return FitAndWrite(set, a.held_out, use, a.output, a.plots, a.runs, set.wall_seconds, a.json);
+  // The samples are the run's expensive part (minutes of simulation): written before the fit
+  // on purpose, so that a fit refused for its data leaves them to refit, and the error says so.
+  identify::SaveSampleSet(set, a.samples);
+  try {
+    return FitAndWrite(set, a.held_out, use, a.output, a.plots, a.runs, set.wall_seconds, a.json);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (the pours' samples are kept in " + a.samples +
+                     ": refit them with 'pourplan identify merge " + a.samples + "')");
+  }
 }
 
 int RunMerge(const MergeArgs& a, const std::string& command) {
