@@ -96,6 +96,42 @@ void CheckUrdfNesting(const std::string& xml, const std::string& source) {
   }
 }
 
+// The joints must make a tree: no link its own parent, none the child of two joints, no loop.
+// urdfdom reports these too, but builds the links' shared pointers first, and a loop of them
+// is never freed (found by fuzz_urdf: a joint with parent and child the same link).
+void CheckJointTree(const TiXmlDocument& doc, const std::string& source) {
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) return;                                          // urdfdom says what is missing
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child -> (parent, joint)
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* name = j->Attribute("name");
+    const char* p = parent != nullptr ? parent->Attribute("link") : nullptr;
+    const char* c = child != nullptr ? child->Attribute("link") : nullptr;
+    if (name == nullptr || p == nullptr || c == nullptr) continue;  // urdfdom says what is missing
+    const std::string where = source + ":" + std::to_string(j->Row()) + ": joint '" + name + "': ";
+    if (std::string(p) == c)
+      throw InputError(where + "expected a child link other than its parent, found '" + std::string(c) +
+                       "' for both");
+    const auto [at, fresh] = parent_of.emplace(c, std::make_pair(std::string(p), std::string(name)));
+    if (!fresh)
+      throw InputError(where + "expected link '" + std::string(c) +
+                       "' to have one parent joint, found it the child of '" + at->second.second + "' too");
+  }
+  for (const auto& entry : parent_of) {
+    // Up from each link: more steps than there are joints means a loop.
+    std::string link = entry.first;
+    for (std::size_t steps = 0; parent_of.count(link) != 0; ++steps) {
+      if (steps > parent_of.size())
+        throw InputError(source + ": joints: expected a tree of links, found a loop through link '" +
+                         entry.first + "'");
+      link = parent_of.at(link).first;
+    }
+  }
+}
+
 // Parses URDF text with urdfdom; malformed XML is reported with its line (TinyXML), and
 // urdfdom's own complaint goes into the exception instead of onto the terminal.
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, const std::string& source) {
@@ -106,6 +142,7 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, const std::strin
     if (doc.Error()) {
       throw InputError(source + ":" + std::to_string(doc.ErrorRow()) + ": malformed XML: " + doc.ErrorDesc());
     }
+    CheckJointTree(doc, source);
   }
   // console_bridge's handler is process-wide; parse one file at a time.
   static std::mutex mutex;

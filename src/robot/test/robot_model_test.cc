@@ -126,6 +126,18 @@ TEST(RobotModelTest, EachBadUrdfHasOneClearMessage) {
   EXPECT_EQ(
       ErrorOf(Edit(kArm, "effort=\"1\"/></joint>", "effort=\"1\"/><mimic joint=\"j1\"/></joint>")),
       "arm.urdf: joint 'j1': mimics 'j1', expected a joint that moves on its own, found the joint itself");
+  // The joints must make a tree. urdfdom also refuses these, but leaks the links it linked
+  // into a loop (found by fuzz_urdf): they are refused before it sees them.
+  EXPECT_EQ(ErrorOf(Edit(kArm, "<child link=\"side\"/>", "<child link=\"base\"/>")),
+            "arm.urdf:7: joint 'j2': expected a child link other than its parent, found 'base' for both");
+  EXPECT_EQ(
+      ErrorOf(Edit(kArm, "<child link=\"side\"/>", "<child link=\"tip\"/>")),
+      "arm.urdf:7: joint 'j2': expected link 'tip' to have one parent joint, found it the child of 'j1' "
+      "too");
+  EXPECT_EQ(
+      ErrorOf(Edit(kArm, "<joint name=\"j2\" type=\"fixed\"><parent link=\"base\"/><child link=\"side\"/>",
+                   "<joint name=\"j2\" type=\"fixed\"><parent link=\"tip\"/><child link=\"base\"/>")),
+      "arm.urdf: joints: expected a tree of links, found a loop through link 'base'");
   // 100 000 nested elements overflowed TinyXML's stack; the nesting is bounded first.
   std::string deep = "<?xml version=\"1.0\"?>\n<!-- <a> in a comment -->\n<robot name=\"x\">\n";
   for (int i = 0; i < 100000; ++i) deep += "<a b=\"<c>\">";
