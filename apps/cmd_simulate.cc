@@ -173,6 +173,19 @@ auto NamingDx(const std::string& origin, double dx, F&& f) {
   }
 }
 
+// The simulator's refusal of a motion too fast for it ("simulator: motion: a wall moves at
+// ..."), in the words of what gave the motion (the tilt's duration, the pose file).
+template <class F>
+auto NamingMotion(const std::string& origin, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    const std::string m = e.what(), prefix = "simulator: motion: ";
+    if (m.rfind(prefix, 0) == 0) throw InputError(origin + ": " + m.substr(prefix.size()));
+    throw;
+  }
+}
+
 void ValidateOutputs(const Outputs& o) {
   if (!(o.fps > 0 && o.fps <= 1000)) Bad("--fps", "a frame rate in (0, 1000]", o.fps);
 }
@@ -223,9 +236,11 @@ int RunTilt(const TiltArgs& a) {
       fluid::MakeTiltMotion(container, DegToRad(a.to_deg), a.tilt_seconds,
                             a.pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter, a.dx);
   auto source = std::make_shared<fluid::ContainerSolid>("source", container, motion.trajectory);
-  const auto made = NamingDx("--dx", a.dx, [&] {
-    return std::make_unique<fluid::Simulator>(options, motion.domain, source, nullptr,
-                                              std::vector<std::shared_ptr<const fluid::Solid>>{});
+  const auto made = NamingMotion("--tilt-seconds " + FormatNumber(a.tilt_seconds), [&] {
+    return NamingDx("--dx", a.dx, [&] {
+      return std::make_unique<fluid::Simulator>(options, motion.domain, source, nullptr,
+                                                std::vector<std::shared_ptr<const fluid::Solid>>{});
+    });
   });
   fluid::Simulator& sim = *made;
   sim.FillSource(a.fill_fraction * container.bounding_volume());
@@ -279,9 +294,11 @@ int RunScene(const SceneArgs& a) {
                                     : a.scene + ": validation.dx_m";
   NamingDx(dx_origin, dx, [&] { options.Validate(); });
   const scene::FluidWorld world = scene::BuildFluidWorld(sc, poses.Trajectory(), dx);
-  const auto made = NamingDx(dx_origin, dx, [&] {
-    return std::make_unique<fluid::Simulator>(options, world.domain, world.source, world.target,
-                                              world.obstacles);
+  const auto made = NamingMotion(a.poses, [&] {
+    return NamingDx(dx_origin, dx, [&] {
+      return std::make_unique<fluid::Simulator>(options, world.domain, world.source, world.target,
+                                                world.obstacles);
+    });
   });
   fluid::Simulator& sim = *made;
   sim.FillSource(sc.source.fill_volume_m3);

@@ -1353,8 +1353,9 @@ Simulator::Simulator(const SimulatorOptions& options, const Eigen::AlignedBox3d&
   const double cells = counts.prod();
   if (!(cells <= kMaxCells)) {
     throw InputError("simulator: dx: expected at most " + FormatNumber(kMaxCells) +
-                     " cells in the domain, found " + FormatNumber(cells) +
-                     " (use a larger dx or a smaller domain)");
+                     " cells in the domain, found " + FormatNumber(cells) + " in a domain of " +
+                     FormatNumber(size.x()) + " x " + FormatNumber(size.y()) + " x " +
+                     FormatNumber(size.z()) + " m (use a larger dx or a smaller domain)");
   }
   const int nx = static_cast<int>(counts.x()), ny = static_cast<int>(counts.y()),
             nz = static_cast<int>(counts.z());

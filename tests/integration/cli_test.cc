@@ -307,7 +307,9 @@ TEST_F(CliTest, SimulateBadInput) {
                  seconds + " --hold-seconds 0.00001 --dx 0.01");
     EXPECT_EQ(w.code, 2) << seconds;
     EXPECT_EQ(Lines(w.err), 1) << w.err;
-    EXPECT_NE(w.err.find("a wall moves at"), std::string::npos) << w.err;
+    // Named by the flag that gave the motion, not by the simulator.
+    EXPECT_EQ(w.err.rfind("pourplan: error: --tilt-seconds ", 0), 0u) << w.err;
+    EXPECT_NE(w.err.find(": a wall moves at"), std::string::npos) << w.err;
     EXPECT_NE(w.err.find("expected at most 20 m/s"), std::string::npos) << w.err;
   }
 }
