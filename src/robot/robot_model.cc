@@ -90,7 +90,15 @@ void CheckUrdfNesting(const std::string& xml, const std::string& source) {
           break;
         }
       }
-      if (j < n && xml[j - 1] == '/') --depth;
+      // A tag still open at the end of the text: TinyXML 2.6 reads past the buffer's end on
+      // some such inputs (an attribute value ending in '&', found by fuzz_urdf under ASan).
+      if (j >= n) {
+        throw InputError(source + ":" + std::to_string(line) +
+                         ": malformed XML: expected '>' closing the tag" +
+                         (quote != 0 ? std::string(" and its quoted value") : std::string()) +
+                         ", found the end of the file");
+      }
+      if (xml[j - 1] == '/') --depth;
       i = j + 1;
     }
   }

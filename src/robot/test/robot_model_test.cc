@@ -138,6 +138,10 @@ TEST(RobotModelTest, EachBadUrdfHasOneClearMessage) {
       ErrorOf(Edit(kArm, "<joint name=\"j2\" type=\"fixed\"><parent link=\"base\"/><child link=\"side\"/>",
                    "<joint name=\"j2\" type=\"fixed\"><parent link=\"tip\"/><child link=\"base\"/>")),
       "arm.urdf: joints: expected a tree of links, found a loop through link 'base'");
+  // A tag left open at the end: TinyXML read past the buffer (ASan, found by fuzz_urdf).
+  EXPECT_EQ(ErrorOf("<?xml avq><phve lengthradiuS=\"&&&&&ision&"),
+            "arm.urdf:1: malformed XML: expected '>' closing the tag and its quoted value, found the end of "
+            "the file");
   // 100 000 nested elements overflowed TinyXML's stack; the nesting is bounded first.
   std::string deep = "<?xml version=\"1.0\"?>\n<!-- <a> in a comment -->\n<robot name=\"x\">\n";
   for (int i = 0; i < 100000; ++i) deep += "<a b=\"<c>\">";

@@ -1,0 +1,1 @@
+<?xml avq><phve lengthradiuS="&&&&&ision&Ö
