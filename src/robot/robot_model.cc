@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <limits>
@@ -45,6 +46,26 @@ void CheckUrdfNesting(const std::string& xml, const std::string& source) {
   if (xml.size() > kMaxUrdfBytes) {
     throw InputError(source + ": expected a URDF of at most " + std::to_string(kMaxUrdfBytes >> 20) +
                      " MB, found " + std::to_string(xml.size()) + " bytes");
+  }
+  // TinyXML 2.6 trusts UTF-8 lead bytes: a stray or truncated multi-byte sequence made it read
+  // past the end of its buffer (ASan, found by fuzz_urdf). The text must be UTF-8 without NUL.
+  {
+    int at_line = 1;
+    for (std::size_t k = 0; k < xml.size();) {
+      const auto b = static_cast<unsigned char>(xml[k]);
+      if (b == '\n') ++at_line;
+      const int len = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
+      bool ok = b != 0 && len > 0 && k + static_cast<std::size_t>(len) <= xml.size();
+      for (int c = 1; ok && c < len; ++c)
+        ok = (static_cast<unsigned char>(xml[k + static_cast<std::size_t>(c)]) >> 6) == 0x2;
+      if (!ok) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "0x%02x", b);
+        throw InputError(source + ":" + std::to_string(at_line) + ": expected UTF-8 text, found byte " + buf +
+                         (b == 0 ? std::string(" (NUL)") : std::string()));
+      }
+      k += static_cast<std::size_t>(len);
+    }
   }
   int depth = 0, line = 1;
   const std::size_t n = xml.size();

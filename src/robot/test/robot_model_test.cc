@@ -142,6 +142,11 @@ TEST(RobotModelTest, EachBadUrdfHasOneClearMessage) {
   EXPECT_EQ(ErrorOf("<?xml avq><phve lengthradiuS=\"&&&&&ision&"),
             "arm.urdf:1: malformed XML: expected '>' closing the tag and its quoted value, found the end of "
             "the file");
+  // Bytes that are not UTF-8: TinyXML read past its buffer on them (ASan, found by fuzz_urdf).
+  EXPECT_EQ(ErrorOf(Edit(kArm, "<link name=\"side\"/>", "<link name=\"side\xab\"/>")),
+            "arm.urdf:4: expected UTF-8 text, found byte 0xab");
+  EXPECT_EQ(ErrorOf(Edit(kArm, "<link name=\"side\"/>", "<link name=\"s\xc3\xa9\"/>")).find("UTF-8"),
+            std::string::npos);
   // 100 000 nested elements overflowed TinyXML's stack; the nesting is bounded first.
   std::string deep = "<?xml version=\"1.0\"?>\n<!-- <a> in a comment -->\n<robot name=\"x\">\n";
   for (int i = 0; i < 100000; ++i) deep += "<a b=\"<c>\">";
