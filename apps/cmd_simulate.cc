@@ -165,11 +165,7 @@ auto NamingDx(const std::string& origin, double dx, F&& f) {
   try {
     return f();
   } catch (const InputError& e) {
-    const std::string m = e.what(), option = "simulator options: dx: ", cells = "simulator: dx: ";
-    if (m.rfind(option, 0) == 0) throw InputError(origin + ": " + m.substr(option.size()));
-    if (m.rfind(cells, 0) == 0)
-      throw InputError(origin + " " + FormatNumber(dx) + ": " + m.substr(cells.size()));
-    throw;
+    fluid::RethrowNamingDx(e, origin, dx);
   }
 }
 

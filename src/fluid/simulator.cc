@@ -88,6 +88,14 @@ bool MarchHits(Distance&& distance, const Eigen::Vector3d& a, const Eigen::Vecto
 
 }  // namespace
 
+void RethrowNamingDx(const InputError& e, const std::string& origin, double dx) {
+  const std::string m = e.what(), option = "simulator options: dx: ", cells = "simulator: dx: ";
+  if (m.rfind(option, 0) == 0) throw InputError(origin + ": " + m.substr(option.size()));
+  if (m.rfind(cells, 0) == 0)
+    throw InputError(origin + " " + FormatNumber(dx) + ": " + m.substr(cells.size()));
+  throw e;
+}
+
 void SimulatorOptions::Validate() const {
   auto fail = [](const std::string& field, const std::string& expected, double found) {
     throw InputError("simulator options: " + field + ": expected " + expected + ", found " +

@@ -191,10 +191,8 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
     made = std::make_unique<fluid::Simulator>(sim_options, world.domain, world.source, world.target,
                                               world.obstacles);
   } catch (const InputError& e) {
-    const std::string m = e.what(), prefix = "simulator: dx: ";
-    if (m.rfind(prefix, 0) != 0) throw;
-    throw InputError((options.dx_origin.empty() ? std::string("validation dx") : options.dx_origin) + " " +
-                     FormatNumber(options.dx_m) + ": " + m.substr(prefix.size()));
+    fluid::RethrowNamingDx(e, options.dx_origin.empty() ? std::string("validation dx") : options.dx_origin,
+                           options.dx_m);
   }
   fluid::Simulator& sim = *made;
 

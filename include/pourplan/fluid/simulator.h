@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "pourplan/common/error.h"
 #include "pourplan/fluid/solids.h"
 
 namespace pourplan::fluid {
@@ -116,6 +117,12 @@ inline constexpr double kMaxWallSpeed = 20.0;
 /// 13 534), dynamic viscosity in [0, kMaxLiquidViscosity] Pa s (honey 2-10, pitch beyond).
 inline constexpr double kMaxLiquidDensity = 1e5;
 inline constexpr double kMaxLiquidViscosity = 1e4;
+
+/// The simulator's own errors about dx name its field ("simulator options: dx: ...", and
+/// "simulator: dx: ..." when the domain holds too many cells); a caller knows where dx came
+/// from. Rethrows `e` with that prefix replaced by `origin` ("--dx", "scene.yaml:
+/// validation.dx_m"; the cell-count message gets the value too), or as it is.
+[[noreturn]] void RethrowNamingDx(const InputError& e, const std::string& origin, double dx);
 
 class Simulator {
  public:
