@@ -1,6 +1,7 @@
 # The two commands of the README, and a few more. Every target installs what it needs first.
 #   make run            install deps, configure, build, run `pourplan demo` on the built-in scene
-#   make test           install deps, build, run every test with ctest (what CI runs)
+#   make test           install deps (with chromium), build, run every test with ctest (what CI runs)
+#   make viewer         the web viewer's bundle (npm ci && npm run build in viewer/), part of build
 #   make test-sanitize  the unit tests once more under AddressSanitizer + UBSan
 #   make bench          build and run bench/, saving JSON to bench/results/
 #   make bench-sim      the simulator's pour benchmark (minutes), bench/results/simulator.json
@@ -15,23 +16,29 @@ BUILD_FUZZ ?= build-fuzz
 FUZZ_SECONDS ?= 600
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DPOURPLAN_WERROR=ON
 
-.PHONY: all deps configure build run test test-sanitize bench bench-sim bench-identify fuzz format clean
+.PHONY: all deps deps-browser viewer configure build run test test-sanitize bench bench-sim bench-identify fuzz format clean
 
 all: build
 
 deps:
 	@bash scripts/install-deps.sh
 
+deps-browser:
+	@bash scripts/install-deps.sh --browser
+
+viewer: deps
+	@bash scripts/build-viewer.sh
+
 configure: deps
 	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > $(BUILD).configure.log 2>&1 || (cat $(BUILD).configure.log; exit 1)
 
-build: configure
+build: configure viewer
 	@cmake --build $(BUILD) -j $(JOBS)
 
 run: build
 	$(BUILD)/apps/pourplan demo
 
-test: build
+test: deps-browser build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 test-sanitize: deps
@@ -68,5 +75,5 @@ format:
 	@find apps bench include src tests -name '*.h' -o -name '*.cc' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ) $(BUILD).configure.log $(BUILD_ASAN).configure.log \
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ) viewer/dist viewer/node_modules $(BUILD).configure.log $(BUILD_ASAN).configure.log \
 	  $(BUILD_FUZZ).configure.log

@@ -25,6 +25,7 @@
 #include "pourplan/robot/kinematics.h"
 #include "pourplan/scene/container_file.h"
 #include "pourplan/scene/model_file.h"
+#include "pourplan/scene/particle_frames.h"
 #include "pourplan/scene/plan_file.h"
 #include "pourplan/scene/plan_setup.h"
 #include "pourplan/scene/pose_file.h"
@@ -32,8 +33,10 @@
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/scene_world.h"
 #include "pourplan/scene/validation.h"
+#include "pourplan/scene/view_data.h"
 #include "table_output.h"
 #include "validation_options.h"
+#include "view_folder.h"
 
 namespace pourplan::apps {
 namespace {
@@ -68,7 +71,18 @@ int RunDemo(const DemoArgs& a) {
   std::vector<std::string> outputs = TablePlotNames(source.name());
   for (const char* f : {"plan.json", "plan_poses.csv", "report.json", "report.html"}) outputs.push_back(f);
   outputs.push_back(source.name() + ".tables.json");
+  outputs.push_back(scene::kParticleFramesFileName);
   CheckOutputDirectory(a.out_dir, "--out", outputs);
+  // The web viewer's folder, when its bundle is built (the C++ build does not need it).
+  std::optional<fs::path> bundle;
+  std::string viewer_note;
+  try {
+    bundle = ViewerBundleDir(POURPLAN_VIEWER_DIR);
+  } catch (const RunFailure& e) {
+    viewer_note = std::string(e.what()).substr(std::string("pourplan view: ").size());
+  }
+  const fs::path view_dir = fs::path(a.out_dir) / "view";
+  if (bundle) CheckViewFolder(view_dir, {scene_file.string()});
   EnsureDirectory(a.out_dir);
   geometry::TableBuildSummary summary;
   const auto tables = geometry::ContainerTables::Build(source, {}, &summary);
@@ -160,6 +174,7 @@ int RunDemo(const DemoArgs& a) {
     o.dx_origin = a.dx_given ? "--dx" : scene_file.string() + ": validation.dx_m";
     o.settle_s = s.validation.settle_s;
     o.max_settle_s = std::max(o.settle_s, 5.0);
+    o.view_frames_file = fs::path(a.out_dir) / scene::kParticleFramesFileName;
     InstallInterruptHandler();
     const bool tty = isatty(2);
     const scene::ValidationReport r =
@@ -178,9 +193,16 @@ int RunDemo(const DemoArgs& a) {
     }
     const fs::path report_file = fs::path(a.out_dir) / "report.json",
                    html_file = fs::path(a.out_dir) / "report.html";
-    WriteFileAtomically(report_file,
-                        scene::ValidationToJson(r, scene_file.string(), plan_file.string()).dump(1) + "\n");
-    WriteFileAtomically(html_file, scene::ValidationHtmlReport(s, loaded, r, plan.planning_seconds));
+    const auto report_json = scene::ValidationToJson(r, scene_file.string(), plan_file.string());
+    WriteFileAtomically(report_file, report_json.dump(1) + "\n");
+    if (bundle && !Interrupted())
+      WriteViewFolder(
+          view_dir, *bundle,
+          scene::BuildViewData(s, j, loaded, plan_file.string(), report_json, report_file.string()),
+          ReadFile(r.view_frames_file));
+    WriteFileAtomically(html_file, scene::ValidationHtmlReport(
+                                       s, loaded, r, plan.planning_seconds, bundle ? "view/index.html" : "",
+                                       bundle ? "" : "No web viewer: " + viewer_note));
     std::printf(
         "\n[4/4] validation in the full simulator (FLIP, dx %.1f mm, %d particles): %.1f s simulated in %.1f "
         "s\n",
@@ -194,6 +216,11 @@ int RunDemo(const DemoArgs& a) {
                 100 * r.max_volume_error);
     std::printf("  wrote %s and %s (open it in a browser)\n", report_file.string().c_str(),
                 html_file.string().c_str());
+    if (bundle)
+      std::printf("  wrote the web viewer to %s (open it in a browser)\n",
+                  (view_dir / "index.html").string().c_str());
+    else
+      std::printf("  no web viewer: %s\n", viewer_note.c_str());
     std::printf("\nplanning %.3f s, validation %.1f s, quality %.1f%%, spilled %.1f%%\n",
                 plan.planning_seconds, r.validation_seconds, 100 * r.fraction_in_target,
                 100 * r.fraction_spilled);

@@ -13,6 +13,7 @@
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
+#include "pourplan/scene/particle_frames.h"
 #include "pourplan/scene/plan_file.h"
 #include "pourplan/scene/scene.h"
 #include "pourplan/scene/validation.h"
@@ -27,7 +28,8 @@ struct ValidateArgs {
   double dx = std::nan("");              // NaN: the scene's validation.dx_m
   double settle_seconds = std::nan("");  // NaN: the scene's validation.settle_s
   double max_settle_seconds = std::nan("");
-  double fps = 30.0;
+  double fps = 30.0, view_fps = 10.0;
+  int view_particles = 3000;
   double min_quality = 0.0;
   bool json = false;
   // Whether the user gave the option (NaN given on the command line is refused, not a default).
@@ -66,11 +68,14 @@ int RunValidate(const ValidateArgs& a) {
     throw InputError("--transfer: expected flip or apic, found '" + a.transfer + "'");
   }
   o.frames_dir = a.frames_dir;
+  if (!a.frames_dir.empty()) o.view_frames_file = fs::path(a.frames_dir) / scene::kParticleFramesFileName;
   o.fps = a.fps;
+  o.view_fps = a.view_fps;
+  o.view_particles = a.view_particles;
   ValidateValidationOptions(o);
   if (!a.frames_dir.empty() && (SameFile(a.frames_dir, a.scene) || SameFile(a.frames_dir, a.plan)))
     throw InputError(a.frames_dir + ": expected a folder for frames, found an input file");
-  if (!a.frames_dir.empty()) CheckOutputDirectory(a.frames_dir, "--out");
+  if (!a.frames_dir.empty()) CheckOutputDirectory(a.frames_dir, "--out", {scene::kParticleFramesFileName});
 
   InstallInterruptHandler();
   const bool tty = isatty(2) && !a.json;
@@ -106,7 +111,9 @@ int RunValidate(const ValidateArgs& a) {
                   s.where.c_str());
     if (r.stop != scene::ValidationStop::kSettled) std::printf("  stopped: %s\n", scene::ToString(r.stop));
     if (!a.out.empty()) std::printf("  wrote %s\n", a.out.c_str());
-    if (!a.frames_dir.empty()) std::printf("  wrote %d VTK frames to %s\n", r.frames, a.frames_dir.c_str());
+    if (!a.frames_dir.empty())
+      std::printf("  wrote %d VTK frames to %s and %d packed frames for pourplan view to %s\n", r.frames,
+                  a.frames_dir.c_str(), r.view_frames, r.view_frames_file.string().c_str());
   }
   if (Interrupted()) return kExitInterrupted;
   if (r.stop == scene::ValidationStop::kFailed) {
@@ -135,8 +142,14 @@ void RegisterValidate(CLI::App& app, Action* action) {
   cmd->add_option("--max-settle-seconds", args->max_settle_seconds,
                   "...and on until nothing is in flight, at most this long [s] (default: max(settle, 5))")
       ->each([args](const std::string&) { args->max_settle_given = true; });
-  cmd->add_option("--out", args->frames_dir, "Folder for VTK particle frames (ParaView)");
+  cmd->add_option(
+      "--out", args->frames_dir,
+      "Folder for VTK particle frames (ParaView) and the viewer's packed frames (particles.frames)");
   cmd->add_option("--fps", args->fps, "VTK frames per simulated second")->capture_default_str();
+  cmd->add_option("--view-fps", args->view_fps, "Packed frames for pourplan view per simulated second")
+      ->capture_default_str();
+  cmd->add_option("--view-particles", args->view_particles, "At most this many particles per packed frame")
+      ->capture_default_str();
   cmd->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")
       ->capture_default_str();
   cmd->add_option("--min-quality", args->min_quality,

@@ -35,6 +35,7 @@ void RegisterPlan(CLI::App& app, Action* action);
 void RegisterValidate(CLI::App& app, Action* action);
 void RegisterBench(CLI::App& app, Action* action);
 void RegisterModel(CLI::App& app, Action* action);
+void RegisterView(CLI::App& app, Action* action);
 /// `command_line` is the whole command as typed (recorded in model files).
 void RegisterIdentify(CLI::App& app, Action* action, const std::string* command_line);
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   RegisterSimulate(app, &action);
   RegisterPlan(app, &action);
   RegisterValidate(app, &action);
+  RegisterView(app, &action);
   RegisterBench(app, &action);
   RegisterModel(app, &action);
   std::string command_line = "pourplan";

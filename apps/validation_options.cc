@@ -15,7 +15,9 @@ void ValidateValidationOptions(const scene::ValidationOptions& options) {
     for (const auto& [field, option] : {std::pair<std::string, std::string>{"validation: dx_m", "--dx"},
                                         {"validation: settle_s", "--settle-seconds"},
                                         {"validation: max_settle_s", "--max-settle-seconds"},
-                                        {"validation: fps", "--fps"}})
+                                        {"validation: fps", "--fps"},
+                                        {"validation: view_fps", "--view-fps"},
+                                        {"validation: view_particles", "--view-particles"}})
       if (m.rfind(field, 0) == 0) m = option + m.substr(field.size());
     throw InputError(m);
   }

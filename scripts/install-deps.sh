@@ -24,10 +24,21 @@ PACKAGES=(
   pkgconf           # finds Ipopt (ipopt.pc)
 )
 
-# `--fuzz`: also clang and its libFuzzer runtime (make fuzz only).
-if [ "${1:-}" = "--fuzz" ]; then
-  PACKAGES+=(clang libclang-rt-dev)
+# The web viewer's bundle is built with Node.js and npm (scripts/build-viewer.sh); Debian's
+# are installed only when the machine has none.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  PACKAGES+=(nodejs npm)
 fi
+
+for option in "$@"; do
+  case "$option" in
+    # make fuzz: clang and its libFuzzer runtime.
+    --fuzz) PACKAGES+=(clang libclang-rt-dev) ;;
+    # make test: the browser the viewer's test drives headless (/usr/bin/chromium).
+    --browser) PACKAGES+=(chromium) ;;
+    *) echo "install-deps: unknown option '$option' (expected --fuzz or --browser)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for pkg in "${PACKAGES[@]}"; do

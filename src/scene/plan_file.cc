@@ -1,8 +1,8 @@
 #include "pourplan/scene/plan_file.h"
 
 #include <cmath>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "pourplan/common/error.h"
@@ -48,7 +48,8 @@ Json SceneCheckJson(const Scene& scene) {
   } catch (const std::exception&) {
     urdf_bytes = scene.robot.urdf.string();
   }
-  robot = ToHex(Fnv1a64(urdf_bytes)) + "|" + scene.robot.base_link + "|" + scene.robot.end_effector_link + "|";
+  robot =
+      ToHex(Fnv1a64(urdf_bytes)) + "|" + scene.robot.base_link + "|" + scene.robot.end_effector_link + "|";
   AppendPose(robot, scene.robot.base_pose);
   for (double q : scene.robot.start_joints) AppendCanonical(robot, q);
   source = scene.source.container->content_hash() + "|";
@@ -142,6 +143,9 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   Json theta = Json::array(), vol = Json::array(), v_out = Json::array(), area = Json::array(),
        landing = Json::array();
   Json poured = Json::array();
+  // Each pouring step's stream: it leaves at exit with velocity and falls for time (the arc
+  // C(s) = exit + velocity s + g s^2 / 2, s in [0, time]); null where the step pours nothing.
+  Json exits = Json::array(), velocities = Json::array(), flight = Json::array();
   for (std::size_t i = 0; i < ev.q.size(); ++i) {
     const auto& r = ev.rollout[i];
     theta.push_back(ev.tilt[i].theta);
@@ -152,8 +156,14 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
     const auto& st = ev.streams[i];
     if (i > 0 && r.poured > 0) {
       landing.push_back(Json::array({st.landing.x(), st.landing.y(), st.landing.z()}));
+      exits.push_back(Json::array({st.exit.x(), st.exit.y(), st.exit.z()}));
+      velocities.push_back(Json::array({st.velocity.x(), st.velocity.y(), st.velocity.z()}));
+      flight.push_back(st.time);
     } else {
       landing.push_back(nullptr);
+      exits.push_back(nullptr);
+      velocities.push_back(nullptr);
+      flight.push_back(nullptr);
     }
   }
   pred["theta_rad"] = theta;
@@ -162,6 +172,9 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   pred["area_m2"] = area;
   pred["step_poured_m3"] = poured;
   pred["landing_m"] = landing;
+  pred["stream_exit_m"] = exits;
+  pred["stream_velocity_m_s"] = velocities;
+  pred["stream_time_s"] = flight;
   pred["poured_m3"] = ev.poured_m3;
   pred["into_target_m3"] = ev.into_target_m3;
   // The hold after the motion: the cup held at its last pose for hold_after_s.
@@ -191,7 +204,8 @@ Json PlanToJson(const planner::PlanProblem& problem, const planner::PlanResult& 
   for (const auto& so : result.seeds) {
     Json seed_violated = Json::array();
     for (const auto& v : so.summary.violated)
-      seed_violated.push_back({{"what", v.what}, {"kind", planner::ToString(v.kind)}, {"violation_m", v.violation}});
+      seed_violated.push_back(
+          {{"what", v.what}, {"kind", planner::ToString(v.kind)}, {"violation_m", v.violation}});
     seeds.push_back({{"seed", so.name},
                      {"status", so.skipped ? "not_needed" : planner::ToString(so.summary.status)},
                      {"iterations", so.summary.iterations.size()},
@@ -331,9 +345,12 @@ LoadedPlan ParsePlan(const nlohmann::ordered_json& j, const std::string& where) 
         p.predicted_times_s.push_back(p.times_s[i]);
         p.predicted_volume_m3.push_back(number(v[i], "predicted.volume_m3"));
       }
-      if (pr.contains("theta_rad") && pr["theta_rad"].is_array() && pr["theta_rad"].size() == p.times_s.size())
-        for (const auto& t : pr["theta_rad"]) p.predicted_theta_rad.push_back(number(t, "predicted.theta_rad"));
-      if (pr.contains("landing_m") && pr["landing_m"].is_array() && pr["landing_m"].size() == p.times_s.size()) {
+      if (pr.contains("theta_rad") && pr["theta_rad"].is_array() &&
+          pr["theta_rad"].size() == p.times_s.size())
+        for (const auto& t : pr["theta_rad"])
+          p.predicted_theta_rad.push_back(number(t, "predicted.theta_rad"));
+      if (pr.contains("landing_m") && pr["landing_m"].is_array() &&
+          pr["landing_m"].size() == p.times_s.size()) {
         for (const auto& l : pr["landing_m"]) {
           Eigen::Vector3d x = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
           if (l.is_array() && l.size() == 3)
@@ -343,12 +360,14 @@ LoadedPlan ParsePlan(const nlohmann::ordered_json& j, const std::string& where) 
       }
       if (pr.contains("after_motion")) {
         const Json& h = pr["after_motion"];
-        if (!h.is_object() || !h.contains("times_s") || !h.contains("volume_m3") || !h["times_s"].is_array() ||
-            !h["volume_m3"].is_array() || h["times_s"].size() != h["volume_m3"].size())
+        if (!h.is_object() || !h.contains("times_s") || !h.contains("volume_m3") ||
+            !h["times_s"].is_array() || !h["volume_m3"].is_array() ||
+            h["times_s"].size() != h["volume_m3"].size())
           fail("predicted.after_motion", "expected times_s and volume_m3 of equal sizes");
         for (std::size_t i = 0; i < h["times_s"].size(); ++i) {
           const double t = number(h["times_s"][i], "predicted.after_motion.times_s");
-          if (!(t > p.predicted_times_s.back())) fail("predicted.after_motion.times_s", "expected increasing times");
+          if (!(t > p.predicted_times_s.back()))
+            fail("predicted.after_motion.times_s", "expected increasing times");
           p.predicted_times_s.push_back(t);
           p.predicted_volume_m3.push_back(number(h["volume_m3"][i], "predicted.after_motion.volume_m3"));
         }

@@ -21,7 +21,8 @@ std::string Figure(const std::string& svg, const std::string& caption) {
 }  // namespace
 
 std::string ValidationHtmlReport(const Scene& scene, const LoadedPlan& plan, const ValidationReport& r,
-                                 double planning_seconds) {
+                                 double planning_seconds, const std::string& viewer_link,
+                                 const std::string& viewer_note) {
   std::string figures;
   // The cup's tilt: the plan's waypoints and the replay's samples.
   {
@@ -42,7 +43,8 @@ std::string ValidationHtmlReport(const Scene& scene, const LoadedPlan& plan, con
   // Volume in the cup, predicted and simulated, and what reached the target.
   {
     LinePlot p{"Liquid in the cup and in the target", "t [s]", "share of the liquid", {}};
-    PlotSeries sim{"in the cup, simulated", {}, {}, false}, pred{"in the cup, predicted (reduced model)", {}, {}, false},
+    PlotSeries sim{"in the cup, simulated", {}, {}, false},
+        pred{"in the cup, predicted (reduced model)", {}, {}, false},
         target{"in the target, simulated", {}, {}, false};
     for (const auto& s : r.series) {
       sim.x.push_back(s.t);
@@ -94,12 +96,14 @@ std::string ValidationHtmlReport(const Scene& scene, const LoadedPlan& plan, con
       m.y.push_back(plan.iteration_merit[i] > 0 ? std::log10(plan.iteration_merit[i]) : std::nan(""));
     }
     p.series.push_back(m);
-    figures += Figure(RenderLinePlotSvg(p), "The planner's merit (cost plus penalised violation) per SQP iteration.");
+    figures += Figure(RenderLinePlotSvg(p),
+                      "The planner's merit (cost plus penalised violation) per SQP iteration.");
   }
   std::string spill;
   for (const auto& s : r.spilled) {
     char row[200];
-    std::snprintf(row, sizeof row, "<tr><td>%s</td><td>%.2f %%</td></tr>", XmlEscape(s.where).c_str(), 100 * s.fraction);
+    std::snprintf(row, sizeof row, "<tr><td>%s</td><td>%.2f %%</td></tr>", XmlEscape(s.where).c_str(),
+                  100 * s.fraction);
     spill += row;
   }
   char head[2048];
@@ -114,18 +118,28 @@ std::string ValidationHtmlReport(const Scene& scene, const LoadedPlan& plan, con
                 "<tr><th>validation</th><td>%.1f s (%d particles, dx %.1f mm, %.2f s simulated)</td></tr>"
                 "</table>",
                 100 * r.fraction_in_target, 100 * r.fraction_spilled, 100 * r.fraction_in_source,
-                100 * r.fraction_in_flight, 100 * r.predicted_in_target, planning_seconds, r.validation_seconds,
-                r.particles_total, r.dx_m * 1e3, r.simulated_seconds);
+                100 * r.fraction_in_flight, 100 * r.predicted_in_target, planning_seconds,
+                r.validation_seconds, r.particles_total, r.dx_m * 1e3, r.simulated_seconds);
   std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pourplan: " + XmlEscape(scene.name) +
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pourplan: " +
+      XmlEscape(scene.name) +
       "</title>\n<style>body{font-family:sans-serif;max-width:980px;margin:2em auto;color:#222}"
       "table{border-collapse:collapse;margin:1em 0}th,td{padding:4px 10px;border-bottom:1px solid #ddd;"
-      "text-align:left}figure{margin:1.5em 0}figcaption{color:#555;font-size:90%}svg{max-width:100%;height:auto}"
+      "text-align:left}figure{margin:1.5em "
+      "0}figcaption{color:#555;font-size:90%}svg{max-width:100%;height:auto}"
       "</style></head><body>\n<h1>Pour plan for scene '" +
-      XmlEscape(scene.name) + "', validated in the full simulator</h1>\n" + head;
+      XmlEscape(scene.name) + "', validated in the full simulator</h1>\n";
+  if (!viewer_link.empty())
+    html += "<p><a href=\"" + XmlEscape(viewer_link) +
+            "\"><b>Watch the pour in the web viewer</b></a>: the arm, the cup's stream and the simulated "
+            "particles over time.</p>\n";
+  else if (!viewer_note.empty())
+    html += "<p>" + XmlEscape(viewer_note) + "</p>\n";
+  html += head;
   if (!spill.empty()) html += "<h2>Where the spilled liquid went</h2><table>" + spill + "</table>\n";
-  html += figures + "<p>Made by <code>pourplan</code>; the numbers are in the validation report (JSON, "
-                    "pourplan.validation/1, docs/validation.md).</p>\n</body></html>\n";
+  html += figures +
+          "<p>Made by <code>pourplan</code>; the numbers are in the validation report (JSON, "
+          "pourplan.validation/1, docs/validation.md).</p>\n</body></html>\n";
   return html;
 }
 

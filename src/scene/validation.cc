@@ -16,6 +16,7 @@
 #include "pourplan/planner/trajectory.h"
 #include "pourplan/robot/kinematics.h"
 #include "pourplan/scene/fluid_world.h"
+#include "pourplan/scene/particle_frames.h"
 #include "pourplan/scene/scene_world.h"
 
 namespace pourplan::scene {
@@ -112,6 +113,9 @@ void ValidationOptions::Validate() const {
   if (!(record_interval_s >= 0.001 && record_interval_s <= 1))
     BadOption("record_interval_s", "an interval in [0.001, 1] s", record_interval_s);
   if (!(fps > 0 && fps <= 1000)) BadOption("fps", "a frame rate in (0, 1000]", fps);
+  if (!(view_fps > 0 && view_fps <= 100)) BadOption("view_fps", "a frame rate in (0, 100]", view_fps);
+  if (!(view_particles >= 1 && view_particles <= 1000000))
+    BadOption("view_particles", "a particle count in [1, 1000000]", view_particles);
 }
 
 void CheckPlanMatchesScene(const Scene& scene, const LoadedPlan& plan, const std::string& plan_file) {
@@ -249,8 +253,39 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
     std::snprintf(name, sizeof(name), "particles_%05d.vtk", frame++);
     fluid::WriteParticlesVtk(sim, options.frames_dir / name);
   };
+  // The viewer's packed frames: every stride-th particle, classified as the report counts them.
+  ParticleFrames packed;
+  packed.box = sim.domain();
+  packed.particles_total = static_cast<int>(n);
+  packed.stride =
+      std::max<int>(1, static_cast<int>((n + static_cast<std::size_t>(options.view_particles) - 1) /
+                                        static_cast<std::size_t>(options.view_particles)));
+  packed.particle_count = static_cast<int>((n + static_cast<std::size_t>(packed.stride) - 1) /
+                                           static_cast<std::size_t>(packed.stride));
+  packed.dx_m = options.dx_m;
+  double next_packed = 0.0;
+  auto pack_frame = [&] {
+    if (options.view_frames_file.empty() || sim.time() < next_packed - 1e-9) return;
+    std::vector<Eigen::Vector3d> at;
+    std::vector<ParticleClass> cls;
+    at.reserve(static_cast<std::size_t>(packed.particle_count));
+    cls.reserve(static_cast<std::size_t>(packed.particle_count));
+    for (std::size_t i = 0; i < n; i += static_cast<std::size_t>(packed.stride)) {
+      at.push_back(sim.positions()[i]);
+      const int c = classify.Classify(i, sim.time());
+      cls.push_back(c == 0   ? ParticleClass::kSource
+                    : c == 1 ? ParticleClass::kTarget
+                    : c == 3 ? ParticleClass::kAirborne
+                             : ParticleClass::kSpilled);
+    }
+    packed.AddFrame(sim.time(), at, cls);
+    while (next_packed <= sim.time() + 1e-9) next_packed += 1.0 / options.view_fps;
+  };
   if (!options.frames_dir.empty()) EnsureDirectory(options.frames_dir);
+  if (!options.view_frames_file.empty() && !options.view_frames_file.parent_path().empty())
+    EnsureDirectory(options.view_frames_file.parent_path());
   write_frame();
+  pack_frame();
   record(sim.Count());
   double next_record = options.record_interval_s, next_frame = 1.0 / options.fps;
   const double settle_end = r.motion_seconds + options.settle_s;
@@ -282,6 +317,7 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
       write_frame();
       next_frame += 1.0 / options.fps;
     }
+    pack_frame();
     if (sim.time() >= next_record - 1e-9) {
       record(step.counts);
       next_record += options.record_interval_s;
@@ -301,6 +337,11 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   if (r.series.back().t < sim.time() - 1e-12) record(sim.Count());
   r.simulated_seconds = sim.time();
   r.frames = frame;
+  if (!options.view_frames_file.empty()) {
+    r.view_frames_file = options.view_frames_file;
+    r.view_frames = packed.frame_count();
+    WriteParticleFrames(r.view_frames_file, packed);
+  }
 
   // Where the liquid is at the end.
   std::map<int, int> by_class;
@@ -404,6 +445,10 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file,
   for (const auto& p : r.landing_xy) landing.push_back({p.x(), p.y()});
   j["landing"] = {{"stride", r.landing_stride}, {"xy_m", landing}};
   j["frames"] = r.frames;
+  if (!r.view_frames_file.empty()) {
+    j["particle_frames"] = r.view_frames_file.string();
+    j["particle_frames_count"] = r.view_frames;
+  }
   return j;
 }
 

@@ -13,3 +13,13 @@ add_test(NAME slow_bench_row_afar_cylinder_water
          COMMAND sh -c "'$<TARGET_FILE:pourplan>' plan '${POURPLAN_DATA_DIR}/scenes/bench/afar_cylinder_water.yaml' -o slow_row_plan.json && '$<TARGET_FILE:pourplan>' validate '${POURPLAN_DATA_DIR}/scenes/bench/afar_cylinder_water.yaml' slow_row_plan.json -o slow_row_report.json --min-quality 0.97"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(slow_bench_row_afar_cylinder_water PROPERTIES LABELS "slow;integration" TIMEOUT 900)
+
+# The web viewer in a real headless browser (Debian's chromium through playwright-core): the
+# page from file://, the canvas, the slider, the plots, broken frame files. Needs the viewer's
+# bundle and node_modules (make viewer) and /usr/bin/chromium (make deps-browser); the
+# screenshot is left in the build folder.
+add_test(NAME viewer_browser_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_browser_test.sh $<TARGET_FILE:pourplan> ${POURPLAN_DATA_DIR}
+                 ${CMAKE_SOURCE_DIR}/viewer ${CMAKE_BINARY_DIR}/viewer-screenshot.png
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(viewer_browser_test PROPERTIES LABELS "integration;browser" TIMEOUT 300)

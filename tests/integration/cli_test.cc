@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -59,6 +61,25 @@ class CliTest : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+// A stand-in for the viewer's bundle (viewer/dist, built by npm): the CLI copies whatever it holds.
+fs::path FakeViewerBundle(const fs::path& dir) {
+  fs::create_directories(dir / "bundle");
+  std::ofstream(dir / "bundle" / "index.html")
+      << "<!DOCTYPE html>\n<meta name=\"generator\" content=\"pourplan view\">\n<script "
+         "src=\"viewer.js\"></script>\n";
+  std::ofstream(dir / "bundle" / "viewer.js") << "// stand-in\n";
+  std::ofstream(dir / "bundle" / "viewer.css") << "/* stand-in */\n";
+  return dir / "bundle";
+}
+
+// data/view.js without its "window.POURPLAN_VIEW = " and ";".
+nlohmann::json ViewData(const std::string& js) {
+  const std::string prefix = "window.POURPLAN_VIEW = ";
+  EXPECT_EQ(js.rfind(prefix, 0), 0u);
+  const std::size_t end = js.rfind(';');
+  return nlohmann::json::parse(js.substr(prefix.size(), end - prefix.size()));
+}
 
 TEST_F(CliTest, QueryPrintsTheContractKeys) {
   const CliRun r = Pourplan("tables query cylinder --theta-deg 90 --volume-ml 300");
@@ -185,8 +206,8 @@ TEST_F(CliTest, OutputsAreCheckedBeforeAnyWorkAndOnlyRegularFilesAreWritten) {
 }
 
 TEST_F(CliTest, EverySubcommandAnswersHelp) {
-  for (const char* sub : {"tables", "demo", "robot", "simulate", "plan", "validate", "bench", "bench paper",
-                          "identify", "model check"}) {
+  for (const char* sub : {"tables", "demo", "robot", "simulate", "plan", "validate", "view", "bench",
+                          "bench paper", "identify", "model check"}) {
     const CliRun h = Pourplan(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub;
@@ -207,7 +228,7 @@ TEST_F(CliTest, AnUnknownCommandIsNamedWithTheChoices) {
   EXPECT_EQ(top.code, 2);
   EXPECT_EQ(top.err,
             "pourplan: error: pourplan: unknown command 'frobnicate', expected one of: tables, demo, robot, "
-            "simulate, plan, validate, bench, model, identify (see --help)\n");
+            "simulate, plan, validate, view, bench, model, identify (see --help)\n");
   const CliRun sub = Pourplan("tables frob");
   EXPECT_EQ(sub.code, 2);
   EXPECT_EQ(sub.err,
@@ -562,7 +583,9 @@ TEST_F(CliTest, ValidateBadInput) {
 
 TEST_F(CliTest, DemoPlansAndValidatesOnTheBuiltinScene) {
   // A coarse grid keeps the test short; `make run` uses the scene's own dx.
+  setenv("POURPLAN_VIEWER_DIR", FakeViewerBundle(dir_).c_str(), 1);
   const CliRun r = Pourplan("demo --out demo --dx 0.012");
+  unsetenv("POURPLAN_VIEWER_DIR");
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("scene 'demo'"), std::string::npos);
   for (const char* file :
@@ -582,10 +605,155 @@ TEST_F(CliTest, DemoPlansAndValidatesOnTheBuiltinScene) {
   EXPECT_GE(static_cast<int>(std::count(html.begin(), html.end(), '\n')), 10);
   EXPECT_NE(html.find("SQP merit per iteration"), std::string::npos);
   EXPECT_NE(html.find("Where the liquid enters the target"), std::string::npos);
+  // The report links to the web viewer's folder the demo wrote beside it, particles included.
+  EXPECT_NE(html.find("<a href=\"view/index.html\">"), std::string::npos);
+  for (const char* file : {"view/index.html", "view/viewer.js", "view/data/view.js", "view/data/frames.js"})
+    EXPECT_TRUE(fs::exists(dir_ / "demo" / file)) << file;
   EXPECT_NE(r.out.find("planning "), std::string::npos);
   const CliRun bad = Pourplan("demo --out demo2 --dx -1");
   EXPECT_EQ(bad.code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "demo2"));
+}
+
+TEST_F(CliTest, ViewWritesAFolderTheViewerOpensFromDisk) {
+  setenv("POURPLAN_VIEWER_DIR", FakeViewerBundle(dir_).c_str(), 1);
+  const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
+  CliRun r = Pourplan("plan '" + scene + "' -o plan.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = Pourplan(
+      "validate '" + scene +
+      "' plan.json -o report.json --dx 0.02 --settle-seconds 0.2 --max-settle-seconds 0.2 --out frames "
+      "--fps 1 --view-fps 5 --view-particles 100");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "frames" / "particles.frames"));
+  const auto report = nlohmann::json::parse(Slurp(dir_ / "report.json"));
+  EXPECT_EQ(report["particle_frames"], "frames/particles.frames");
+  // 5 frames per simulated second, from t = 0.
+  const double simulated = report["simulated_seconds"].get<double>();
+  EXPECT_NEAR(report["particle_frames_count"].get<double>(), 1 + std::floor(5 * simulated + 1e-6), 1.0);
+
+  r = Pourplan("view plan.json report.json -o v");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("pourplan view: wrote v"), std::string::npos) << r.out;
+  for (const char* f : {"index.html", "viewer.js", "viewer.css", "data/view.js", "data/frames.js"})
+    EXPECT_TRUE(fs::exists(dir_ / "v" / f)) << f;
+  const auto plan = nlohmann::json::parse(Slurp(dir_ / "plan.json"));
+  const auto view = ViewData(Slurp(dir_ / "v" / "data" / "view.js"));
+  EXPECT_EQ(view["format"], "pourplan.view/1");
+  EXPECT_EQ(view["frames_script"], "data/frames.js");
+  std::map<std::string, int> kinds;
+  const std::size_t samples = view["times_s"].size();
+  EXPECT_GE(samples, static_cast<std::size_t>(30 * plan["duration_s"].get<double>()));
+  for (const auto& b : view["bodies"]) {
+    ++kinds[b["kind"].get<std::string>()];
+    EXPECT_FALSE(b["shapes"].empty()) << b["name"];
+    if (b.contains("poses")) {
+      EXPECT_EQ(b["poses"].size(), samples) << b["name"];
+    }
+  }
+  EXPECT_EQ(kinds["source"], 1);
+  EXPECT_EQ(kinds["target"], 1);
+  EXPECT_EQ(kinds["table"], 1);
+  EXPECT_GE(kinds["obstacle"], 1);
+  EXPECT_GE(kinds["link"], 5);
+  // The source's pose at the last sample is the plan's last container pose (forward
+  // kinematics of the same waypoints).
+  for (const auto& b : view["bodies"]) {
+    if (b["kind"] != "source") continue;
+    const auto& last = b["poses"].back();
+    const auto& planned = plan["container_poses"].back();
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(last[static_cast<std::size_t>(a)].get<double>(),
+                  planned[static_cast<std::size_t>(a)].get<double>(), 1e-4);
+  }
+  EXPECT_EQ(view["plan"]["theta_rad"].size(), plan["predicted"]["theta_rad"].size());
+  EXPECT_DOUBLE_EQ(view["plan"]["theta_rad"][10].get<double>(),
+                   plan["predicted"]["theta_rad"][10].get<double>());
+  EXPECT_EQ(view["plan"]["iterations"]["merit"].size(), plan["iterations"].size());
+  ASSERT_FALSE(view["plan"]["streams"].empty());
+  // Each stream arc ends where the plan says its stream lands.
+  for (const auto& s : view["plan"]["streams"]) {
+    const auto& landing = plan["predicted"]["landing_m"][s["waypoint"].get<std::size_t>()];
+    ASSERT_TRUE(landing.is_array());
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(s["points"].back()[static_cast<std::size_t>(a)].get<double>(),
+                  landing[static_cast<std::size_t>(a)].get<double>(), 1e-4);
+  }
+  EXPECT_DOUBLE_EQ(view["validation"]["quality"].get<double>(), report["quality"].get<double>());
+  EXPECT_EQ(view["validation"]["series"]["times_s"].size(), report["series"]["times_s"].size());
+  const std::string frames = Slurp(dir_ / "v" / "data" / "frames.js");
+  EXPECT_EQ(frames.rfind("window.POURPLAN_FRAMES = \"UFBGUkFN", 0), 0u);  // base64 of "PPFRAMES"
+
+  // Without a report: the plan alone, and the frames file of the earlier view is gone.
+  r = Pourplan("view plan.json -o v");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto alone = ViewData(Slurp(dir_ / "v" / "data" / "view.js"));
+  EXPECT_TRUE(alone["validation"].is_null());
+  EXPECT_TRUE(alone["frames_script"].is_null());
+  EXPECT_FALSE(fs::exists(dir_ / "v" / "data" / "frames.js"));
+  // The default folder: beside the plan, named after it.
+  r = Pourplan("view plan.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "plan_view" / "index.html"));
+
+  // --serve answers GET for the folder's files, and nothing outside it.
+  const std::string port = std::to_string(20000 + getpid() % 20000);
+  const std::string serve =
+      "cd '" + dir_.string() + "' && ('" POURPLAN_BINARY "' view plan.json -o v --serve --port " + port +
+      " > serve.log 2>&1 & pid=$!; sleep 1.5; for p in / /data/view.js /../plan.json /nope; do "
+      "exec 3<>/dev/tcp/127.0.0.1/" +
+      port +
+      "; printf 'GET %s HTTP/1.0\\r\\n\\r\\n' $p >&3; "
+      "head -n 1 <&3; exec 3<&-; done; kill -INT $pid; wait $pid; echo exit $?) > http.txt 2>&1";
+  std::ofstream(dir_ / "serve.sh") << serve << "\n";
+  std::system(("bash '" + (dir_ / "serve.sh").string() + "'").c_str());
+  const std::string http = Slurp(dir_ / "http.txt");
+  EXPECT_NE(
+      http.find("HTTP/1.0 200 OK\r\nHTTP/1.0 200 OK\r\nHTTP/1.0 400 Bad Request\r\nHTTP/1.0 404 Not Found"),
+      std::string::npos)
+      << http;
+  EXPECT_NE(http.find("exit 130"), std::string::npos) << http;
+  unsetenv("POURPLAN_VIEWER_DIR");
+}
+
+TEST_F(CliTest, ViewBadInput) {
+  setenv("POURPLAN_VIEWER_DIR", FakeViewerBundle(dir_).c_str(), 1);
+  const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
+  ASSERT_EQ(Pourplan("plan '" + scene + "' -o plan.json").code, 0);
+  auto refused = [&](const std::string& args, const std::string& message, int code = 2) {
+    const CliRun r = Pourplan("view " + args);
+    EXPECT_EQ(r.code, code) << args << "\n" << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  };
+  refused("missing.json -o v", "missing.json: file not found");
+  Write("notjson.json", "{ nope");
+  refused("notjson.json -o v", "notjson.json: expected a JSON plan");
+  refused("plan.json plan.json -o v", "plan.json: format: expected \"pourplan.validation/1\"");
+  refused("plan.json -o v --frames x.frames", "--frames: expected a validation report beside it");
+  refused("plan.json -o v --scene '" + std::string(POURPLAN_DATA_DIR) + "/scenes/bench/afar_oval_water.yaml'",
+          "plan.json");
+  // A report whose frames file is not one.
+  ASSERT_EQ(Pourplan("validate '" + scene +
+                     "' plan.json -o report.json --dx 0.02 --settle-seconds 0 "
+                     "--max-settle-seconds 0")
+                .code,
+            0);
+  Write("bad.frames", "PPFRAMES\x02");
+  refused("plan.json report.json -o v --frames bad.frames", "bad.frames: expected a particle frames file");
+  refused("plan.json report.json -o v --frames none.frames", "--frames: 'none.frames' is not found");
+  // A folder holding someone else's page is not written into.
+  fs::create_directories(dir_ / "site");
+  Write("site/index.html", "<html>mine</html>");
+  refused("plan.json -o site", "site/index.html that is not a pourplan viewer page");
+  EXPECT_EQ(Slurp(dir_ / "site" / "index.html"), "<html>mine</html>");
+  EXPECT_FALSE(fs::exists(dir_ / "site" / "data"));
+  refused("plan.json -o v --serve --port 0", "--port: expected a port in [1, 65535], found 0");
+  // No bundle: the command says how to build it.
+  setenv("POURPLAN_VIEWER_DIR", (dir_ / "nothing").c_str(), 1);
+  refused("plan.json -o v", "the web viewer is not built", 1);
+  EXPECT_FALSE(fs::exists(dir_ / "v"));
+  unsetenv("POURPLAN_VIEWER_DIR");
 }
 
 TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {

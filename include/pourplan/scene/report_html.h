@@ -13,8 +13,10 @@
 namespace pourplan::scene {
 
 /// The page's text (self-contained: inline SVG, no scripts, no downloads).
-/// `planning_seconds` is shown as given (the plan's own time).
+/// `planning_seconds` is shown as given (the plan's own time). `viewer_link`: the web viewer's
+/// page relative to the report (empty: none), linked near the top, or `viewer_note` in its place.
 std::string ValidationHtmlReport(const Scene& scene, const LoadedPlan& plan, const ValidationReport& report,
-                                 double planning_seconds);
+                                 double planning_seconds, const std::string& viewer_link = "",
+                                 const std::string& viewer_note = "");
 
 }  // namespace pourplan::scene

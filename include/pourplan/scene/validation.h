@@ -39,6 +39,11 @@ struct ValidationOptions {
   /// Folder for VTK particle frames at `fps` (empty: none).
   std::filesystem::path frames_dir;
   double fps = 30.0;
+  /// The viewer's packed frames (pourplan.frames/1: at most `view_particles` particles at
+  /// `view_fps`), written at the end, also when the run stops early (empty: none).
+  std::filesystem::path view_frames_file;
+  double view_fps = 10.0;     ///< packed frames per simulated second, in (0, 100]
+  int view_particles = 3000;  ///< at most this many particles per packed frame, in [1, 1e6]
   /// Throws InputError naming the field.
   void Validate() const;
 };
@@ -96,6 +101,9 @@ struct ValidationReport {
   double simulated_seconds = 0.0;   ///< simulated time [s]
   double validation_seconds = 0.0;  ///< wall time [s], setup included
   int steps = 0, pressure_unconverged_steps = 0, frames = 0;
+  /// The packed frames file written (empty: none) and its frame count.
+  std::filesystem::path view_frames_file;
+  int view_frames = 0;
   double max_volume_drift = 0.0;
   Eigen::AlignedBox3d domain;
   /// Wall time by stage [s]: the simulator's advection, solids, transfers and pressure, and
