@@ -1,5 +1,6 @@
 #include "pourplan/scene/view_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -290,6 +291,20 @@ Json BuildViewData(const Scene& scene, const Json& plan_json, const LoadedPlan& 
   }
   j["bodies"] = bodies;
   j["plan"] = PlanSection(plan_json, plan, plan_where);
+  if (plan.predicted_theta_rad.size() != plan.times_s.size()) {
+    // A plan file without its predicted series: the cup's tilt at each waypoint by forward
+    // kinematics (the angle between its axis and the world's z).
+    const int ee = arm.LinkIndex(scene.robot.end_effector_link);
+    const Eigen::Isometry3d grasp = scene.source.grasp.ToIsometry();
+    Json theta = Json::array();
+    for (const Eigen::VectorXd& q : plan.positions_rad) {
+      robot::KinematicsData k;
+      robot::ForwardKinematics(arm, q, k, base);
+      const double cz = (k.link_poses[static_cast<std::size_t>(ee)] * grasp).linear()(2, 2);
+      theta.push_back(std::acos(std::clamp(cz, -1.0, 1.0)));
+    }
+    j["plan"]["theta_rad"] = theta;
+  }
   j["validation"] = report.is_null() ? Json(nullptr) : ValidationSection(report, report_where);
   return j;
 }

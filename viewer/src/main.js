@@ -83,18 +83,18 @@ function start(data) {
   document.getElementById('subtitle').textContent = sub.join(' · ');
 
   // The predicted streams: the current waypoint's arc bright, every landing point faint.
-  const arcMaterial = new THREE.LineBasicMaterial({ color: 0x1060ff });
+  const arcMaterial = new THREE.LineBasicMaterial({ color: 0x7b2cbf });
   const arc = new THREE.Line(new THREE.BufferGeometry(), arcMaterial);
   arc.frustumCulled = false;
   scene.add(arc);
   const landingMarker = new THREE.Mesh(new THREE.SphereGeometry(0.006, 16, 12),
-                                       new THREE.MeshBasicMaterial({ color: 0xff2060 }));
+                                       new THREE.MeshBasicMaterial({ color: 0xffa000 }));
   scene.add(landingMarker);
   const landings = plan.landing_m.filter((p) => p);
   if (landings.length > 0) {
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.Float32BufferAttribute(landings.flat(), 3));
-    scene.add(new THREE.Points(g, new THREE.PointsMaterial({ color: 0xff2060, size: 0.004, transparent: true, opacity: 0.5 })));
+    scene.add(new THREE.Points(g, new THREE.PointsMaterial({ color: 0xffa000, size: 0.004, transparent: true, opacity: 0.5 })));
   }
   const streamByWaypoint = new Map(plan.streams.map((s) => [s.waypoint, s]));
   const waypointDt = plan.waypoint_times_s.length > 1 ? plan.waypoint_times_s[1] - plan.waypoint_times_s[0] : 1;
@@ -119,11 +119,11 @@ function start(data) {
     scene.add(points);
   }
 
-  // The camera on the pour: the cup's whole path, the target and the obstacles (the arm may
-  // reach out of the picture; the orbit camera brings it in).
+  // The camera on the pour: the cup's whole path and the target (the arm and the obstacles may
+  // reach out of the picture; the orbit camera brings them in).
   const box = new THREE.Box3();
   for (const b of bodies) {
-    if (b.body.kind === 'table' || b.body.kind === 'link') continue;
+    if (b.body.kind !== 'source' && b.body.kind !== 'target') continue;
     if (b.body.poses) poseAt(b.body, times, 0, b.group);
     box.expandByObject(b.group);
     if (b.body.kind === 'source')
@@ -131,8 +131,8 @@ function start(data) {
   }
   const center = box.getCenter(new THREE.Vector3());
   const radius = Math.max(0.12, box.getSize(new THREE.Vector3()).length() / 2);
-  const distance = (1.15 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
-  camera.position.copy(center).add(new THREE.Vector3(0.55, -0.75, 0.45).normalize().multiplyScalar(distance));
+  const distance = (1.1 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
+  camera.position.copy(center).add(new THREE.Vector3(0.5, -0.8, 0.4).normalize().multiplyScalar(distance));
   const controls = new OrbitControls(camera, canvas);
   controls.target.copy(center);
   controls.update();
