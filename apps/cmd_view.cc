@@ -7,6 +7,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "interrupt.h"
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
+#include "pourplan/common/format.h"
 #include "pourplan/scene/particle_frames.h"
 #include "pourplan/scene/plan_file.h"
 #include "pourplan/scene/scene.h"
@@ -119,6 +121,13 @@ int RunView(const ViewArgs& a) {
   std::string frames_file = a.frames;
   if (!a.report.empty()) {
     report = ReadJson(a.report, "validation report");
+    // A report of another plan would put its particles beside this plan's arm.
+    if (report.is_object() && report.contains("motion_seconds") && report["motion_seconds"].is_number() &&
+        std::abs(report["motion_seconds"].get<double>() - plan.times_s.back()) > 1e-6)
+      throw InputError(a.report + ": motion_seconds: expected the plan's duration " +
+                       FormatNumber(plan.times_s.back()) + " s, found " +
+                       FormatNumber(report["motion_seconds"].get<double>()) +
+                       " s (a report of another plan?)");
     if (frames_file.empty() && report.is_object() && report.contains("particle_frames") &&
         report["particle_frames"].is_string())
       frames_file = Resolve(report["particle_frames"].get<std::string>(), a.report).string();

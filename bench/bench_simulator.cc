@@ -1,9 +1,10 @@
 // The simulator's convergence benchmark (issue: full simulator): a 300 ml cylinder pour,
 // tilted 0 -> 120 deg about the lip over 3 s and held 1 s, into the built-in bowl below the
-// lip, at several cell sizes (and, as a measured lever, a larger CFL number). Reports steps,
-// ms per step, each stage's share of the step's wall time, the mean pressure iterations, wall
-// time, and the final fractions (left in the cup, in the bowl, elsewhere).
-// Run: make bench-sim (writes bench/results/simulator.json). Slow: about ten minutes.
+// lip, at several cell sizes (and, as measured levers, a larger CFL number and reflected
+// steps). Reports steps, ms per step, each stage's share of the step's wall time, the mean
+// pressure iterations, wall time, and the final fractions (left in the cup, in the bowl,
+// elsewhere). Run: make bench-sim (writes bench/results/simulator.json). Slow: about 14
+// minutes.
 
 #include <benchmark/benchmark.h>
 
@@ -20,6 +21,7 @@ using namespace pourplan;
 void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
   const double cfl = static_cast<double>(state.range(1)) * 0.1;
+  const bool reflection = state.range(2) != 0;
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
   const geometry::Container bowl = scene::LoadContainerArgument("bowl");
   for (auto _ : state) {
@@ -35,6 +37,7 @@ void BM_CylinderPour(benchmark::State& state) {
     fluid::SimulatorOptions o;
     o.dx = dx;
     o.cfl = cfl;
+    o.reflection = reflection;
     fluid::Simulator sim(o, domain, std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory),
                          target, {});
     const double seeded = sim.FillSource(300e-6);
@@ -55,6 +58,7 @@ void BM_CylinderPour(benchmark::State& state) {
       correct += r.seconds_correct;
     }
     state.counters["cfl"] = cfl;
+    state.counters["reflection"] = reflection;
     state.counters["steps"] = steps;
     state.counters["particles"] = r.counts.total;
     state.counters["seeded_ml"] = seeded * 1e6;
@@ -73,15 +77,18 @@ void BM_CylinderPour(benchmark::State& state) {
     state.counters["in_solid"] = r.counts.in_solid;
   }
 }
-// dx in units of 0.1 mm (5, 4 and 2.5 mm; the last takes minutes) and the CFL number in
-// tenths: the default 1, then 3 at 5 and 2.5 mm (a lever measured, not the default:
+// dx in units of 0.1 mm (5, 4 and 2.5 mm; the last takes minutes), the CFL number in
+// tenths and advection-reflection (0/1): the default (CFL 1, plain steps), then CFL 3 with
+// plain and with reflected steps at 5 and 2.5 mm (levers measured, not the default:
 // docs/fluid.md).
 BENCHMARK(BM_CylinderPour)
-    ->Args({50, 10})
-    ->Args({40, 10})
-    ->Args({25, 10})
-    ->Args({50, 30})
-    ->Args({25, 30})
+    ->Args({50, 10, 0})
+    ->Args({40, 10, 0})
+    ->Args({25, 10, 0})
+    ->Args({50, 30, 0})
+    ->Args({25, 30, 0})
+    ->Args({50, 30, 1})
+    ->Args({25, 30, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -1248,6 +1248,36 @@ struct Simulator::Impl {
         grid.face[a][closed_faces[a][q]] = constrained[a][q];
   }
 
+  // Reflection between the half steps: the particles take the reflected field
+  // u_r = 2 u - u~ (u~ the transferred field, u its projection: the pressure's increment
+  // applied twice) as their transfer would take u; closed faces keep u (the wall's own
+  // velocity). The advection that follows moves them through u.
+  void ReflectToParticles() {
+    grid_v.resize(x.size());
+    grid_v_ready = true;
+    for (int a = 0; a < 3; ++a)
+      for (std::size_t f : closed_faces[a]) grid.face_old[a][f] = grid.face[a][f];
+    const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
+    const double alpha = options.flip_ratio;
+    tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
+      if (!alive[p]) return;
+      Eigen::Vector3d u, old;
+      for (int a = 0; a < 3; ++a)
+        grid.InterpolatePair(grid.face[a], grid.face_old[a], a, x[p], &u[a], &old[a]);
+      grid_v[p] = u;
+      const Eigen::Vector3d reflected = 2 * u - old;
+      if (apic) {
+        v[p] = reflected;
+        for (int a = 0; a < 3; ++a)
+          affine[p].row(a) = (2 * grid.InterpolateGradient(grid.face[a], a, x[p]) -
+                              grid.InterpolateGradient(grid.face_old[a], a, x[p]))
+                                 .transpose();
+      } else {
+        v[p] = (1 - alpha) * reflected + alpha * (v[p] + 2 * (u - old));
+      }
+    });
+  }
+
   void TransferToParticles() {
     grid_v.resize(x.size());
     grid_v_ready = true;
@@ -1481,35 +1511,66 @@ StepReport Simulator::Step(double max_dt) {
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   auto t0 = Clock::now();
-  m.AdvectParticles(dt);
+  // Reflection: the step's first half, to the reflected velocity (SimulatorOptions::reflection).
+  double half = dt;
+  if (m.options.reflection) {
+    half = 0.5 * dt;
+    m.AdvectParticles(half);
+    m.UpdateActiveBox();
+    m.CutSlabs();
+    report.seconds_advect += since(t0);
+    m.time += half;
+    t0 = Clock::now();
+    m.UpdateSolids(m.time);
+    report.seconds_solids += since(t0);
+    t0 = Clock::now();
+    m.TransferToGrid();
+    report.seconds_transfer += since(t0);
+    // Only the advected field is projected and reflected: gravity and viscosity act once, in
+    // the second half, for the whole step (reflecting the pressure that holds liquid up
+    // against gravity would stir a liquid at rest).
+    t0 = Clock::now();
+    m.ComputeLiquidPhi();
+    int cells = 0;
+    report.pressure_iterations += m.Project(half, &cells).iterations;
+    report.seconds_pressure += since(t0);
+    t0 = Clock::now();
+    m.Extrapolate(3);
+    report.seconds_correct += since(t0);
+    t0 = Clock::now();
+    m.ReflectToParticles();
+    report.seconds_transfer += since(t0);
+    t0 = Clock::now();
+  }
+  m.AdvectParticles(half);
   m.UpdateActiveBox();
   m.CutSlabs();
-  report.seconds_advect = since(t0);
-  m.time += dt;
+  report.seconds_advect += since(t0);
+  m.time += half;
   t0 = Clock::now();
   m.UpdateSolids(m.time);
-  report.seconds_solids = since(t0);
+  report.seconds_solids += since(t0);
   t0 = Clock::now();
   m.TransferToGrid();
-  report.seconds_transfer = since(t0);
+  report.seconds_transfer += since(t0);
   m.ApplyBodyForces(dt);
   t0 = Clock::now();
   m.ComputeLiquidPhi();
   report.density_ratio = m.DensityRatio();
-  report.viscosity_iterations = m.ApplyViscosity(dt);
+  report.viscosity_iterations += m.ApplyViscosity(dt);
   const PcgResult pcg = m.Project(dt, &report.liquid_cells);
-  report.seconds_pressure = since(t0);
+  report.seconds_pressure += since(t0);
   t0 = Clock::now();
   report.density_iterations = m.CorrectDensity();
   m.Extrapolate(3);
-  report.seconds_correct = since(t0);
+  report.seconds_correct += since(t0);
   t0 = Clock::now();
   m.TransferToParticles();
   report.seconds_transfer += since(t0);
 
   report.time = m.time;
   report.dt = dt;
-  report.pressure_iterations = pcg.iterations;
+  report.pressure_iterations += pcg.iterations;
   report.pressure_residual = pcg.residual;
   report.pressure_converged = pcg.converged;
   m.now_in_source.resize(m.x.size());

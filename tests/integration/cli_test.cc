@@ -739,6 +739,13 @@ TEST_F(CliTest, ViewBadInput) {
                      "--max-settle-seconds 0")
                 .code,
             0);
+  // A report of another plan (the same scene, another duration).
+  {
+    auto other = nlohmann::json::parse(Slurp(dir_ / "report.json"));
+    other["motion_seconds"] = other["motion_seconds"].get<double>() + 1.0;
+    Write("other.json", other.dump());
+  }
+  refused("plan.json other.json -o v", "other.json: motion_seconds: expected the plan's duration");
   Write("bad.frames", "PPFRAMES\x02");
   refused("plan.json report.json -o v --frames bad.frames", "bad.frames: expected a particle frames file");
   refused("plan.json report.json -o v --frames none.frames", "--frames: 'none.frames' is not found");

@@ -37,6 +37,17 @@ struct SimulatorOptions {
   double dx = 0.005;            ///< cell size [m], > 0
   double cfl = 1.0;             ///< the most cells a particle or wall moves in a step, (0, 5]
   double max_dt = 1.0 / 120.0;  ///< longest step [s]
+  /// Advection-reflection (Zehnder, Narain & Thomaszewski 2018): each step is two half
+  /// steps; the first advects and projects, and the particles take the reflected velocity
+  /// 2 u - u~ (u~ the transferred field, u its projection) into the second, which adds the
+  /// body forces and viscosity for the whole step and projects again. Splitting a step into
+  /// advection and projection then no longer costs a turning flow omega^2 dt^2 / 2 of its
+  /// speed per step. About 1.8 times a plain step's cost. Measured (docs/fluid.md): APIC's
+  /// spin kept after 1 s 53 -> 69 %, FLIP's unchanged (its loss is the PIC share of each
+  /// step); at CFL 3 the held cup keeps what the default step keeps (the plain step's weir
+  /// drains too slowly there); an impacting stream splashes more (a pour into a bowl at
+  /// 2.5 mm lands 98.2 % against 99.2 %). Off by default.
+  bool reflection = false;
   /// Particle-grid transfers: FLIP blended with PIC by flip_ratio (the paper's solver), or
   /// APIC (Jiang et al. 2015): each particle carries its velocity's gradient as well, so
   /// rotation and shear survive the round trip through the grid without FLIP's noise.

@@ -22,11 +22,16 @@ Eigen::AlignedBox3d BoxAround(double half, double lo, double hi) {
   return Eigen::AlignedBox3d(Eigen::Vector3d(-half, -half, lo), Eigen::Vector3d(half, half, hi));
 }
 
-TEST(SimulatorTest, HydrostaticRestInAStaticCup) {
+class HydrostaticRestTest : public ::testing::TestWithParam<bool> {};
+
+// With plain steps and with advection-reflection (which must not reflect the pressure that
+// holds the liquid up against gravity).
+TEST_P(HydrostaticRestTest, HydrostaticRestInAStaticCup) {
   auto cup =
       std::make_shared<ContainerSolid>("cup", Cup(), PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
   SimulatorOptions o;
   o.dx = 0.005;
+  o.reflection = GetParam();
   Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
   const double seeded = sim.FillSource(300e-6);
   EXPECT_NEAR(seeded / 300e-6, 1.0, 0.03);
@@ -50,6 +55,8 @@ TEST(SimulatorTest, HydrostaticRestInAStaticCup) {
   }
   EXPECT_NEAR(top_inner, top_outer, o.dx);
 }
+INSTANTIATE_TEST_SUITE_P(SimulatorTest, HydrostaticRestTest, ::testing::Values(false, true),
+                         [](const auto& param_info) { return param_info.param ? "Reflected" : "Plain"; });
 
 TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // 300 ml turning as a rigid body at 10 rad/s about the axis of a static round cup. With
@@ -61,13 +68,14 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // step into advection and projection, omega^2 dt / 2 per second (measured 45 dt), the rest
   // the round wall on the grid (docs/fluid.md, a known gap). What is asserted is the
   // transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
-  auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio) {
+  auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio, bool reflection) {
     auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
                                                 PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
     SimulatorOptions o;
     o.dx = 0.005;
     o.transfer = transfer;
     o.flip_ratio = flip_ratio;
+    o.reflection = reflection;
     Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
     sim.FillSource(300e-6);
     const double omega = 10.0;
@@ -88,13 +96,17 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
     EXPECT_EQ(r.counts.in_solid, 0);
     return spin() / start;
   };
-  const double apic = spun(SimulatorOptions::Transfer::kApic, 0.0);
-  const double pic = spun(SimulatorOptions::Transfer::kFlip, 0.0);
-  const double flip = spun(SimulatorOptions::Transfer::kFlip, 0.95);
-  std::printf("angular momentum kept after 1 s: APIC %.3f, PIC %.3f, FLIP 0.95 %.3f\n", apic, pic, flip);
+  const double apic = spun(SimulatorOptions::Transfer::kApic, 0.0, false);
+  const double pic = spun(SimulatorOptions::Transfer::kFlip, 0.0, false);
+  const double flip = spun(SimulatorOptions::Transfer::kFlip, 0.95, false);
+  // Advection-reflection takes the splitting's part away (measured 0.53 -> 0.69 with APIC).
+  const double reflected = spun(SimulatorOptions::Transfer::kApic, 0.0, true);
+  std::printf("angular momentum kept after 1 s: APIC %.3f, PIC %.3f, FLIP 0.95 %.3f, APIC reflected %.3f\n",
+              apic, pic, flip, reflected);
   EXPECT_NEAR(apic, flip, 0.05);
   EXPECT_GT(apic, 3 * pic);
   EXPECT_GT(apic, 0.45);  // against the wall losses growing
+  EXPECT_GT(reflected, apic + 0.1);
 }
 
 TEST(SimulatorTest, ApicEmptiesATiltedCupAtCoarseCellsWithoutBlowingUp) {
@@ -152,7 +164,12 @@ TEST(SimulatorTest, RestInACupMovingAtConstantVelocity) {
   EXPECT_LT(sim.MeanSpeedRelativeTo(*cup), 0.005);
 }
 
-TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
+// The default step, and three times its CFL number with advection-reflection: the plain step
+// at CFL 3 drains the weir too slowly (378.5 ml, over the bound), the reflected one keeps
+// 372.6 ml, as the default step does (docs/fluid.md).
+class CapacityTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // Two modules, one answer: tilted slowly to 50 deg and held until nearly still, the
   // simulated cup keeps what the watershed tables say it holds at 50 deg, within a few
   // percent. The last of the excess runs off over the lip as a thin weir for seconds, so the
@@ -178,6 +195,10 @@ TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   auto cup = std::make_shared<ContainerSolid>("cup", c, PoseTrajectory(times, poses));
   SimulatorOptions o;
   o.dx = 0.005;
+  if (GetParam()) {
+    o.cfl = 3.0;
+    o.reflection = true;
+  }
   // Poured liquid soon leaves this box and stops costing anything.
   Simulator sim(o,
                 Eigen::AlignedBox3d(Eigen::Vector3d(-0.07, -0.06, -0.02), Eigen::Vector3d(0.11, 0.06, 0.15)),
@@ -194,6 +215,10 @@ TEST(SimulatorTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
       << "held " << r.volume_in_source * 1e6 << " ml, tables say " << capacity * 1e6 << " ml";
   EXPECT_EQ(r.counts.in_solid, 0);
 }
+INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, true),
+                         [](const auto& param_info) {
+                           return param_info.param ? "Cfl3Reflected" : "Default";
+                         });
 
 TEST(SimulatorTest, ABlowUpStopsTheRunWithALineAndAWallTooFastIsRefused) {
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
