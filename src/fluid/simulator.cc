@@ -1510,26 +1510,30 @@ StepReport Simulator::Step(double max_dt) {
   dt = std::max(dt, 1e-6);
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  auto t0 = Clock::now();
-  // Reflection: the step's first half, to the reflected velocity (SimulatorOptions::reflection).
-  double half = dt;
-  if (m.options.reflection) {
-    half = 0.5 * dt;
-    m.AdvectParticles(half);
+  // Moves the particles for h, brings the solids to the new time and transfers to the grid.
+  auto advect_and_transfer = [&](double h) {
+    auto t0 = Clock::now();
+    m.AdvectParticles(h);
     m.UpdateActiveBox();
     m.CutSlabs();
     report.seconds_advect += since(t0);
-    m.time += half;
+    m.time += h;
     t0 = Clock::now();
     m.UpdateSolids(m.time);
     report.seconds_solids += since(t0);
     t0 = Clock::now();
     m.TransferToGrid();
     report.seconds_transfer += since(t0);
-    // Only the advected field is projected and reflected: gravity and viscosity act once, in
-    // the second half, for the whole step (reflecting the pressure that holds liquid up
-    // against gravity would stir a liquid at rest).
-    t0 = Clock::now();
+  };
+  // Reflection: the step's first half, to the reflected velocity (SimulatorOptions::reflection).
+  // Only the advected field is projected and reflected: gravity and viscosity act once, in the
+  // second half, for the whole step (reflecting the pressure that holds liquid up against
+  // gravity would stir a liquid at rest).
+  double half = dt;
+  if (m.options.reflection) {
+    half = 0.5 * dt;
+    advect_and_transfer(half);
+    auto t0 = Clock::now();
     m.ComputeLiquidPhi();
     int cells = 0;
     report.pressure_iterations += m.Project(half, &cells).iterations;
@@ -1540,21 +1544,10 @@ StepReport Simulator::Step(double max_dt) {
     t0 = Clock::now();
     m.ReflectToParticles();
     report.seconds_transfer += since(t0);
-    t0 = Clock::now();
   }
-  m.AdvectParticles(half);
-  m.UpdateActiveBox();
-  m.CutSlabs();
-  report.seconds_advect += since(t0);
-  m.time += half;
-  t0 = Clock::now();
-  m.UpdateSolids(m.time);
-  report.seconds_solids += since(t0);
-  t0 = Clock::now();
-  m.TransferToGrid();
-  report.seconds_transfer += since(t0);
+  advect_and_transfer(half);
   m.ApplyBodyForces(dt);
-  t0 = Clock::now();
+  auto t0 = Clock::now();
   m.ComputeLiquidPhi();
   report.density_ratio = m.DensityRatio();
   report.viscosity_iterations += m.ApplyViscosity(dt);
