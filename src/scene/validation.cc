@@ -338,6 +338,8 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   r.simulated_seconds = sim.time();
   r.frames = frame;
   if (!options.view_frames_file.empty()) {
+    next_packed = 0.0;  // the end's state too, where the run stopped between frames
+    if (packed.times_s.empty() || packed.times_s.back() < sim.time() - 1e-9) pack_frame();
     r.view_frames_file = options.view_frames_file;
     r.view_frames = packed.frame_count();
     WriteParticleFrames(r.view_frames_file, packed);

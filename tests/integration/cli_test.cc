@@ -628,9 +628,9 @@ TEST_F(CliTest, ViewWritesAFolderTheViewerOpensFromDisk) {
   EXPECT_TRUE(fs::exists(dir_ / "frames" / "particles.frames"));
   const auto report = nlohmann::json::parse(Slurp(dir_ / "report.json"));
   EXPECT_EQ(report["particle_frames"], "frames/particles.frames");
-  // 5 frames per simulated second, from t = 0.
+  // 5 frames per simulated second from t = 0, and the end's state.
   const double simulated = report["simulated_seconds"].get<double>();
-  EXPECT_NEAR(report["particle_frames_count"].get<double>(), 1 + std::floor(5 * simulated + 1e-6), 1.0);
+  EXPECT_NEAR(report["particle_frames_count"].get<double>(), 2 + std::floor(5 * simulated + 1e-6), 1.0);
 
   r = Pourplan("view plan.json report.json -o v");
   ASSERT_EQ(r.code, 0) << r.err;
