@@ -17,4 +17,5 @@ scene="$data/scenes/demo.yaml"
 "$pourplan" plan "$scene" -o plan.json > plan.log
 "$pourplan" validate "$scene" plan.json -o report.json --dx 0.012 --out frames --fps 2 > validate.log
 POURPLAN_VIEWER_DIR="$viewer/dist" "$pourplan" view plan.json report.json -o view
-node "$viewer/test/viewer.test.mjs" view plan.json "$screenshot"
+POURPLAN_VIEWER_DIR="$viewer/dist" "$pourplan" view plan.json -o view_plan_only
+node "$viewer/test/viewer.test.mjs" view plan.json "$screenshot" view_plan_only

@@ -1,9 +1,10 @@
 // The viewer in a real headless browser (Debian's chromium through playwright-core).
-//   node test/viewer.test.mjs VIEW_DIR PLAN.json SCREENSHOT.png
+//   node test/viewer.test.mjs VIEW_DIR PLAN.json SCREENSHOT.png [PLAN_ONLY_DIR]
 // VIEW_DIR is a folder `pourplan view PLAN REPORT` wrote from a validation with particle
 // frames. Checks: the page loads from file:// without console errors; the canvas is not blank;
 // the slider moves the frame and the θ shown; the plots hold the plan's numbers; a missing or
 // broken frames file, and a missing view file, show a readable message instead of a blank page.
+// PLAN_ONLY_DIR (optional) is `pourplan view PLAN` without a report: it loads cleanly too.
 // Saves a screenshot. Exits 1 with one line per failed check.
 import { chromium } from 'playwright-core';
 import { cpSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -11,7 +12,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-const [viewDir, planFile, screenshot] = process.argv.slice(2);
+const [viewDir, planFile, screenshot, planOnlyDir] = process.argv.slice(2);
 if (!viewDir || !planFile || !screenshot) {
   console.error('usage: node test/viewer.test.mjs VIEW_DIR PLAN.json SCREENSHOT.png');
   process.exit(2);
@@ -151,6 +152,23 @@ try {
     await page.close();
   }
   rmSync(scratch, { recursive: true, force: true });
+
+  // 3. A plan without a validation: no particles, the prediction alone.
+  if (planOnlyDir) {
+    const { page, errors } = await open(planOnlyDir);
+    check(errors.length === 0, `plan only: no console errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
+    check((await nonBackgroundShare(page)) > 0.02, 'plan only: the canvas is not blank');
+    const shown = await page.evaluate(() => ({
+      landed: document.getElementById('hud-landed').textContent,
+      legend: document.getElementById('legend').textContent,
+      plots: Object.keys(window.pourplanViewer.plots),
+    }));
+    check(/predicted at the end/.test(shown.landed), `plan only: the share shown is the prediction (${shown.landed})`);
+    check(/no validation/.test(shown.legend), `plan only: the legend says there is no validation (${shown.legend})`);
+    check(['theta', 'volume', 'v_out', 'cost'].every((id) => shown.plots.includes(id)),
+          `plan only: the four plots (${shown.plots.join(', ')})`);
+    await page.close();
+  }
 } finally {
   await browser.close();
 }
