@@ -196,6 +196,7 @@ Json ValidationSection(const Json& r, const std::string& where) {
   const Json& s = r["series"];
   if (!s.contains("times_s")) rd.Fail("series.times_s", "an array of times");
   const Json times = rd.Numbers(s["times_s"], "series.times_s", -1);
+  if (times.empty()) rd.Fail("series.times_s", "at least one time");
   const long n = static_cast<long>(times.size());
   Json series;
   series["times_s"] = times;

@@ -746,6 +746,12 @@ TEST_F(CliTest, ViewBadInput) {
     Write("other.json", other.dump());
   }
   refused("plan.json other.json -o v", "other.json: motion_seconds: expected the plan's duration");
+  {
+    auto empty = nlohmann::json::parse(Slurp(dir_ / "report.json"));
+    for (auto& series : empty["series"]) series = nlohmann::json::array();
+    Write("empty.json", empty.dump());
+  }
+  refused("plan.json empty.json -o v", "empty.json: series.times_s: expected at least one time");
   Write("bad.frames", "PPFRAMES\x02");
   refused("plan.json report.json -o v --frames bad.frames", "bad.frames: expected a particle frames file");
   refused("plan.json report.json -o v --frames none.frames", "--frames: 'none.frames' is not found");
