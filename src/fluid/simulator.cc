@@ -1248,58 +1248,43 @@ struct Simulator::Impl {
         grid.face[a][closed_faces[a][q]] = constrained[a][q];
   }
 
-  // Reflection between the half steps: the particles take the reflected field
+  // Grid velocities to the particles: FLIP/PIC blend or APIC. `reflect` (advection-
+  // reflection, between the half steps): the particles take the reflected field
   // u_r = 2 u - u~ (u~ the transferred field, u its projection: the pressure's increment
-  // applied twice) as their transfer would take u; closed faces keep u (the wall's own
-  // velocity). The advection that follows moves them through u.
-  void ReflectToParticles() {
+  // applied twice) as they would take u, closed faces keeping u (the wall's own velocity).
+  // grid_v is u either way: the advection that follows moves them through it.
+  void TransferToParticles(bool reflect = false) {
     grid_v.resize(x.size());
     grid_v_ready = true;
-    for (int a = 0; a < 3; ++a)
-      for (std::size_t f : closed_faces[a]) grid.face_old[a][f] = grid.face[a][f];
+    if (reflect)
+      for (int a = 0; a < 3; ++a)
+        for (std::size_t f : closed_faces[a]) grid.face_old[a][f] = grid.face[a][f];
     const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
     const double alpha = options.flip_ratio;
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
+      if (apic && !reflect) {
+        // APIC: the grid's velocity and its gradient at the particle (that of the trilinear
+        // interpolant, which for multilinear weights is APIC's affine part).
+        v[p] = grid_v[p] = grid.Velocity(x[p]);
+        for (int a = 0; a < 3; ++a)
+          affine[p].row(a) = grid.InterpolateGradient(grid.face[a], a, x[p]).transpose();
+        return;
+      }
       Eigen::Vector3d u, old;
       for (int a = 0; a < 3; ++a)
         grid.InterpolatePair(grid.face[a], grid.face_old[a], a, x[p], &u[a], &old[a]);
       grid_v[p] = u;
-      const Eigen::Vector3d reflected = 2 * u - old;
-      if (apic) {
-        v[p] = reflected;
+      if (apic) {  // reflected
+        v[p] = 2 * u - old;
         for (int a = 0; a < 3; ++a)
           affine[p].row(a) = (2 * grid.InterpolateGradient(grid.face[a], a, x[p]) -
                               grid.InterpolateGradient(grid.face_old[a], a, x[p]))
                                  .transpose();
-      } else {
-        v[p] = (1 - alpha) * reflected + alpha * (v[p] + 2 * (u - old));
+        return;
       }
-    });
-  }
-
-  void TransferToParticles() {
-    grid_v.resize(x.size());
-    grid_v_ready = true;
-    if (options.transfer == SimulatorOptions::Transfer::kApic) {
-      // APIC: the grid's velocity and its gradient at the particle (that of the trilinear
-      // interpolant, which for multilinear weights is APIC's affine part).
-      tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
-        if (!alive[p]) return;
-        v[p] = grid_v[p] = grid.Velocity(x[p]);
-        for (int a = 0; a < 3; ++a)
-          affine[p].row(a) = grid.InterpolateGradient(grid.face[a], a, x[p]).transpose();
-      });
-      return;
-    }
-    const double alpha = options.flip_ratio;
-    tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
-      if (!alive[p]) return;
-      Eigen::Vector3d u_new, u_old;
-      for (int a = 0; a < 3; ++a)
-        grid.InterpolatePair(grid.face[a], grid.face_old[a], a, x[p], &u_new[a], &u_old[a]);
-      grid_v[p] = u_new;
-      v[p] = (1 - alpha) * u_new + alpha * (v[p] + u_new - u_old);
+      v[p] = reflect ? Eigen::Vector3d((1 - alpha) * (2 * u - old) + alpha * (v[p] + 2 * (u - old)))
+                     : Eigen::Vector3d((1 - alpha) * u + alpha * (v[p] + u - old));
     });
   }
 
@@ -1542,7 +1527,7 @@ StepReport Simulator::Step(double max_dt) {
     m.Extrapolate(3);
     report.seconds_correct += since(t0);
     t0 = Clock::now();
-    m.ReflectToParticles();
+    m.TransferToParticles(true);
     report.seconds_transfer += since(t0);
   }
   advect_and_transfer(half);
