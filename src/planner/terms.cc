@@ -97,6 +97,14 @@ StreamPrediction PredictStream(const PlanProblem& problem, const model::RolloutS
   const double ex = step.exit.x(), ez = step.exit.y();
   const Eigen::Vector3d p = tilt.pose.translation();
   s.exit = p + Eigen::Vector3d(ex * cp, ex * sp, ez);
+  // The lip's lowest point, outer edge, in the tilt plane: H a + R_o (cos th, -sin th) with the
+  // axis a = (sin th, cos th).
+  const double lip_h = problem.tables.height();
+  const double lip_r = problem.source_lip_outer_radius > 0 ? problem.source_lip_outer_radius
+                                                           : problem.tables.lip_radius();
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double dx_ = lip_h * st + lip_r * ct, dz_ = lip_h * ct - lip_r * st;
+  s.drip = p + Eigen::Vector3d(dx_ * cp, dx_ * sp, dz_);
   const double v = step.v_out;
   s.velocity = v * dir;
   const double z_t = problem.target_opening.z(), g = kGravity;
@@ -123,6 +131,9 @@ StreamPrediction PredictStream(const PlanProblem& problem, const model::RolloutS
   const Eigen::Vector3d de_dth(step.d_exit_d_theta.x() * cp, step.d_exit_d_theta.x() * sp,
                                step.d_exit_d_theta.y());
   s.d_exit = cup_jacobian + Eigen::Vector3d(-ex * sp, ex * cp, 0.0) * dph + de_dth * dth;
+  const double ddx = lip_h * ct - lip_r * st, ddz = -lip_h * st - lip_r * ct;
+  s.d_drip = cup_jacobian + Eigen::Vector3d(-dx_ * sp, dx_ * cp, 0.0) * dph +
+             Eigen::Vector3d(ddx * cp, ddx * sp, ddz) * dth;
   s.d_velocity = (dir * step.d_v_out_d_theta + v * d_dir_d_theta) * dth + (v * d_dir_d_phi) * dph;
   if (s.reaches) {
     s.d_time = s.d_velocity.row(2) * ((1 + vz / S) / g) + s.d_exit.row(2) / S;
@@ -396,15 +407,15 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
     if (o.drip_landing) {
       LinearConstraint lc;
       lc.kind = ConstraintKind::kLanding;
-      const Eigen::Vector2d miss = (s.exit - problem.target_opening).head<2>();
+      const Eigen::Vector2d miss = (s.drip - problem.target_opening).head<2>();
       const double m = miss.norm();
       lc.value = f * (problem.target_radius - o.collision_margin_m - m);
       lc.key = Key(lc.kind, step, 1, -1, -1);
       lc.what = "slow edge of the stream of " + where +
-                " (dropping from the opening) lands inside the target's rim";
-      if (s.d_exit.cols() > 0) {
+                " (dripping from the lip's edge) lands inside the target's rim";
+      if (s.d_drip.cols() > 0) {
         lc.waypoint_b = wp;
-        lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_exit.topRows<2>())
+        lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_drip.topRows<2>())
                               : Eigen::VectorXd::Zero(problem.num_dofs());
       }
       out->push_back(std::move(lc));

@@ -101,6 +101,7 @@ PlanSetup BuildPlanSetup(const Scene& scene) {
   const geometry::Container& target = *scene.target.container;
   problem.target_opening = scene.target.pose.ToIsometry() * Eigen::Vector3d(0, 0, target.height());
   problem.target_radius = target.lip_radius();
+  problem.source_lip_outer_radius = source.lip_radius() + source.spec().wall_thickness;
   problem.q_start = Eigen::Map<const Eigen::VectorXd>(
       scene.robot.start_joints.data(), static_cast<Eigen::Index>(scene.robot.start_joints.size()));
   problem.options = OptionsFrom(scene);

@@ -74,8 +74,9 @@ struct PlanOptions {
   bool stream_clearance = true;  ///< keep the predicted arc the margin from obstacles and rim
   /// With stream_clearance: the stream's slow edge lands inside the rim too. The liquid leaving
   /// near the free surface, and all of it as the head falls at the end of a pour, leaves
-  /// slowly and drops almost straight down from the opening: the exit point itself must be
-  /// over the target's opening (the margin inside the rim), not only the mean stream's landing.
+  /// slowly over the lip and drops almost straight down from its outer edge: the lip's lowest
+  /// point (outer edge) must be over the target's opening (the margin inside the rim), not
+  /// only the mean stream's landing.
   bool drip_landing = true;
   int stream_samples = 6;        ///< arc points checked per pouring step, >= 2
   /// A step counts as pouring (its stream is checked) when it pours more than this share
@@ -111,6 +112,9 @@ struct PlanProblem {
   Eigen::Vector3d target_opening =
       Eigen::Vector3d::Zero();  ///< centre of the target's opening disk, world [m]
   double target_radius = 0.0;   ///< the opening's radius [m]
+  /// The source's lip edge, outer radius [m] (inner lip radius plus the wall): where the slow
+  /// edge of the stream drips from. 0: the tables' (inner) lip radius.
+  double source_lip_outer_radius = 0.0;
   Eigen::VectorXd q_start;      ///< q_0 [rad], within the limits
   PlanOptions options;
 
