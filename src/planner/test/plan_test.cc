@@ -38,12 +38,24 @@ void ExpectLandsInside(const PlanProblem& problem, const PlanResult& r) {
     ++pouring;
     EXPECT_TRUE(s.inside) << "step " << i << " misses by " << s.miss.transpose();
     EXPECT_LT(s.miss.head<2>().norm(), problem.target_radius) << i;
-    // Its slow edge too: the liquid leaving near the free surface drops from the opening.
+    // Its slow edge too: the liquid leaving near the free surface drips from the lip's
+    // lowest outer point, D, which lies on the lip's outer circle, below every other point of it.
+    const auto& pose = r.evaluation.tilt[static_cast<std::size_t>(problem.WaypointOf(i))].pose;
+    const Eigen::Vector3d local = pose.inverse() * s.drip;
+    const double lip_h = problem.tables.height(), lip_r = problem.source_lip_outer_radius;
+    EXPECT_NEAR(local.z(), lip_h, 1e-9) << "step " << i;
+    EXPECT_NEAR(local.head<2>().norm(), lip_r, 1e-9) << "step " << i;
+    for (int k = 0; k < 36; ++k) {
+      const double a = 2 * kPi * k / 36;
+      const Eigen::Vector3d other = pose * Eigen::Vector3d(lip_r * std::cos(a), lip_r * std::sin(a), lip_h);
+      EXPECT_GE(other.z(), s.drip.z() - 1e-9) << "step " << i << ", lip point " << k;
+    }
     const double f =
         std::min(1.0, r.evaluation.rollout[i].poured / (problem.options.flow_share * problem.fill_m3));
     if (f >= 1.0) {
-      EXPECT_LT((s.exit - problem.target_opening).head<2>().norm(), problem.target_radius)
-          << "exit of step " << i;
+      EXPECT_LT((s.drip - problem.target_opening).head<2>().norm(),
+                problem.target_radius - problem.options.collision_margin_m + 1e-3)
+          << "drip point of step " << i;
     }
   }
   EXPECT_GT(pouring, 5);
