@@ -105,6 +105,15 @@ StreamPrediction PredictStream(const PlanProblem& problem, const model::RolloutS
   const double ct = std::cos(theta), st = std::sin(theta);
   const double dx_ = lip_h * st + lip_r * ct, dz_ = lip_h * ct - lip_r * st;
   s.drip = p + Eigen::Vector3d(dx_ * cp, dx_ * sp, dz_);
+  // The film's horizontal speed: the along-wall pull g cos th has the horizontal part
+  // g cos th sin th, so u = u_max sin 2 th, the largest at 45 deg and 0 at 90 deg (no jump
+  // where the rule starts to hold).
+  s.film = o.film_speed_m_s > 0 && theta < kPi / 2;
+  const double film_u = s.film ? o.film_speed_m_s * std::sin(2 * theta) : 0.0;
+  const double d_film_u = s.film ? 2 * o.film_speed_m_s * std::cos(2 * theta) : 0.0;
+  const double film_h = s.drip.z() - problem.target_opening.z();
+  const double t_film = film_h > 0 ? std::sqrt(2 * film_h / kGravity) : 0.0;
+  s.film_landing = s.drip - film_u * t_film * Eigen::Vector3d(cp, sp, 0.0);
   const double v = step.v_out;
   s.velocity = v * dir;
   const double z_t = problem.target_opening.z(), g = kGravity;
@@ -134,6 +143,10 @@ StreamPrediction PredictStream(const PlanProblem& problem, const model::RolloutS
   const double ddx = lip_h * ct - lip_r * st, ddz = -lip_h * st - lip_r * ct;
   s.d_drip = cup_jacobian + Eigen::Vector3d(-dx_ * sp, dx_ * cp, 0.0) * dph +
              Eigen::Vector3d(ddx * cp, ddx * sp, ddz) * dth;
+  // d t_fall = dD_z / (g t_fall).
+  s.d_film = s.d_drip - film_u * t_film * Eigen::Vector3d(-sp, cp, 0.0) * dph -
+             d_film_u * t_film * Eigen::Vector3d(cp, sp, 0.0) * dth;
+  if (t_film > 0) s.d_film -= (film_u / (kGravity * t_film)) * Eigen::Vector3d(cp, sp, 0.0) * s.d_drip.row(2);
   s.d_velocity = (dir * step.d_v_out_d_theta + v * d_dir_d_theta) * dth + (v * d_dir_d_phi) * dph;
   if (s.reaches) {
     s.d_time = s.d_velocity.row(2) * ((1 + vz / S) / g) + s.d_exit.row(2) / S;
@@ -416,6 +429,21 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
       if (s.d_drip.cols() > 0) {
         lc.waypoint_b = wp;
         lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_drip.topRows<2>())
+                              : Eigen::VectorXd::Zero(problem.num_dofs());
+      }
+      out->push_back(std::move(lc));
+    }
+    if (o.drip_landing && s.film) {
+      LinearConstraint lc;
+      lc.kind = ConstraintKind::kLanding;
+      const Eigen::Vector2d miss = (s.film_landing - problem.target_opening).head<2>();
+      const double m = miss.norm();
+      lc.value = f * (problem.target_radius - o.collision_margin_m - m);
+      lc.key = Key(lc.kind, step, 2, -1, -1);
+      lc.what = "film of " + where + " (running back down the cup's outside) lands inside the target's rim";
+      if (s.d_film.cols() > 0) {
+        lc.waypoint_b = wp;
+        lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_film.topRows<2>())
                               : Eigen::VectorXd::Zero(problem.num_dofs());
       }
       out->push_back(std::move(lc));

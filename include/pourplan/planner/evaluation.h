@@ -29,6 +29,10 @@ struct StreamPrediction {
   Eigen::Vector3d exit = Eigen::Vector3d::Zero();      ///< E, world [m]
   /// D: the lip's lowest point on its outer edge, world [m], where a slow stream drips from.
   Eigen::Vector3d drip = Eigen::Vector3d::Zero();
+  /// Below 90 deg: where the film running back down the cup's outside lands at the opening's
+  /// height (options.film_speed_m_s), world [m].
+  bool film = false;
+  Eigen::Vector3d film_landing = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< V, world [m/s]
   double time = 0.0;     ///< t: the later root at the opening's height (or the apex) [s]
   bool reaches = false;  ///< the arc reaches the opening's height (else t is the apex)
@@ -37,7 +41,7 @@ struct StreamPrediction {
   bool inside = false;                                ///< lands within the opening's radius
   double weight = 0.0;  ///< A_i or the step's poured volume (options.stream_weighting)
   /// Partials with respect to this waypoint's q (P fixed): 3 x num_dofs each.
-  Eigen::Matrix3Xd d_exit, d_drip, d_velocity, d_miss;
+  Eigen::Matrix3Xd d_exit, d_drip, d_film, d_velocity, d_miss;
   Eigen::RowVectorXd d_time, d_weight;
 };
 

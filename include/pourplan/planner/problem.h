@@ -78,6 +78,12 @@ struct PlanOptions {
   /// point (outer edge) must be over the target's opening (the margin inside the rim), not
   /// only the mean stream's landing.
   bool drip_landing = true;
+  /// With drip_landing, below 90 deg of tilt: the liquid that wraps round the lip runs back
+  /// down the cup's outside (its wall under the lip faces down there) and falls moving away
+  /// from the pour at u = film_speed_m_s sin 2 theta [m/s] (0: not checked). Where it lands,
+  /// D - u h t_fall (h the pour's horizontal direction, t_fall from D's height to the
+  /// opening's), keeps the margin inside the rim as the slow edge does.
+  double film_speed_m_s = 0.4;
   int stream_samples = 6;        ///< arc points checked per pouring step, >= 2
   /// A step counts as pouring (its stream is checked) when it pours more than this share
   /// of the fill.
