@@ -5,7 +5,10 @@ target_compile_definitions(cli_test PRIVATE POURPLAN_BINARY="$<TARGET_FILE:pourp
                                            POURPLAN_DATA_DIR="${POURPLAN_DATA_DIR}")
 pourplan_set_warnings(cli_test)
 add_dependencies(cli_test pourplan)
-gtest_discover_tests(cli_test PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(cli_test TEST_FILTER "-*.Slow*" PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+# The CLI tests named Slow*: a plan validated at the scene's own dx (about a minute each).
+gtest_discover_tests(cli_test TEST_FILTER "*.Slow*" PROPERTIES LABELS "slow;integration" TIMEOUT 900
+                     DISCOVERY_TIMEOUT 60)
 
 # A benchmark row end to end at the scene's own dx (about a minute here): plan it, then
 # validate the plan in the full simulator with a floor on the quality (measured 99.3 %).

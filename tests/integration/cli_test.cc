@@ -538,6 +538,32 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   EXPECT_FALSE(brief.contains("series"));
 }
 
+// Slow (label slow): an amount plan of the demo scene, validated in the full simulator at
+// the scene's dx: what pours lands (session 16 measured 205.4 ml poured, nothing spilled; the
+// film down the cup's outside had spilled 5.1 % of the fill before the planner knew of it),
+// and the simulator pours the request within 3 % of the fill (+1.8 % measured).
+TEST_F(CliTest, SlowAmountPlanPoursTheRequestAndWhatPoursLands) {
+  const std::string data = POURPLAN_DATA_DIR;
+  std::string text = Slurp(data + "/scenes/demo.yaml");
+  for (std::size_t at = 0; (at = text.find("../", at)) != std::string::npos; at += data.size() + 1)
+    text.replace(at, 3, data + "/");
+  const std::string goal = "  theta_final_deg: 90.0\n";
+  const std::size_t at = text.find(goal);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, goal.size(), "  goal: amount\n  pour: {millilitres: 200}\n");
+  Write("amount.yaml", text);
+  CliRun r = Pourplan("plan amount.yaml -o plan.json");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  r = Pourplan("validate amount.yaml plan.json -o report.json");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  std::ifstream in(dir_ / "report.json");
+  const auto j = nlohmann::json::parse(in);
+  const double poured = 1.0 - j["fraction_in_source"].get<double>();
+  EXPECT_NEAR(poured, 200.0 / 300.0, 0.03) << "share of the fill poured";
+  EXPECT_LT(j["fraction_spilled"].get<double>(), 0.005);
+  EXPECT_NEAR(j["quality"].get<double>(), poured, 0.005) << "what pours lands in the bowl";
+}
+
 TEST_F(CliTest, ValidateBadInput) {
   const std::string data = POURPLAN_DATA_DIR;
   const std::string scene = data + "/scenes/demo.yaml";

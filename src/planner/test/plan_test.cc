@@ -56,6 +56,12 @@ void ExpectLandsInside(const PlanProblem& problem, const PlanResult& r) {
       EXPECT_LT((s.drip - problem.target_opening).head<2>().norm(),
                 problem.target_radius - problem.options.collision_margin_m + 1e-3)
           << "drip point of step " << i;
+      // Below 90 deg the film that runs back down the cup's outside lands inside the rim too.
+      if (s.film) {
+        EXPECT_LT((s.film_landing - problem.target_opening).head<2>().norm(),
+                  problem.target_radius - problem.options.collision_margin_m + 1e-3)
+            << "film of step " << i;
+      }
     }
   }
   EXPECT_GT(pouring, 5);
