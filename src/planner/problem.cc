@@ -63,7 +63,8 @@ void PlanOptions::Validate(const std::string& where) const {
     fail("stream_samples", "an integer in [2, 50]", stream_samples);
   if (!(pouring_share > 0 && pouring_share < 1)) fail("pouring_share", "a share in (0, 1)", pouring_share);
   if (!(flow_share > 0 && flow_share <= 1)) fail("flow_share", "a share in (0, 1]", flow_share);
-  if (!(film_speed_m_s >= 0 && film_speed_m_s <= 5)) fail("film_speed_m_s", "a speed in [0, 5] m/s", film_speed_m_s);
+  if (!(film_speed_m_s >= 0 && film_speed_m_s <= 5))
+    fail("film_speed_m_s", "a speed in [0, 5] m/s", film_speed_m_s);
   if (!(hold_after_s >= 0 && hold_after_s <= 60)) fail("hold_after_s", "a time in [0, 60] s", hold_after_s);
 }
 

@@ -26,7 +26,7 @@ Eigen::VectorXd Unknowns(const std::vector<Eigen::VectorXd>& waypoints);
 /// velocity V and falls to the target opening's height at time t.
 struct StreamPrediction {
   bool pouring = false;  ///< this step pours more than options.pouring_share of the fill
-  Eigen::Vector3d exit = Eigen::Vector3d::Zero();      ///< E, world [m]
+  Eigen::Vector3d exit = Eigen::Vector3d::Zero();  ///< E, world [m]
   /// D: the lip's lowest point on its outer edge, world [m], where a slow stream drips from.
   Eigen::Vector3d drip = Eigen::Vector3d::Zero();
   /// Below 90 deg: where the film running back down the cup's outside lands at the opening's

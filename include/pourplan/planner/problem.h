@@ -84,7 +84,7 @@ struct PlanOptions {
   /// D - u h t_fall (h the pour's horizontal direction, t_fall from D's height to the
   /// opening's), keeps the margin inside the rim as the slow edge does.
   double film_speed_m_s = 0.4;
-  int stream_samples = 6;        ///< arc points checked per pouring step, >= 2
+  int stream_samples = 6;  ///< arc points checked per pouring step, >= 2
   /// A step counts as pouring (its stream is checked) when it pours more than this share
   /// of the fill.
   double pouring_share = 1e-4;
@@ -121,7 +121,7 @@ struct PlanProblem {
   /// The source's lip edge, outer radius [m] (inner lip radius plus the wall): where the slow
   /// edge of the stream drips from. 0: the tables' (inner) lip radius.
   double source_lip_outer_radius = 0.0;
-  Eigen::VectorXd q_start;      ///< q_0 [rad], within the limits
+  Eigen::VectorXd q_start;  ///< q_0 [rad], within the limits
   PlanOptions options;
 
   PlanProblem(robot::RobotModel robot_model, robot::RobotCollision robot_bodies,

@@ -51,7 +51,8 @@ TEST(DerivativeTest, StreamPartialsMatchFiniteDifferences) {
   const Evaluation ev = Evaluate(p, x);
   const EvaluationRequest fixed = HoldingP(ev, false);
   int checked = 0;
-  double worst_miss = 0.0, worst_exit = 0.0, worst_drip = 0.0, worst_film = 0.0, worst_vel = 0.0, worst_weight = 0.0;
+  double worst_miss = 0.0, worst_exit = 0.0, worst_drip = 0.0, worst_film = 0.0, worst_vel = 0.0,
+         worst_weight = 0.0;
   for (int i = 1; i < p.num_waypoints(); ++i) {
     const StreamPrediction& s = ev.streams[static_cast<std::size_t>(i)];
     if (!s.pouring || !s.reaches) continue;
@@ -65,8 +66,8 @@ TEST(DerivativeTest, StreamPartialsMatchFiniteDifferences) {
       worst_miss = std::max(worst_miss, ((sa.miss - sb.miss) / (2 * h) - s.d_miss.col(j)).norm());
       worst_exit = std::max(worst_exit, ((sa.exit - sb.exit) / (2 * h) - s.d_exit.col(j)).norm());
       worst_drip = std::max(worst_drip, ((sa.drip - sb.drip) / (2 * h) - s.d_drip.col(j)).norm());
-      worst_film = std::max(worst_film,
-                            ((sa.film_landing - sb.film_landing) / (2 * h) - s.d_film.col(j)).norm());
+      worst_film =
+          std::max(worst_film, ((sa.film_landing - sb.film_landing) / (2 * h) - s.d_film.col(j)).norm());
       worst_vel = std::max(worst_vel, ((sa.velocity - sb.velocity) / (2 * h) - s.d_velocity.col(j)).norm());
       worst_weight =
           std::max(worst_weight, std::abs((sa.weight - sb.weight) / (2 * h) - s.d_weight[j]) / 1e-3);
