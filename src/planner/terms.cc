@@ -417,36 +417,33 @@ void AddStreamConstraints(const PlanProblem& problem, const Evaluation& ev,
       }
       out->push_back(std::move(lc));
     }
+    // A point the slow liquid drops from (or lands at), weighted by the flow like the stream:
+    // it keeps the margin inside the rim.
+    const auto point_inside = [&](const Eigen::Vector3d& point, const Eigen::Matrix3Xd& d_point, int sub,
+                                  const std::string& what) {
+      LinearConstraint lc;
+      lc.kind = ConstraintKind::kLanding;
+      const Eigen::Vector2d miss = (point - problem.target_opening).head<2>();
+      const double m = miss.norm();
+      lc.value = f * (problem.target_radius - o.collision_margin_m - m);
+      lc.key = Key(lc.kind, step, sub, -1, -1);
+      lc.what = what;
+      if (d_point.cols() > 0) {
+        lc.waypoint_b = wp;
+        lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * d_point.topRows<2>())
+                              : Eigen::VectorXd::Zero(problem.num_dofs());
+      }
+      out->push_back(std::move(lc));
+    };
     if (o.drip_landing) {
-      LinearConstraint lc;
-      lc.kind = ConstraintKind::kLanding;
-      const Eigen::Vector2d miss = (s.drip - problem.target_opening).head<2>();
-      const double m = miss.norm();
-      lc.value = f * (problem.target_radius - o.collision_margin_m - m);
-      lc.key = Key(lc.kind, step, 1, -1, -1);
-      lc.what = "slow edge of the stream of " + where +
-                " (dripping from the lip's edge) lands inside the target's rim";
-      if (s.d_drip.cols() > 0) {
-        lc.waypoint_b = wp;
-        lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_drip.topRows<2>())
-                              : Eigen::VectorXd::Zero(problem.num_dofs());
+      point_inside(s.drip, s.d_drip, 1,
+                   "slow edge of the stream of " + where +
+                       " (dripping from the lip's edge) lands inside the target's rim");
+      if (s.film) {
+        point_inside(
+            s.film_landing, s.d_film, 2,
+            "film of " + where + " (running back down the cup's outside) lands inside the target's rim");
       }
-      out->push_back(std::move(lc));
-    }
-    if (o.drip_landing && s.film) {
-      LinearConstraint lc;
-      lc.kind = ConstraintKind::kLanding;
-      const Eigen::Vector2d miss = (s.film_landing - problem.target_opening).head<2>();
-      const double m = miss.norm();
-      lc.value = f * (problem.target_radius - o.collision_margin_m - m);
-      lc.key = Key(lc.kind, step, 2, -1, -1);
-      lc.what = "film of " + where + " (running back down the cup's outside) lands inside the target's rim";
-      if (s.d_film.cols() > 0) {
-        lc.waypoint_b = wp;
-        lc.grad_b = m > 1e-12 ? Eigen::VectorXd(-f * (miss / m).transpose() * s.d_film.topRows<2>())
-                              : Eigen::VectorXd::Zero(problem.num_dofs());
-      }
-      out->push_back(std::move(lc));
     }
     const int samples = o.stream_samples;
     for (int j = 1; j < samples; ++j) {
