@@ -111,6 +111,10 @@ void PlanProblem::Validate() const {
                      std::to_string(options.pour_volume_m3 * 1e6));
   }
   if (!(target_radius > 0)) throw InputError("target: expected an opening radius > 0");
+  if (!(source_lip_outer_radius >= tables.lip_radius()))
+    throw InputError("source: expected the lip's outer radius at least its inner radius (" +
+                     std::to_string(tables.lip_radius()) + " m), found " +
+                     std::to_string(source_lip_outer_radius) + " m");
   if (static_cast<int>(constant_pair.size()) != bodies.size())
     throw InputError("planner problem: FindConstantPairs was not called");
 }

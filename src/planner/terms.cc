@@ -100,8 +100,7 @@ StreamPrediction PredictStream(const PlanProblem& problem, const model::RolloutS
   // The lip's lowest point, outer edge, in the tilt plane: H a + R_o (cos th, -sin th) with the
   // axis a = (sin th, cos th).
   const double lip_h = problem.tables.height();
-  const double lip_r =
-      problem.source_lip_outer_radius > 0 ? problem.source_lip_outer_radius : problem.tables.lip_radius();
+  const double lip_r = problem.source_lip_outer_radius;
   const double ct = std::cos(theta), st = std::sin(theta);
   const double dx_ = lip_h * st + lip_r * ct, dz_ = lip_h * ct - lip_r * st;
   s.drip = p + Eigen::Vector3d(dx_ * cp, dx_ * sp, dz_);

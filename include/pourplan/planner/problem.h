@@ -119,7 +119,7 @@ struct PlanProblem {
       Eigen::Vector3d::Zero();  ///< centre of the target's opening disk, world [m]
   double target_radius = 0.0;   ///< the opening's radius [m]
   /// The source's lip edge, outer radius [m] (inner lip radius plus the wall): where the slow
-  /// edge of the stream drips from. 0: the tables' (inner) lip radius.
+  /// edge of the stream drips from. At least the tables' (inner) lip radius (Validate).
   double source_lip_outer_radius = 0.0;
   Eigen::VectorXd q_start;  ///< q_0 [rad], within the limits
   PlanOptions options;
