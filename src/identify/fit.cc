@@ -7,6 +7,7 @@
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
+#include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
 #include "pourplan/common/svg_plot.h"
 
@@ -41,7 +42,7 @@ scene::ModelQuality Assess(const model::ModelCoefficients& m, const std::vector<
 // model refitted on the other folds. Leaves the quality's cross-validation unset when there
 // are fewer than 2 pours per fold or a fold's fit has too few outflow samples (InputError
 // from FitModel).
-void CrossValidate(model::ModelForm form, const std::vector<const PourResult*>& pours,
+void CrossValidate(model::ModelForm form, model::LagOrder lag, const std::vector<const PourResult*>& pours,
                    const geometry::ContainerTables& tables, scene::ModelQuality* q) {
   const int k = kCrossValidationFolds;
   if (static_cast<int>(pours.size()) < 2 * k) return;
@@ -59,7 +60,7 @@ void CrossValidate(model::ModelForm form, const std::vector<const PourResult*>& 
     }
     model::ModelCoefficients m;
     try {
-      m = model::FitModel(fit, form, &tables);
+      m = model::FitModel(fit, form, &tables, nullptr, lag);
     } catch (const InputError&) {
       return;
     }
@@ -111,6 +112,7 @@ scene::ModelFile FitModelFile(const SampleSet& set, const FitOptions& options) {
   }
   for (const auto& p : set.stop_test) stop.push_back(&p);
   scene::ModelFile m;
+  std::string lag_note;
   m.container_name = set.container.name;
   m.container_hash = set.container_hash;
   m.liquid = set.liquid;
@@ -125,9 +127,35 @@ scene::ModelFile FitModelFile(const SampleSet& set, const FitOptions& options) {
   }
   for (model::ModelForm f : scene::kModelForms) {
     scene::FittedForm& form = m.Form(f);
-    form.coefficients = model::FitModel(training, f, &tables);
-    form.quality = Assess(form.coefficients, training, held, stop, tables);
-    CrossValidate(f, training_pours, tables, &form.quality);
+    // The lagged form's order of lag is chosen as the form is, by the held-out pours'
+    // volume error: Akaike's criterion on the training pours preferred a second-order lag
+    // on draw-2 samples whose held-out pours it replays worse (docs/identify.md). Without
+    // held-out pours, Akaike's criterion chooses.
+    model::LagOrder lag = model::LagOrder::kAkaike;
+    if (f == model::ModelForm::kLagged && !held.empty()) {
+      std::string tried;
+      double best = std::numeric_limits<double>::infinity();
+      for (model::LagOrder order : {model::LagOrder::kFirst, model::LagOrder::kSecond}) {
+        const model::ModelCoefficients c = model::FitModel(training, f, &tables, nullptr, order);
+        const scene::ModelQuality q = Assess(c, training, held, stop, tables);
+        const double err = q.held_out_max_volume_error.value_or(kNaN);
+        tried += std::string(tried.empty() ? "" : ", ") +
+                 (order == model::LagOrder::kFirst ? "first-order " : "second-order ") +
+                 FormatNumber(std::round(1000 * err) / 10) + " %";
+        if (err < best) {
+          best = err;
+          lag = order;
+          form.coefficients = c;
+          form.quality = q;
+        }
+      }
+      lag_note = "lagged form: the " + std::string(lag == model::LagOrder::kFirst ? "first" : "second") +
+                 "-order lag, chosen by the held-out pours' largest volume error (" + tried + ")";
+    } else {
+      form.coefficients = model::FitModel(training, f, &tables);
+      form.quality = Assess(form.coefficients, training, held, stop, tables);
+    }
+    CrossValidate(f, lag, training_pours, tables, &form.quality);
   }
   // The planner uses the form asked for, or else the one that predicts the held-out volumes
   // best (the paper's when nothing was held out); all stay in the file. The stop test is
@@ -146,6 +174,7 @@ scene::ModelFile FitModelFile(const SampleSet& set, const FitOptions& options) {
     m.note = "made from " + std::to_string(m.runs) + " pours, fewer than the paper's and the default 127";
   if (held.empty())
     m.note += std::string(m.note.empty() ? "" : "; ") + "no pour held out: no held-out errors";
+  if (!lag_note.empty()) m.note += std::string(m.note.empty() ? "" : "; ") + lag_note;
   std::string reruns;
   for (const auto* list : {&set.pours, &set.stop_test}) {
     for (const auto& p : *list) {

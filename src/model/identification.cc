@@ -340,7 +340,7 @@ std::vector<SpeedPrediction> PredictSpeeds(const ModelCoefficients& m, const std
 }
 
 ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form,
-                           const geometry::ContainerTables* tables, FitQuality* quality) {
+                           const geometry::ContainerTables* tables, FitQuality* quality, LagOrder lag) {
   std::size_t outflow = 0;
   for (const auto& s : samples) outflow += IsOutflowSample(s) ? 1 : 0;
   if (outflow < 12) {
@@ -379,57 +379,64 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       if (out != nullptr) *out = trial;
       return cost;
     };
-    if (form == ModelForm::kDischarge) {
+    const bool lagged = form == ModelForm::kLagged;
+    const bool first = !lagged || lag != LagOrder::kSecond, second = lagged && lag != LagOrder::kFirst;
+    if (!lagged) {
       fit_at(0.0, &m);
-    } else {
+    } else if (first) {
       // tau by golden-section search over log tau in [1 ms, 0.5 s] (a cup's slosh period is
       // a few tenths of a second; 1 ms, far under a sample, is no lag: the discharge form).
       const double log_tau = GoldenMinimum([&](double x) { return fit_at(std::exp(x), nullptr); },
                                            std::log(0.001), std::log(0.5), 25);
       fit_at(std::exp(log_tau), &m);
     }
-    // The shape came from single samples, and tau was chosen with it; refine kappa's
-    // coefficients together on the whole-pour replay error (Nelder-Mead from there), and for
-    // the lagged form tau with them (log tau the first unknown; g refitted at each trial
-    // tau, as in the search). On the 127-pour cylinder samples refining k0 and k1 took the
-    // lagged form's cross-validated worst volume error from 9.9 % to 7.1 % (docs/identify.md).
-    const bool lagged = form == ModelForm::kLagged;
-    const Eigen::VectorXd k0 = KappaOf(m);
-    Eigen::VectorXd x0(k0.size() + (lagged ? 1 : 0));
-    if (lagged) x0(0) = std::log(m.lag_seconds);
-    x0.tail(k0.size()) = k0;
-    auto model_at = [&](const Eigen::VectorXd& x) {
-      ModelCoefficients trial = m;
-      if (lagged) {
-        trial = WithLag(trial, false, x);
-        trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
-      }
-      return WithKappa(trial, x.tail(k0.size()));
-    };
-    const Eigen::VectorXd x =
-        NelderMead([&](const Eigen::VectorXd& v) { return ReplayCost(*tables, model_at(v), pours); }, x0,
-                   0.05, lagged ? 200 : 80);
-    m = model_at(x);
+    if (first) {
+      // The shape came from single samples, and tau was chosen with it; refine kappa's
+      // coefficients together on the whole-pour replay error (Nelder-Mead from there), and for
+      // the lagged form tau with them (log tau the first unknown; g refitted at each trial
+      // tau, as in the search). On the 127-pour cylinder samples refining k0 and k1 took the
+      // lagged form's cross-validated worst volume error from 9.9 % to 7.1 % (docs/identify.md).
+      const Eigen::VectorXd k0 = KappaOf(m);
+      Eigen::VectorXd x0(k0.size() + (lagged ? 1 : 0));
+      if (lagged) x0(0) = std::log(m.lag_seconds);
+      x0.tail(k0.size()) = k0;
+      auto model_at = [&](const Eigen::VectorXd& x) {
+        ModelCoefficients trial = m;
+        if (lagged) {
+          trial = WithLag(trial, false, x);
+          trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
+        }
+        return WithKappa(trial, x.tail(k0.size()));
+      };
+      const Eigen::VectorXd x =
+          NelderMead([&](const Eigen::VectorXd& v) { return ReplayCost(*tables, model_at(v), pours); }, x0,
+                     0.05, lagged ? 200 : 80);
+      m = model_at(x);
+    }
     if (lagged) {
       // Then the second-order lag the same way: omega by golden-section search over log omega
       // in [3, 80] rad/s at zeta 0.5 (g and kappa fitted at each), then (log omega, zeta)
       // refined with kappa's coefficients on the replay error, g refitted at each trial.
-      const double log_omega = GoldenMinimum([&](double v) { return fit_at(0.0, nullptr, std::exp(v), 0.5); },
-                                             std::log(3.0), std::log(80.0), 25);
-      ModelCoefficients start;
-      fit_at(0.0, &start, std::exp(log_omega), 0.5);
-      Eigen::VectorXd y0(2 + k0.size());
-      y0(0) = log_omega;
-      y0(1) = 0.5;
-      y0.tail(k0.size()) = KappaOf(start);
-      auto slosh_at = [&](const Eigen::VectorXd& y) {
-        ModelCoefficients trial = WithLag(start, true, y);
-        trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
-        return WithKappa(trial, y.tail(k0.size()));
-      };
-      const Eigen::VectorXd y = NelderMead(
-          [&](const Eigen::VectorXd& v) { return ReplayCost(*tables, slosh_at(v), pours); }, y0, 0.1, 250);
-      const ModelCoefficients second_order = slosh_at(y);
+      ModelCoefficients second_order;
+      if (second) {
+        const double log_omega = GoldenMinimum(
+            [&](double v) { return fit_at(0.0, nullptr, std::exp(v), 0.5); }, std::log(3.0), std::log(80.0), 25);
+        ModelCoefficients start;
+        fit_at(0.0, &start, std::exp(log_omega), 0.5);
+        const Eigen::VectorXd k0 = KappaOf(start);
+        Eigen::VectorXd y0(2 + k0.size());
+        y0(0) = log_omega;
+        y0(1) = 0.5;
+        y0.tail(k0.size()) = k0;
+        auto slosh_at = [&](const Eigen::VectorXd& y) {
+          ModelCoefficients trial = WithLag(start, true, y);
+          trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
+          return WithKappa(trial, y.tail(k0.size()));
+        };
+        const Eigen::VectorXd y = NelderMead(
+            [&](const Eigen::VectorXd& v) { return ReplayCost(*tables, slosh_at(v), pours); }, y0, 0.1, 250);
+        second_order = slosh_at(y);
+      }
       // Then kappa's three head terms (s, s w, w^2) with all of kappa and the lag, together
       // on the same replay error by Levenberg-Marquardt (g refitted at each trial lag), from
       // each of the two lags. The search above fits kappa's shape on single samples and then
@@ -439,31 +446,39 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       int residuals = 0;
       for (const auto& pour : pours) residuals += static_cast<int>(pour.size());
       auto refine = [&](const ModelCoefficients& base) {
-        const bool second = base.slosh_frequency > 0;
-        const int n_lag = second ? 2 : 1;
+        const bool second_lag = base.slosh_frequency > 0;
+        const int n_lag = second_lag ? 2 : 1;
         const Eigen::VectorXd k = KappaOf(base, true);  // the head terms start at 0
         Eigen::VectorXd z0(n_lag + k.size());
-        if (second) {
+        if (second_lag) {
           z0.head(2) << std::log(base.slosh_frequency), base.slosh_damping;
         } else {
           z0(0) = std::log(base.lag_seconds);
         }
         z0.tail(k.size()) = k;
-        auto refined_at = [&, base, second, n_lag](const Eigen::VectorXd& z) {
-          ModelCoefficients trial = WithLag(base, second, z);
+        auto refined_at = [&, base, second_lag, n_lag](const Eigen::VectorXd& z) {
+          ModelCoefficients trial = WithLag(base, second_lag, z);
           trial.g = FitSpeed(samples, SpeedInputs(trial, samples, tables), SpeedTerms(form));
           return WithKappa(trial, z.tail(z.size() - n_lag));
         };
         const WholePourResiduals f(static_cast<int>(z0.size()), residuals, *tables, pours, refined_at);
         return refined_at(MinimiseReplayError(f, z0, 25));
       };
-      // Of the four (first- or second-order lag, with or without the head terms; 4, 5, 7 and
-      // 8 unknowns fitted on whole pours) the one Akaike's criterion prefers, counting one
-      // observation per pour (a pour's samples are far from independent): the least
-      // n ln(cost) + 2 unknowns. A liquid that follows a first-order lag keeps it.
+      // Of the candidates (first- or second-order lag, with or without the head terms; 4, 5,
+      // 7 and 8 unknowns fitted on whole pours; only one order's two where `lag` says) the
+      // one Akaike's criterion prefers, counting one observation per pour (a pour's samples
+      // are far from independent): the least n ln(cost) + 2 unknowns. A liquid that follows
+      // a first-order lag keeps it.
+      std::vector<std::pair<ModelCoefficients, int>> candidates;
+      if (first) {
+        candidates.emplace_back(m, 4);
+        candidates.emplace_back(refine(m), 7);
+      }
+      if (second) {
+        candidates.emplace_back(second_order, 5);
+        candidates.emplace_back(refine(second_order), 8);
+      }
       const double n = static_cast<double>(pours.size());
-      const std::pair<ModelCoefficients, int> candidates[] = {
-          {m, 4}, {second_order, 5}, {refine(m), 7}, {refine(second_order), 8}};
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [c, unknowns] : candidates) {
         const double aic = n * std::log(ReplayCost(*tables, c, pours)) + 2.0 * unknowns;

@@ -63,10 +63,14 @@ struct FitQuality {
 /// the replay error (Levenberg-Marquardt, g refitted at each trial lag), and keeps the one of
 /// the four that Akaike's criterion prefers, one observation per pour (the least n ln(cost) +
 /// 2 unknowns); and where every sample knows its pivot it takes in the centrifugal head
-/// throughout (spin_head 1). Both need `tables`; InputError otherwise,
+/// throughout (spin_head 1). `lag` restricts the lagged form to one order of lag (Akaike's
+/// criterion then chooses only whether to take the head terms in); identify chooses the
+/// order on held-out pours (docs/identify.md). Both need `tables`; InputError otherwise,
 /// and with fewer than 12 outflow samples.
+enum class LagOrder { kAkaike, kFirst, kSecond };
 ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm form,
-                           const geometry::ContainerTables* tables = nullptr, FitQuality* quality = nullptr);
+                           const geometry::ContainerTables* tables = nullptr, FitQuality* quality = nullptr,
+                           LagOrder lag = LagOrder::kAkaike);
 
 /// v_out quality of `m` on the outflow samples of `samples` (pours in time order; the
 /// lagged form runs its lag along each pour and needs `tables`, else InputError).
