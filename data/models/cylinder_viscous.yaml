@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 5
+version: 6
 container: {name: "cylinder", hash: "fa2564389b154dc3"}
 liquid: {name: "viscous", density: 1000, viscosity: 0.01}
 dx_m: 0.005
@@ -7,71 +7,74 @@ runs: 127
 runs_requested: 127
 held_out_runs: 25
 seed: 1
-samples: 22704
-outflow_samples: 13417
+samples: 31437
+outflow_samples: 12777
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: -0.4084948743, b: 3.149791704, c: -2.112217661, d: 1.617521142, e: -5.032812498, f: 4.945333049}
+    coefficients: {a: 0.5422898041, b: 0.7133292156, c: -0.5497993161, d: 1.335845957, e: -3.910011297, f: 3.95439206}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10558
-      r2: 0.8076967555
-      v_out_rmse_m_s: 0.06245928316
-      v_out_relative_rmse: 0.1006545817
+      samples: 10160
+      r2: 0.7369475469
+      v_out_rmse_m_s: 0.08387130452
+      v_out_relative_rmse: 0.1328893772
     held_out:
-      samples: 2859
-      r2: 0.809707972
-      v_out_rmse_m_s: 0.0617212084
-      v_out_relative_rmse: 0.1009826207
-      max_volume_error: 0.3604904561
-      mean_volume_error: 0.2247181271
-    cross_validation: {folds: 4, max_volume_error: 0.4755618828, mean_volume_error: 0.2503845129}
+      samples: 2617
+      r2: 0.7985212099
+      v_out_rmse_m_s: 0.08605015102
+      v_out_relative_rmse: 0.1317836079
+      max_volume_error: 0.8311749424
+      mean_volume_error: 0.2982102265
+    cross_validation: {folds: 4, max_volume_error: 0.9177296688, mean_volume_error: 0.3127091546}
+    stop_test: {pours: 20, max_volume_error: 0.757296429, max_final_volume_error: 0.05603916745, mean_final_volume_error: 0.0228846267}
   discharge:
-    coefficients: {a: -0.4084948743, b: 3.149791704, c: -2.112217661, d: 1.617521142, e: -5.032812498, f: 4.945333049}
-    discharge: 0.4620081198
-    discharge_tilt: -0.4158795542
+    coefficients: {a: 0.5422898041, b: 0.7133292156, c: -0.5497993161, d: 1.335845957, e: -3.910011297, f: 3.95439206}
+    discharge: 0.4829252957
+    discharge_tilt: -0.4768497385
     lag_seconds: 0
     training:
-      samples: 10558
-      r2: 0.8076967555
-      v_out_rmse_m_s: 0.06245928316
-      v_out_relative_rmse: 0.1006545817
+      samples: 10160
+      r2: 0.7369475469
+      v_out_rmse_m_s: 0.08387130452
+      v_out_relative_rmse: 0.1328893772
     held_out:
-      samples: 2859
-      r2: 0.809707972
-      v_out_rmse_m_s: 0.0617212084
-      v_out_relative_rmse: 0.1009826207
-      max_volume_error: 0.07837578287
-      mean_volume_error: 0.04114606176
-    cross_validation: {folds: 4, max_volume_error: 0.09825811626, mean_volume_error: 0.04076830259}
+      samples: 2617
+      r2: 0.7985212099
+      v_out_rmse_m_s: 0.08605015102
+      v_out_relative_rmse: 0.1317836079
+      max_volume_error: 0.3792955482
+      mean_volume_error: 0.09268629834
+    cross_validation: {folds: 4, max_volume_error: 0.5386298604, mean_volume_error: 0.09893202307}
+    stop_test: {pours: 20, max_volume_error: 0.3718088599, max_final_volume_error: 0.06937231896, mean_final_volume_error: 0.02891995328}
   lagged:
-    coefficients: {a: -0.3142916713, b: 3.284242214, c: -2.340937323, d: 2.662471119, e: -8.825857426, f: 8.297942114, sw: -3.458115011, sw2: 2.841163706, s2w: 2.915363342}
-    discharge: 0.3025187088
-    discharge_tilt: -3.527893971
-    discharge_lead: -1.703519289
-    discharge_head: 0.5086103191
-    discharge_head_tilt: 2.541036945
-    discharge_tilt2: 2.674169587
+    coefficients: {a: 0.6305239537, b: 0.8185479231, c: -0.6775512099, d: -0.3029569823, e: -5.686527325, f: 8.159074037, sw: 2.443226719, sw2: -0.7885081085, s2w: 0.1367656172}
+    discharge: 0.5258244293
+    discharge_tilt: -4.785559851
+    discharge_lead: -0.7338336762
+    discharge_head: 0.2230309548
+    discharge_head_tilt: 3.759278528
+    discharge_tilt2: 3.508432906
     spin_head: 1
     slosh_frequency: 0
     slosh_damping: 0
-    lag_seconds: 0.05942113192
+    lag_seconds: 0.08063032332
     training:
-      samples: 10558
-      r2: 0.8530825432
-      v_out_rmse_m_s: 0.05459343122
-      v_out_relative_rmse: 0.08797857905
+      samples: 10160
+      r2: 0.8275540438
+      v_out_rmse_m_s: 0.06790765401
+      v_out_relative_rmse: 0.1075958685
     held_out:
-      samples: 2859
-      r2: 0.8653953872
-      v_out_rmse_m_s: 0.05191036643
-      v_out_relative_rmse: 0.08493101444
-      max_volume_error: 0.04112173162
-      mean_volume_error: 0.01942068733
-    cross_validation: {folds: 4, max_volume_error: 0.06112837257, mean_volume_error: 0.02067636582}
-command: "pourplan identify cylinder --liquid viscous --runs 127 --dx 0.005 --jobs 2 --samples /tmp/v127/cylinder_viscous_samples.json -o /tmp/v127/cylinder_viscous.yaml --plots /tmp/v127/plots --json (shards merged by: pourplan identify merge /tmp/v127/cylinder_viscous_samples.json -o /tmp/s8/ship/cylinder_viscous.yaml --plots /tmp/s8/ship/cylinder_viscous_plots --json)"
-wall_seconds: 1454.358885
-note: ""
+      samples: 2617
+      r2: 0.8767325197
+      v_out_rmse_m_s: 0.06730715429
+      v_out_relative_rmse: 0.1030791873
+      max_volume_error: 0.08381660281
+      mean_volume_error: 0.03863009632
+    cross_validation: {folds: 4, max_volume_error: 0.3330074587, mean_volume_error: 0.04685956932}
+    stop_test: {pours: 20, max_volume_error: 0.1051639439, max_final_volume_error: 0.02299063518, mean_final_volume_error: 0.01171184907}
+command: "pourplan identify cylinder --liquid viscous --runs 127 --jobs 2 --samples /work/s17/cylinder_viscous/samples.json --json -o /work/s17/cylinder_viscous/model.yaml (shards merged by: pourplan identify merge samples.json -o model_ho.yaml --json)"
+wall_seconds: 1578.254664
+note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 8.4 %, second-order 13.2 %)"

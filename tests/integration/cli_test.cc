@@ -539,9 +539,10 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
 }
 
 // Slow (label slow): an amount plan of the demo scene, validated in the full simulator at
-// the scene's dx: what pours lands (session 16 measured 205.4 ml poured, nothing spilled; the
-// film down the cup's outside had spilled 5.1 % of the fill before the planner knew of it),
-// and the simulator pours the request within 3 % of the fill (+1.8 % measured).
+// the scene's dx: what pours lands (nothing spilled; the film down the cup's outside had
+// spilled 5.1 % of the fill before the planner knew of it), and the simulator pours the
+// request within 3 % of the fill (session 17's model: 192.7 ml, -2.5 %; the same tilt made
+// in place pours 201.5 ml, the moving lip holding the rest back: docs/fluid.md).
 TEST_F(CliTest, SlowAmountPlanPoursTheRequestAndWhatPoursLands) {
   const std::string data = POURPLAN_DATA_DIR;
   std::string text = Slurp(data + "/scenes/demo.yaml");
