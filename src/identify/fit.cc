@@ -142,7 +142,7 @@ scene::ModelFile FitModelFile(const SampleSet& set, const FitOptions& options) {
         tried += std::string(tried.empty() ? "" : ", ") +
                  (order == model::LagOrder::kFirst ? "first-order " : "second-order ") +
                  FormatNumber(std::round(1000 * err) / 10) + " %";
-        if (err < best) {
+        if (lag == model::LagOrder::kAkaike || err < best) {  // the first always, then the better
           best = err;
           lag = order;
           form.coefficients = c;

@@ -419,8 +419,9 @@ ModelCoefficients FitModel(const std::vector<PourSample>& samples, ModelForm for
       // refined with kappa's coefficients on the replay error, g refitted at each trial.
       ModelCoefficients second_order;
       if (second) {
-        const double log_omega = GoldenMinimum(
-            [&](double v) { return fit_at(0.0, nullptr, std::exp(v), 0.5); }, std::log(3.0), std::log(80.0), 25);
+        const double log_omega =
+            GoldenMinimum([&](double v) { return fit_at(0.0, nullptr, std::exp(v), 0.5); }, std::log(3.0),
+                          std::log(80.0), 25);
         ModelCoefficients start;
         fit_at(0.0, &start, std::exp(log_omega), 0.5);
         const Eigen::VectorXd k0 = KappaOf(start);

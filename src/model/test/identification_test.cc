@@ -211,10 +211,12 @@ TEST(IdentificationTest, SecondOrderLagIsRecoveredFromWholePours) {
   EXPECT_GT(WorstReplay(first_order, samples), 2 * WorstReplay(fit, samples));
   // Held to one order, the fit keeps it: the second-order lag is found again on its own, and
   // the first-order fit of the same pours has a lag and no oscillator, and replays worse.
-  const ModelCoefficients second = FitModel(samples, ModelForm::kLagged, &CupTables(), nullptr, LagOrder::kSecond);
+  const ModelCoefficients second =
+      FitModel(samples, ModelForm::kLagged, &CupTables(), nullptr, LagOrder::kSecond);
   EXPECT_NEAR(second.slosh_frequency, 15.0, 1.5);
   EXPECT_EQ(second.lag_seconds, 0.0);
-  const ModelCoefficients first = FitModel(samples, ModelForm::kLagged, &CupTables(), nullptr, LagOrder::kFirst);
+  const ModelCoefficients first =
+      FitModel(samples, ModelForm::kLagged, &CupTables(), nullptr, LagOrder::kFirst);
   EXPECT_EQ(first.slosh_frequency, 0.0);
   EXPECT_GT(first.lag_seconds, 0.0);
   EXPECT_GT(WorstReplay(first, samples), 2 * WorstReplay(second, samples));
