@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "../../model/test/recorded_rollout.h"
 #include "pourplan/common/math.h"
 #include "pourplan/geometry/container_tables.h"
 #include "pourplan/model/reduced_model.h"
@@ -28,25 +29,8 @@ SampleSet PoursOf(const model::ModelCoefficients& truth) {
     const double ramp = 30.0 + 7 * pour, peak = DegToRad(95.0 + 5 * pour);
     for (int i = 1; i <= 120; ++i) theta.push_back(peak * std::min(1.0, i / ramp));
     const Eigen::Vector2d pivot(tables.lip_radius(), tables.height());
-    const std::vector<Eigen::Vector2d> turns(theta.size(), pivot);
     const double vol0 = (0.4 + 0.04 * pour) * tables.bounding_volume();
-    const auto steps = model::Rollout(tables, truth, theta, 1.0 / 60, vol0, turns);
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-      model::PourSample s;
-      s.pour = pour;
-      s.time = (static_cast<double>(i) + 1) / 60;
-      s.dt = 1.0 / 60;
-      s.theta = theta[i];
-      s.vol_before = steps[i].vol_before;
-      s.vol = steps[i].vol;
-      const geometry::TableSample t = tables.Lookup(theta[i], s.vol_before);
-      s.area = t.area_m2;
-      s.dh_table = t.dh_m;
-      s.v_out = steps[i].v_out;
-      s.left = steps[i].v_out > 0 ? 5 : 0;
-      s.pivot = pivot;
-      p.samples.push_back(s);
-    }
+    p.samples = model::test_support::RecordedRollout(tables, truth, pour, theta, vol0, &pivot);
     p.seeded_volume = vol0;
     set.pours.push_back(p);
   }

@@ -9,6 +9,7 @@
 
 #include "pourplan/common/error.h"
 #include "pourplan/common/math.h"
+#include "test/recorded_rollout.h"
 
 namespace pourplan::model {
 namespace {
@@ -76,26 +77,9 @@ std::vector<PourSample> PoursOf(const ModelCoefficients& truth, const geometry::
     for (int i = 1; i <= 150; ++i) theta.push_back(DegToRad(95.0 + 15 * pour) * std::min(1.0, i / ramp));
     const Eigen::Vector2d pivot = pour % 2 == 0 ? Eigen::Vector2d(tables.lip_radius(), tables.height())
                                                 : Eigen::Vector2d(0.0, 0.5 * tables.height());
-    const std::vector<Eigen::Vector2d> turns =
-        pivots ? std::vector<Eigen::Vector2d>(theta.size(), pivot) : std::vector<Eigen::Vector2d>{};
-    const auto steps =
-        Rollout(tables, truth, theta, 1.0 / 60, (0.5 + 0.1 * pour) * tables.bounding_volume(), turns);
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-      PourSample s;
-      s.pour = pour;
-      s.time = (static_cast<double>(i) + 1) / 60;
-      s.dt = 1.0 / 60;
-      s.theta = theta[i];
-      s.vol_before = steps[i].vol_before;
-      s.vol = steps[i].vol;
-      const geometry::TableSample t = tables.Lookup(theta[i], s.vol_before);
-      s.area = t.area_m2;
-      s.dh_table = t.dh_m;
-      s.v_out = steps[i].v_out;
-      s.left = steps[i].v_out > 0 ? 5 : 0;
-      if (pivots) s.pivot = pivot;
-      samples.push_back(s);
-    }
+    const std::vector<PourSample> one = test_support::RecordedRollout(
+        tables, truth, pour, theta, (0.5 + 0.1 * pour) * tables.bounding_volume(), pivots ? &pivot : nullptr);
+    samples.insert(samples.end(), one.begin(), one.end());
   }
   return samples;
 }
