@@ -1,5 +1,5 @@
 # pourplan reduced model (docs/identify.md): v_out = g(theta, vol), Eq. Pred / Eq. Model
-version: 5
+version: 6
 container: {name: "oval", hash: "2ae7e61def2db88e"}
 liquid: {name: "viscous", density: 1000, viscosity: 0.01}
 dx_m: 0.005
@@ -7,71 +7,74 @@ runs: 127
 runs_requested: 127
 held_out_runs: 25
 seed: 1
-samples: 22704
-outflow_samples: 13665
+samples: 31607
+outflow_samples: 12814
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 0.1861808015, b: 1.772473838, c: -1.445234162, d: 0.607347929, e: -1.122666294, f: 0.9924458996}
+    coefficients: {a: 0.8957394324, b: -0.2197517253, c: -0.05379785942, d: 0.571923512, e: -1.006933401, f: 0.9088936401}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10708
-      r2: 0.820306203
-      v_out_rmse_m_s: 0.04377522401
-      v_out_relative_rmse: 0.08167403108
+      samples: 10226
+      r2: 0.7476896285
+      v_out_rmse_m_s: 0.05915531642
+      v_out_relative_rmse: 0.1088572654
     held_out:
-      samples: 2957
-      r2: 0.8115256808
-      v_out_rmse_m_s: 0.04458191274
-      v_out_relative_rmse: 0.0845509856
-      max_volume_error: 0.2415383462
-      mean_volume_error: 0.1512033099
-    cross_validation: {folds: 4, max_volume_error: 0.3206060089, mean_volume_error: 0.1673174585}
+      samples: 2588
+      r2: 0.8189577491
+      v_out_rmse_m_s: 0.05705186958
+      v_out_relative_rmse: 0.1034797002
+      max_volume_error: 0.4983377746
+      mean_volume_error: 0.1798581133
+    cross_validation: {folds: 4, max_volume_error: 0.5743585642, mean_volume_error: 0.1998383268}
+    stop_test: {pours: 20, max_volume_error: 0.3975486167, max_final_volume_error: 0.06298364073, mean_final_volume_error: 0.01720613955}
   discharge:
-    coefficients: {a: 0.1861808015, b: 1.772473838, c: -1.445234162, d: 0.607347929, e: -1.122666294, f: 0.9924458996}
-    discharge: 0.6165552144
-    discharge_tilt: -0.3150199723
+    coefficients: {a: 0.8957394324, b: -0.2197517253, c: -0.05379785942, d: 0.571923512, e: -1.006933401, f: 0.9088936401}
+    discharge: 0.6439096982
+    discharge_tilt: -0.3996118261
     lag_seconds: 0
     training:
-      samples: 10708
-      r2: 0.820306203
-      v_out_rmse_m_s: 0.04377522401
-      v_out_relative_rmse: 0.08167403108
+      samples: 10226
+      r2: 0.7476896285
+      v_out_rmse_m_s: 0.05915531642
+      v_out_relative_rmse: 0.1088572654
     held_out:
-      samples: 2957
-      r2: 0.8115256808
-      v_out_rmse_m_s: 0.04458191274
-      v_out_relative_rmse: 0.0845509856
-      max_volume_error: 0.05218493753
-      mean_volume_error: 0.0246684598
-    cross_validation: {folds: 4, max_volume_error: 0.05836902156, mean_volume_error: 0.02794749756}
+      samples: 2588
+      r2: 0.8189577491
+      v_out_rmse_m_s: 0.05705186958
+      v_out_relative_rmse: 0.1034797002
+      max_volume_error: 0.2421929478
+      mean_volume_error: 0.06265886817
+    cross_validation: {folds: 4, max_volume_error: 0.3213762871, mean_volume_error: 0.065593627}
+    stop_test: {pours: 20, max_volume_error: 0.218296054, max_final_volume_error: 0.05514596582, mean_final_volume_error: 0.02377860088}
   lagged:
-    coefficients: {a: 0.4798996996, b: 0.9645600678, c: -0.8496546168, d: 0.7462453421, e: -3.374454119, f: 2.020478456, sw: 0.7600479768, sw2: 2.337933553, s2w: -1.219045558}
-    discharge: 0.5562432459
-    discharge_tilt: -2.271931311
-    discharge_lead: -3.382391837
-    discharge_head: 0.3380902618
-    discharge_head_tilt: 1.907296822
-    discharge_tilt2: 1.344123321
+    coefficients: {a: 1.080678627, b: -0.5800884789, c: 0.1832485486, d: -0.1995276733, e: -2.815477028, f: 2.316958564, sw: 2.685465734, sw2: 1.3711212, s2w: -2.026755771}
+    discharge: 0.8132472635
+    discharge_tilt: -1.945101866
+    discharge_lead: 0.768419647
+    discharge_head: -0.1719871441
+    discharge_head_tilt: 1.705731718
+    discharge_tilt2: 0.760026406
     spin_head: 1
-    slosh_frequency: 0
-    slosh_damping: 0
-    lag_seconds: 0.03467301026
+    slosh_frequency: 11.06457779
+    slosh_damping: 0.397430365
+    lag_seconds: 0
     training:
-      samples: 10708
-      r2: 0.8645030864
-      v_out_rmse_m_s: 0.03801250899
-      v_out_relative_rmse: 0.07092219197
+      samples: 10226
+      r2: 0.8421608507
+      v_out_rmse_m_s: 0.04678790463
+      v_out_relative_rmse: 0.08609882693
     held_out:
-      samples: 2957
-      r2: 0.8571556678
-      v_out_rmse_m_s: 0.03881182928
-      v_out_relative_rmse: 0.07360784267
-      max_volume_error: 0.03607108941
-      mean_volume_error: 0.01703770428
-    cross_validation: {folds: 4, max_volume_error: 0.06701328477, mean_volume_error: 0.01882428643}
-command: "pourplan identify oval --liquid viscous --runs 127 --dx 0.005 --jobs 2 --samples /tmp/vo127/oval_viscous_samples.json -o /tmp/vo127/oval_viscous.yaml --plots /tmp/vo127/plots --json (shards merged by: pourplan identify merge /tmp/vo127/oval_viscous_samples.json -o /tmp/s8/ship/oval_viscous.yaml --plots /tmp/s8/ship/oval_viscous_plots --json)"
-wall_seconds: 3129.092371
-note: ""
+      samples: 2588
+      r2: 0.808153219
+      v_out_rmse_m_s: 0.058729617
+      v_out_relative_rmse: 0.1065227697
+      max_volume_error: 0.08839640225
+      mean_volume_error: 0.03797652529
+    cross_validation: {folds: 4, max_volume_error: 0.2169716123, mean_volume_error: 0.03511872461}
+    stop_test: {pours: 20, max_volume_error: 0.07984547817, max_final_volume_error: 0.03756696395, mean_final_volume_error: 0.01420923772}
+command: "pourplan identify oval --liquid viscous --runs 127 --jobs 2 --samples /work/s17/oval_viscous/samples.json --json -o /work/s17/oval_viscous/model.yaml (shards merged by: pourplan identify merge samples.json -o model_ho.yaml --json)"
+wall_seconds: 2359.677036
+note: "lagged form: the second-order lag, chosen by the held-out pours' largest volume error (first-order 9 %, second-order 8.8 %)"
