@@ -116,6 +116,7 @@ void SimulatorOptions::Validate() const {
   if (pcg_max_iterations < 1) fail("pcg_max_iterations", "at least 1", pcg_max_iterations);
   if (!(density_correction >= 0 && density_correction <= 1))
     fail("density_correction", "a share in [0, 1]", density_correction);
+  if (max_separation_passes < 1) fail("max_separation_passes", "at least 1", max_separation_passes);
 }
 
 struct Simulator::Impl {
@@ -171,6 +172,8 @@ struct Simulator::Impl {
   PoissonSystem project_sys;    // the last pressure system (CorrectDensity reuses it)
   double project_factor = 0.0;  // its gradient factor
   std::vector<double> project_solution, correction_solution;
+  std::vector<char> project_state;  // scratch of Project
+  std::vector<std::size_t> project_unknown, project_unknown_wet;
   std::vector<double> correction[3];  // scratch of CorrectDensity: displacement on the faces
   int seeded_per_cell = 8;
 
@@ -940,9 +943,18 @@ struct Simulator::Impl {
     return mean / seeded_per_cell;
   }
 
+  struct ProjectStats {
+    int iterations = 0, solves = 0, released = 0;
+  };
   // Pressure projection: the divergence of (w u + (1 - w) u_solid) vanishes in every liquid
-  // cell; air cells are at zero pressure through the ghost-fluid boundary.
-  PcgResult Project(double dt, int* liquid_cells) {
+  // cell; air cells are at zero pressure through the ghost-fluid boundary. With separating
+  // walls, a liquid cell touching a wall whose pressure comes out negative is released: held
+  // at zero pressure (no equation; its neighbours see it as the free surface, at its centre)
+  // and the system solved again. The matrix is a Stieltjes matrix, so the released set only
+  // grows and the last solve is the complementarity problem's solution (Chandrasekaran 1970).
+  // Pressure is what holds a liquid to a wall here (there is no surface tension), so a film
+  // over a lip or under a wall now falls away as it should.
+  PcgResult Project(double dt, int* liquid_cells, ProjectStats* stats) {
     const double dx = grid.dx;
     const double scale = dt / (options.density * dx * dx);
     // Liquid cells in lexicographic order (the order MIC(0) assumes); the unknowns are those
@@ -968,56 +980,114 @@ struct Simulator::Impl {
       *k = static_cast<int>(c / sz);
     };
     auto open = [&](int a, int i, int j, int k) { return grid.face_weight[a][grid.FaceIndex(a, i, j, k)]; };
-    std::vector<std::size_t> unknown;
-    for (std::size_t c : wet) {
+    // What each wet cell (by its index in `wet`) is to the solve.
+    enum : char { kInterior, kByWall, kReleased, kClosed };
+    std::vector<char>& state = project_state;
+    state.resize(wet.size());
+    tbb::parallel_for(std::size_t{0}, wet.size(), [&](std::size_t q) {
       int i, j, k;
-      cell_ijk(c, &i, &j, &k);
-      const double total = open(0, i, j, k) + open(0, i + 1, j, k) + open(1, i, j, k) + open(1, i, j + 1, k) +
-                           open(2, i, j, k) + open(2, i, j, k + 1);
-      if (total <= 0) continue;
-      row[c] = static_cast<int>(unknown.size());
-      unknown.push_back(c);
-    }
+      cell_ijk(wet[q], &i, &j, &k);
+      const double faces[6] = {open(0, i, j, k), open(0, i + 1, j, k), open(1, i, j, k),
+                               open(1, i, j + 1, k), open(2, i, j, k), open(2, i, j, k + 1)};
+      double total = 0.0, least = 1.0;
+      for (double f : faces) {
+        total += f;
+        least = std::min(least, f);
+      }
+      state[q] = total <= 0 ? kClosed : least < 1.0 ? kByWall : kInterior;
+    });
+    std::vector<std::size_t>& unknown = project_unknown;
+    // Which `wet` entry each unknown is.
+    std::vector<std::size_t>& unknown_wet = project_unknown_wet;
     PoissonSystem sys;
-    const std::size_t n = unknown.size();
-    sys.Reset(n, 0.0);
-    *liquid_cells = static_cast<int>(n);
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t r) {
-      const std::size_t c = unknown[r];
-      int i, j, k;
-      cell_ijk(c, &i, &j, &k);
-      const double phi_c = grid.liquid_phi[c];
-      double diag = 0.0, rhs = 0.0;
-      for (int d = 0; d < 6; ++d) {
-        const int a = d / 2, side = d % 2;  // side 0: the lower face, 1: the upper face
-        int f[3] = {i, j, k};
-        if (side == 1) f[a] += 1;
-        const std::size_t fi = grid.FaceIndex(a, f[0], f[1], f[2]);
-        const double w = grid.face_weight[a][fi];
-        const double flux = w * grid.face[a][fi] + (1 - w) * grid.face_solid[a][fi];
-        rhs += (side == 1 ? -1.0 : 1.0) * flux / dx;
-        if (w <= 0) continue;
-        int nb[3] = {i, j, k};
-        nb[a] += side == 1 ? 1 : -1;
-        const bool inside =
-            nb[0] >= 0 && nb[1] >= 0 && nb[2] >= 0 && nb[0] < grid.nx && nb[1] < grid.ny && nb[2] < grid.nz;
-        const std::size_t cn = inside ? grid.CellIndex(nb[0], nb[1], nb[2]) : 0;
-        const double phi_n = inside ? grid.liquid_phi[cn] : 3 * dx;
-        const int rn = inside ? row[cn] : -1;
-        if (phi_n < 0 && rn >= 0) {
-          diag += w * scale;
-          sys.off[r][static_cast<std::size_t>(d)] = -w * scale;
-          sys.nbr[r][static_cast<std::size_t>(d)] = rn;
-        } else {
-          const double theta = std::max(0.01, FractionInside(phi_c, phi_n));
-          diag += w * scale / theta;
+    PcgResult result;
+    std::vector<double>& pressure = project_solution;
+    const int passes = options.separating_walls ? options.max_separation_passes : 1;
+    int released_here = 0;
+    for (int pass = 0; pass < passes; ++pass) {
+      unknown.clear();
+      unknown_wet.clear();
+      for (std::size_t q = 0; q < wet.size(); ++q) {
+        const std::size_t c = wet[q];
+        row[c] = -1;
+        if (state[q] == kReleased || state[q] == kClosed) continue;
+        row[c] = static_cast<int>(unknown.size());
+        unknown.push_back(c);
+        unknown_wet.push_back(q);
+      }
+      const std::size_t n = unknown.size();
+      sys.Reset(n, 0.0);
+      *liquid_cells = static_cast<int>(n);
+      tbb::parallel_for(std::size_t{0}, n, [&](std::size_t r) {
+        const std::size_t c = unknown[r];
+        int i, j, k;
+        cell_ijk(c, &i, &j, &k);
+        const double phi_c = grid.liquid_phi[c];
+        double diag = 0.0, rhs = 0.0;
+        for (int d = 0; d < 6; ++d) {
+          const int a = d / 2, side = d % 2;  // side 0: the lower face, 1: the upper face
+          int f[3] = {i, j, k};
+          if (side == 1) f[a] += 1;
+          const std::size_t fi = grid.FaceIndex(a, f[0], f[1], f[2]);
+          const double w = grid.face_weight[a][fi];
+          const double flux = w * grid.face[a][fi] + (1 - w) * grid.face_solid[a][fi];
+          rhs += (side == 1 ? -1.0 : 1.0) * flux / dx;
+          if (w <= 0) continue;
+          int nb[3] = {i, j, k};
+          nb[a] += side == 1 ? 1 : -1;
+          const bool inside =
+              nb[0] >= 0 && nb[1] >= 0 && nb[2] >= 0 && nb[0] < grid.nx && nb[1] < grid.ny && nb[2] < grid.nz;
+          const std::size_t cn = inside ? grid.CellIndex(nb[0], nb[1], nb[2]) : 0;
+          const double phi_n = inside ? grid.liquid_phi[cn] : 3 * dx;
+          const int rn = inside ? row[cn] : -1;
+          if (phi_n < 0 && rn >= 0) {
+            diag += w * scale;
+            sys.off[r][static_cast<std::size_t>(d)] = -w * scale;
+            sys.nbr[r][static_cast<std::size_t>(d)] = rn;
+          } else {
+            // Air, or liquid held at zero pressure (released, or with every face closed):
+            // the free surface, at the crossing of the liquid distance (at the neighbour's
+            // centre when both are liquid).
+            const double theta = std::max(0.01, FractionInside(phi_c, phi_n));
+            diag += w * scale / theta;
+          }
+        }
+        sys.diag[r] = diag;
+        sys.rhs[r] = rhs;
+      });
+      result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+      if (stats != nullptr) {
+        stats->iterations += result.iterations;
+        ++stats->solves;
+      }
+      if (pass + 1 == passes) break;
+      int released = 0;
+      for (std::size_t r = 0; r < n; ++r) {
+        const std::size_t q = unknown_wet[r];
+        if (state[q] == kByWall && pressure[r] < 0) {
+          state[q] = kReleased;
+          ++released;
         }
       }
-      sys.diag[r] = diag;
-      sys.rhs[r] = rhs;
-    });
-    std::vector<double>& pressure = project_solution;
-    const PcgResult result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+      if (released == 0) break;
+      released_here += released;
+    }
+    // Released cells are air for the rest of the step (the free surface at their centres, as
+    // the last system had it): the pressure gradient reaches their faces only from liquid
+    // beside them, the extrapolation gives the others the velocity of the liquid around
+    // them, and the density correction neither spreads nor pulls the liquid in them.
+    if (stats != nullptr) stats->released += released_here;
+    if (released_here > 0) {
+      std::size_t kept = 0;
+      for (std::size_t q = 0; q < wet.size(); ++q) {
+        if (state[q] == kReleased) {
+          grid.liquid_phi[wet[q]] = 1e-3 * dx;
+        } else {
+          wet[kept++] = wet[q];
+        }
+      }
+      wet.resize(kept);
+    }
     for (int a = 0; a < 3; ++a)
       ParallelForEach(FaceRange(a),
                       [&](int i, int j, int k) { grid.face_valid[a][grid.FaceIndex(a, i, j, k)] = 0; });
@@ -1514,6 +1584,7 @@ StepReport Simulator::Step(double max_dt) {
   // Only the advected field is projected and reflected: gravity and viscosity act once, in the
   // second half, for the whole step (reflecting the pressure that holds liquid up against
   // gravity would stir a liquid at rest).
+  Impl::ProjectStats stats;
   double half = dt;
   if (m.options.reflection) {
     half = 0.5 * dt;
@@ -1521,7 +1592,7 @@ StepReport Simulator::Step(double max_dt) {
     auto t0 = Clock::now();
     m.ComputeLiquidPhi();
     int cells = 0;
-    report.pressure_iterations += m.Project(half, &cells).iterations;
+    m.Project(half, &cells, &stats);
     report.seconds_pressure += since(t0);
     t0 = Clock::now();
     m.Extrapolate(3);
@@ -1536,7 +1607,7 @@ StepReport Simulator::Step(double max_dt) {
   m.ComputeLiquidPhi();
   report.density_ratio = m.DensityRatio();
   report.viscosity_iterations += m.ApplyViscosity(dt);
-  const PcgResult pcg = m.Project(dt, &report.liquid_cells);
+  const PcgResult pcg = m.Project(dt, &report.liquid_cells, &stats);
   report.seconds_pressure += since(t0);
   t0 = Clock::now();
   report.density_iterations = m.CorrectDensity();
@@ -1548,7 +1619,9 @@ StepReport Simulator::Step(double max_dt) {
 
   report.time = m.time;
   report.dt = dt;
-  report.pressure_iterations += pcg.iterations;
+  report.pressure_iterations = stats.iterations;
+  report.pressure_solves = stats.solves;
+  report.separated_cells = stats.released;
   report.pressure_residual = pcg.residual;
   report.pressure_converged = pcg.converged;
   m.now_in_source.resize(m.x.size());

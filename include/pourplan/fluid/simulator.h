@@ -74,6 +74,17 @@ struct SimulatorOptions {
   /// Walls: true = free slip (no flow into a wall, liquid slides along it); false = no slip
   /// (closed faces take the wall's velocity in full).
   bool free_slip = true;
+  /// Walls push but do not pull: the pressure in a liquid cell that touches a wall may not be
+  /// negative (a linear complementarity problem, solved exactly by Chandrasekaran's method:
+  /// a cell found below zero is held at zero and the system solved again, at most
+  /// max_separation_passes solves). Without it a film over a lip or under a wall is held to
+  /// the wall by suction, and how much depends on where the wall cuts the grid: a cup held
+  /// at 66 deg kept 196.8-211.8 ml over sub-cell shifts of the cup and 205-226 ml carried
+  /// at 0.1 m/s; with it 200.3-202.0 and 204-212 ml (docs/fluid.md). Released cells are air
+  /// for the rest of the step. false: walls hold the liquid both ways (the equality of the
+  /// variational method, Batty, Bertails & Bridson 2007).
+  bool separating_walls = true;
+  int max_separation_passes = 8;
   /// Throws InputError naming the field when an option is out of range.
   void Validate() const;
 };
@@ -97,7 +108,9 @@ struct StepReport {
   int left_source = 0;            ///< how many did that
   ParticleCounts counts;
   double max_speed = 0.0;  ///< [m/s]
-  int pressure_iterations = 0;
+  int pressure_iterations = 0;  ///< CG iterations of every pressure solve of the step
+  int pressure_solves = 0;      ///< solves (more than one when cells were released from walls)
+  int separated_cells = 0;      ///< liquid cells by a wall held at zero pressure (separating)
   double pressure_residual = 0.0;  ///< relative, max norm
   bool pressure_converged = true;
   int liquid_cells = 0;

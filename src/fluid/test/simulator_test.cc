@@ -173,9 +173,9 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // Two modules, one answer: tilted slowly to 50 deg and held until nearly still, the
   // simulated cup keeps what the watershed tables say it holds at 50 deg, within a few
   // percent. The last of the excess runs off over the lip as a thin weir for seconds, so the
-  // hold is 7 s: the cup then holds 372 ml against the tables' 364 ml (+2.4 %, still falling
-  // by 2-3 ml/s; 369 ml through `pourplan simulate tilt`; with 4 mm walls and a 5 mm base,
-  // 382 ml: docs/fluid.md). It never keeps less (the liquid does not drain below the lip).
+  // hold is 7 s: the cup then holds 367 ml against the tables' 364 ml (+1.0 %, still falling;
+  // 372 ml before the walls separated, docs/fluid.md). It never keeps less (the liquid does
+  // not drain below the lip).
   // The built-in cylinder: 4 cm radius, 12 cm high, 3 mm walls, a 4 mm base.
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double theta = DegToRad(50.0);
@@ -219,6 +219,57 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, t
                          [](const auto& param_info) {
                            return param_info.param ? "Cfl3Reflected" : "Default";
                          });
+
+// What the weir over a lip pours must not depend on where the grid cuts the cup, nor on
+// the cup being carried at a steady speed (Galilean invariance). The cylinder, half full,
+// tilted to 66 deg about its lip in 1 s and held 2 s, at dx 6 mm: where the walls held the
+// liquid by suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at
+// 0.1 m/s downwards 225.9 ml against 199.5 ml at rest; with separating walls 200.3-202.0 ml
+// and 209.5 ml (docs/fluid.md, Known gaps).
+double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& velocity) {
+  const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
+  const double theta = DegToRad(66.0), hold = 2.0;
+  const Eigen::Vector3d lip(0.04, 0.0, 0.12);
+  std::vector<double> times;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i <= 100 * (1 + hold) + 50; ++i) {
+    const double t = 0.01 * i, s = std::min(1.0, t);
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translate(shift + velocity * t + lip);
+    p.rotate(Eigen::AngleAxisd(theta * s * s * (3 - 2 * s), Eigen::Vector3d::UnitY()));
+    p.translate(-lip);
+    times.push_back(t);
+    poses.push_back(p);
+  }
+  auto cup = std::make_shared<ContainerSolid>("cup", c, PoseTrajectory(times, poses));
+  SimulatorOptions o;
+  o.dx = 0.006;
+  Eigen::AlignedBox3d box(Eigen::Vector3d(-0.2, -0.07, -0.08), Eigen::Vector3d(0.2, 0.07, 0.2));
+  box.extend(box.min() + velocity * (1 + hold));
+  box.extend(box.max() + velocity * (1 + hold));
+  Simulator sim(o, box, cup, nullptr, {});
+  sim.FillSource(0.5 * c.bounding_volume());
+  StepReport r;
+  while (sim.time() < 1.0 + hold) r = sim.Step(1.0 / 60);
+  EXPECT_EQ(r.counts.in_solid, 0);
+  return r.volume_in_source;
+}
+
+TEST(SimulatorTest, AWeirPoursTheSameWhereverTheGridCutsTheCupAndWhileTheCupIsCarried) {
+  const double fill = 0.5 * kPi * 0.04 * 0.04 * 0.12;
+  const double rest = HeldAfterAWeir(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  double lo = rest, hi = rest;
+  for (double dz : {0.0015, 0.0045}) {
+    const double held = HeldAfterAWeir(Eigen::Vector3d(0, 0, dz), Eigen::Vector3d::Zero());
+    lo = std::min(lo, held);
+    hi = std::max(hi, held);
+  }
+  const double carried = HeldAfterAWeir(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -0.1));
+  std::printf("held at rest %.1f ml (shifted by 1.5 and 4.5 mm: %.1f-%.1f ml), carried down at 0.1 m/s %.1f ml\n",
+              rest * 1e6, lo * 1e6, hi * 1e6, carried * 1e6);
+  EXPECT_LT(hi - lo, 0.02 * fill) << "the grid's cut decides " << (hi - lo) * 1e6 << " ml";
+  EXPECT_LT(std::abs(carried - rest), 0.04 * fill) << "carried " << carried * 1e6 << " ml, at rest " << rest * 1e6;
+}
 
 TEST(SimulatorTest, ABlowUpStopsTheRunWithALineAndAWallTooFastIsRefused) {
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
