@@ -353,7 +353,7 @@ std::string TiltOverTheBowl(double to_deg, double seconds, double first_tilt_deg
 }
 
 TEST_F(CliTest, SimulateSceneReplaysAPoseFileIntoTheTarget) {
-  Write("poses.csv", TiltOverTheBowl(115, 1.5));
+  Write("poses.csv", TiltOverTheBowl(115, 3.0));
   const std::string scene = std::string(POURPLAN_DATA_DIR) + "/scenes/demo.yaml";
   const CliRun r =
       Pourplan("simulate scene " + scene + " --poses poses.csv --dx 0.008 --settle-seconds 0.6 --json");
@@ -364,11 +364,12 @@ TEST_F(CliTest, SimulateSceneReplaysAPoseFileIntoTheTarget) {
                 j["particles_spilled"].get<int>() + j["particles_in_flight"].get<int>(),
             total);
   EXPECT_EQ(j["particles_in_solid"].get<int>(), 0);
-  // Most of the liquid is poured, and most of what is poured lands in the bowl (82 % today at
-  // this coarse dx; the rest overshoots it).
+  // Most of the liquid is poured, and most of what is poured lands in the bowl (96 % today at
+  // this coarse dx; the rest overshoots it). Tipped in 1.5 s instead, the stream leaves the lip
+  // as a jet and overshoots: 58 % lands (78 % while the walls held the stream by suction).
   EXPECT_LT(j["fraction_in_source"].get<double>(), 0.1);
   EXPECT_GT(j["fraction_in_target"].get<double>(), 0.7) << r.out;
-  EXPECT_NEAR(j["simulated_seconds"].get<double>(), 2.1, 1e-6);
+  EXPECT_NEAR(j["simulated_seconds"].get<double>(), 3.6, 1e-6);
 }
 
 TEST_F(CliTest, SimulateSceneBadInput) {
