@@ -1066,6 +1066,11 @@ struct Simulator::Impl {
         const std::size_t q = unknown_wet[r];
         if (state[q] == kByWall && pressure[r] < 0) {
           state[q] = kReleased;
+          // Air from here on (the free surface at its centre): the next solve's ghost-fluid
+          // ratios and SubtractGradient's must be the same, or the gradient it applies is
+          // not the one solved for (up to 1 / 0.01 times it by a cell whose centre is
+          // nearly at the surface) and it kicks the liquid.
+          grid.liquid_phi[unknown[r]] = 1e-3 * dx;
           ++released;
         }
       }
@@ -1075,17 +1080,12 @@ struct Simulator::Impl {
     // Released cells are air for the rest of the step (the free surface at their centres, as
     // the last system had it): the pressure gradient reaches their faces only from liquid
     // beside them, the extrapolation gives the others the velocity of the liquid around
-    // them, and the density correction neither spreads nor pulls the liquid in them.
+    // them, and the density correction treats the liquid beside them as surface.
     if (stats != nullptr) stats->released += released_here;
     if (released_here > 0) {
       std::size_t kept = 0;
-      for (std::size_t q = 0; q < wet.size(); ++q) {
-        if (state[q] == kReleased) {
-          grid.liquid_phi[wet[q]] = 1e-3 * dx;
-        } else {
-          wet[kept++] = wet[q];
-        }
-      }
+      for (std::size_t q = 0; q < wet.size(); ++q)
+        if (state[q] != kReleased) wet[kept++] = wet[q];
       wet.resize(kept);
     }
     for (int a = 0; a < 3; ++a)

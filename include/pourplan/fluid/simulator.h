@@ -80,7 +80,7 @@ struct SimulatorOptions {
   /// max_separation_passes solves). Without it a film over a lip or under a wall is held to
   /// the wall by suction, and how much depends on where the wall cuts the grid: a cup held
   /// at 66 deg kept 196.8-211.8 ml over sub-cell shifts of the cup and 205-226 ml carried
-  /// at 0.1 m/s; with it 200.3-202.0 and 204-212 ml (docs/fluid.md). Released cells are air
+  /// at 0.1 m/s; with it 200.2-202.0 and 204-211 ml (docs/fluid.md). Released cells are air
   /// for the rest of the step. false: walls hold the liquid both ways (the equality of the
   /// variational method, Batty, Bertails & Bridson 2007).
   bool separating_walls = true;

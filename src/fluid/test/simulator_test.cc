@@ -224,8 +224,8 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, t
 // the cup being carried at a steady speed (Galilean invariance). The cylinder, half full,
 // tilted to 66 deg about its lip in 1 s and held 2 s, at dx 6 mm: where the walls held the
 // liquid by suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at
-// 0.1 m/s downwards 225.9 ml against 199.5 ml at rest; with separating walls 200.3-202.0 ml
-// and 209.5 ml (docs/fluid.md, Known gaps).
+// 0.1 m/s downwards 225.9 ml against 199.5 ml at rest; with separating walls 200.2-202.0 ml
+// and 210.3 ml (docs/fluid.md, Known gaps).
 double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& velocity) {
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double theta = DegToRad(66.0), hold = 2.0;
