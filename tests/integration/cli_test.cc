@@ -364,9 +364,10 @@ TEST_F(CliTest, SimulateSceneReplaysAPoseFileIntoTheTarget) {
                 j["particles_spilled"].get<int>() + j["particles_in_flight"].get<int>(),
             total);
   EXPECT_EQ(j["particles_in_solid"].get<int>(), 0);
-  // Most of the liquid is poured, and most of what is poured lands in the bowl (96 % today at
-  // this coarse dx; the rest overshoots it). Tipped in 1.5 s instead, the stream leaves the lip
-  // as a jet and overshoots: 58 % lands (78 % while the walls held the stream by suction).
+  // Most of the liquid is poured, and most of what is poured lands in the bowl (99 % today at
+  // this coarse dx, 96 % with separating walls). Tipped in 1.5 s instead, the stream leaves
+  // the lip as a jet and overshoots the bowl with separating walls (58 % lands; 78 % while the
+  // walls hold the stream by suction).
   EXPECT_LT(j["fraction_in_source"].get<double>(), 0.1);
   EXPECT_GT(j["fraction_in_target"].get<double>(), 0.7) << r.out;
   EXPECT_NEAR(j["simulated_seconds"].get<double>(), 3.6, 1e-6);

@@ -81,9 +81,11 @@ struct SimulatorOptions {
   /// the wall by suction, and how much depends on where the wall cuts the grid: a cup held
   /// at 66 deg kept 196.8-211.8 ml over sub-cell shifts of the cup and 205-226 ml carried
   /// at 0.1 m/s; with it 200.2-202.0 and 204-211 ml (docs/fluid.md). Released cells are air
-  /// for the rest of the step. false: walls hold the liquid both ways (the equality of the
-  /// variational method, Batty, Bertails & Bridson 2007).
-  bool separating_walls = true;
+  /// for the rest of the step. false (the default): walls hold the liquid both ways (the
+  /// equality of the variational method, Batty, Bertails & Bridson 2007). Not the default
+  /// yet: with it, 2 of the 147 pours of the cylinder's identification blew up for every
+  /// particle jitter tried (fast tilts about the centre; docs/fluid.md, Known gaps).
+  bool separating_walls = false;
   int max_separation_passes = 8;
   /// Throws InputError naming the field when an option is out of range.
   void Validate() const;

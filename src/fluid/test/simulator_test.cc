@@ -173,9 +173,9 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // Two modules, one answer: tilted slowly to 50 deg and held until nearly still, the
   // simulated cup keeps what the watershed tables say it holds at 50 deg, within a few
   // percent. The last of the excess runs off over the lip as a thin weir for seconds, so the
-  // hold is 7 s: the cup then holds 367 ml against the tables' 364 ml (+1.0 %, still falling;
-  // 372 ml before the walls separated, docs/fluid.md). It never keeps less (the liquid does
-  // not drain below the lip).
+  // hold is 7 s: the cup then holds 372 ml against the tables' 364 ml (+2.4 %, still falling;
+  // 367 ml with separating walls, docs/fluid.md). It never keeps less (the liquid does not
+  // drain below the lip).
   // The built-in cylinder: 4 cm radius, 12 cm high, 3 mm walls, a 4 mm base.
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double theta = DegToRad(50.0);
@@ -221,7 +221,8 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, t
                          });
 
 // What the weir over a lip pours must not depend on where the grid cuts the cup, nor on
-// the cup being carried at a steady speed (Galilean invariance). The cylinder, half full,
+// the cup being carried at a steady speed (Galilean invariance): with separating walls
+// (SimulatorOptions::separating_walls, not yet the default). The cylinder, half full,
 // tilted to 66 deg about its lip in 1 s and held 2 s, at dx 6 mm: where the walls held the
 // liquid by suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at
 // 0.1 m/s downwards 225.9 ml against 199.5 ml at rest; with separating walls 200.2-202.0 ml
@@ -244,6 +245,7 @@ double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& veloc
   auto cup = std::make_shared<ContainerSolid>("cup", c, PoseTrajectory(times, poses));
   SimulatorOptions o;
   o.dx = 0.006;
+  o.separating_walls = true;
   Eigen::AlignedBox3d box(Eigen::Vector3d(-0.2, -0.07, -0.08), Eigen::Vector3d(0.2, 0.07, 0.2));
   box.extend(box.min() + velocity * (1 + hold));
   box.extend(box.max() + velocity * (1 + hold));
