@@ -164,6 +164,25 @@ TEST(SimulatorTest, RestInACupMovingAtConstantVelocity) {
   EXPECT_LT(sim.MeanSpeedRelativeTo(*cup), 0.005);
 }
 
+// The cup tilted about `pivot` to `theta` in 1 s (smoothstep) and held, sampled every 10 ms
+// until `until` (then it keeps the last pose), carried by shift + velocity t.
+PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double until,
+                           const Eigen::Vector3d& shift = Eigen::Vector3d::Zero(),
+                           const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero()) {
+  std::vector<double> times;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i <= static_cast<int>(std::lround(100 * until)); ++i) {
+    const double t = 0.01 * i, s = std::min(1.0, t);
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translate(shift + velocity * t + pivot);
+    p.rotate(Eigen::AngleAxisd(theta * s * s * (3 - 2 * s), Eigen::Vector3d::UnitY()));
+    p.translate(-pivot);
+    times.push_back(t);
+    poses.push_back(p);
+  }
+  return PoseTrajectory(times, poses);
+}
+
 // The default step, and three times its CFL number with advection-reflection: the plain step
 // at CFL 3 drains the weir too slowly (378.5 ml, over the bound), the reflected one keeps
 // 372.6 ml, as the default step does (docs/fluid.md).
@@ -179,20 +198,7 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // The built-in cylinder: 4 cm radius, 12 cm high, 3 mm walls, a 4 mm base.
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double theta = DegToRad(50.0);
-  std::vector<double> times;
-  std::vector<Eigen::Isometry3d> poses;
-  const Eigen::Vector3d pivot(0.0, 0.0, 0.06);
-  for (int i = 0; i <= 150; ++i) {
-    const double t = 0.01 * i;
-    const double s = std::min(1.0, t / 1.0);
-    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-    p.translate(pivot);
-    p.rotate(Eigen::AngleAxisd(theta * s * s * (3 - 2 * s), Eigen::Vector3d::UnitY()));
-    p.translate(-pivot);
-    times.push_back(t);
-    poses.push_back(p);
-  }
-  auto cup = std::make_shared<ContainerSolid>("cup", c, PoseTrajectory(times, poses));
+  auto cup = std::make_shared<ContainerSolid>("cup", c, TiltAndHold(theta, Eigen::Vector3d(0.0, 0.0, 0.06), 1.5));
   SimulatorOptions o;
   o.dx = 0.005;
   if (GetParam()) {
@@ -229,20 +235,9 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, t
 // and 210.3 ml (docs/fluid.md, Known gaps).
 double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& velocity) {
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
-  const double theta = DegToRad(66.0), hold = 2.0;
-  const Eigen::Vector3d lip(0.04, 0.0, 0.12);
-  std::vector<double> times;
-  std::vector<Eigen::Isometry3d> poses;
-  for (int i = 0; i <= 100 * (1 + hold) + 50; ++i) {
-    const double t = 0.01 * i, s = std::min(1.0, t);
-    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-    p.translate(shift + velocity * t + lip);
-    p.rotate(Eigen::AngleAxisd(theta * s * s * (3 - 2 * s), Eigen::Vector3d::UnitY()));
-    p.translate(-lip);
-    times.push_back(t);
-    poses.push_back(p);
-  }
-  auto cup = std::make_shared<ContainerSolid>("cup", c, PoseTrajectory(times, poses));
+  const double hold = 2.0;
+  auto cup = std::make_shared<ContainerSolid>(
+      "cup", c, TiltAndHold(DegToRad(66.0), Eigen::Vector3d(0.04, 0.0, 0.12), 1.5 + hold, shift, velocity));
   SimulatorOptions o;
   o.dx = 0.006;
   o.separating_walls = true;
