@@ -950,8 +950,10 @@ struct Simulator::Impl {
   // cell; air cells are at zero pressure through the ghost-fluid boundary. With separating
   // walls, a liquid cell touching a wall whose pressure comes out negative is released: held
   // at zero pressure (no equation; its neighbours see it as the free surface, at its centre)
-  // and the system solved again. The matrix is a Stieltjes matrix, so the released set only
-  // grows and the last solve is the complementarity problem's solution (Chandrasekaran 1970).
+  // and the system solved again: Chandrasekaran's method (1970) for the complementarity
+  // problem of a Stieltjes matrix, whose released set only grows. A released cell's free
+  // surface sits at its centre, which moves its neighbours' coefficients a little between
+  // solves, so the last solve is near that problem's solution rather than exactly it.
   // Pressure is what holds a liquid to a wall here (there is no surface tension), so a film
   // over a lip or under a wall now falls away as it should.
   PcgResult Project(double dt, int* liquid_cells, ProjectStats* stats) {

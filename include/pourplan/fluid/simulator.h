@@ -75,9 +75,9 @@ struct SimulatorOptions {
   /// (closed faces take the wall's velocity in full).
   bool free_slip = true;
   /// Walls push but do not pull: the pressure in a liquid cell that touches a wall may not be
-  /// negative (a linear complementarity problem, solved exactly by Chandrasekaran's method:
+  /// negative (a linear complementarity problem, solved nearly by Chandrasekaran's method:
   /// a cell found below zero is held at zero and the system solved again, at most
-  /// max_separation_passes solves). Without it a film over a lip or under a wall is held to
+  /// max_separation_passes solves; docs/fluid.md step 6). Without it a film over a lip or under a wall is held to
   /// the wall by suction, and how much depends on where the wall cuts the grid: a cup held
   /// at 66 deg kept 196.8-211.8 ml over sub-cell shifts of the cup and 205-226 ml carried
   /// at 0.1 m/s; with it 200.2-202.0 and 204-211 ml (docs/fluid.md). Released cells are air
