@@ -144,6 +144,9 @@ struct Simulator::Impl {
   // The closed faces (open fraction 0) of the active box, in index order, found by UpdateSolids;
   // ConstrainClosedFaces' values for them.
   std::vector<std::size_t> closed_faces[3];
+  // Cells released from a wall by the last projection (separating walls), listed and marked.
+  std::vector<std::size_t> released_list;
+  std::vector<char> released_mark;
   std::vector<std::vector<std::size_t>> closed_by_layer[3];  // scratch of ComputeFaces: per z layer
   std::vector<double> constrained[3];
   // Per closed face, the wall's velocity and normal at this step's time: both calls of a step
@@ -959,6 +962,9 @@ struct Simulator::Impl {
   PcgResult Project(double dt, int* liquid_cells, ProjectStats* stats) {
     const double dx = grid.dx;
     const double scale = dt / (options.density * dx * dx);
+    for (std::size_t c : released_list) released_mark[c] = 0;
+    released_list.clear();
+    released_mark.resize(grid.liquid_phi.size(), 0);
     // Liquid cells in lexicographic order (the order MIC(0) assumes); the unknowns are those
     // with at least one open face.
     std::vector<int>& row = project_row;
@@ -1073,6 +1079,8 @@ struct Simulator::Impl {
           // not the one solved for (up to 1 / 0.01 times it by a cell whose centre is
           // nearly at the surface) and it kicks the liquid.
           grid.liquid_phi[unknown[r]] = 1e-3 * dx;
+          released_list.push_back(unknown[r]);
+          released_mark[unknown[r]] = 1;
           ++released;
         }
       }
@@ -1355,9 +1363,27 @@ struct Simulator::Impl {
                                  .transpose();
         return;
       }
+      if (!released_list.empty() && InReleasedCell(x[p])) {
+        // A cell released from a wall has no pressure and its faces were extrapolated from
+        // the liquid around it, not evolved from its own: FLIP's increment (new minus old)
+        // there is no change of this liquid's velocity, and adding it step after step drove
+        // a film falling beside a wall to 15 g (docs/fluid.md, step 6). Its particles take
+        // the grid's velocity (PIC), as APIC's do everywhere; in a reflected half step too,
+        // since a released cell has no pressure to reflect.
+        v[p] = u;
+        return;
+      }
       v[p] = reflect ? Eigen::Vector3d((1 - alpha) * (2 * u - old) + alpha * (v[p] + 2 * (u - old)))
                      : Eigen::Vector3d((1 - alpha) * u + alpha * (v[p] + u - old));
     });
+  }
+
+  bool InReleasedCell(const Eigen::Vector3d& q) const {
+    const Eigen::Vector3d g = (q - grid.origin) / grid.dx;
+    const int i = static_cast<int>(std::floor(g.x())), j = static_cast<int>(std::floor(g.y())),
+              k = static_cast<int>(std::floor(g.z()));
+    if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return false;
+    return released_mark[grid.CellIndex(i, j, k)] != 0;
   }
 
   // in_source_now: whether each particle is in the source now, when already known.

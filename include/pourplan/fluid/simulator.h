@@ -77,15 +77,14 @@ struct SimulatorOptions {
   /// Walls push but do not pull: the pressure in a liquid cell that touches a wall may not be
   /// negative (a linear complementarity problem, solved nearly by Chandrasekaran's method:
   /// a cell found below zero is held at zero and the system solved again, at most
-  /// max_separation_passes solves; docs/fluid.md step 6). Without it a film over a lip or under a wall is held to
-  /// the wall by suction, and how much depends on where the wall cuts the grid: a cup held
-  /// at 66 deg kept 196.8-211.8 ml over sub-cell shifts of the cup and 205-226 ml carried
-  /// at 0.1 m/s; with it 200.2-202.0 and 204-211 ml (docs/fluid.md). Released cells are air
-  /// for the rest of the step. false (the default): walls hold the liquid both ways (the
-  /// equality of the variational method, Batty, Bertails & Bridson 2007). Not the default
-  /// yet: with it, 2 of the 147 pours of the cylinder's identification blew up for every
-  /// particle jitter tried (fast tilts about the centre; docs/fluid.md, Known gaps).
-  bool separating_walls = false;
+  /// max_separation_passes solves; docs/fluid.md step 6). Released cells are air for the
+  /// rest of the step and their particles take the grid's velocity (PIC). Without it
+  /// (false: the equality of the variational method, Batty, Bertails & Bridson 2007) a film
+  /// over a lip or under a wall is held to the wall by suction, and how much depends on
+  /// where the wall cuts the grid: a cup held at 66 deg kept 196.8-211.8 ml over sub-cell
+  /// shifts of the cup and 205-226 ml carried at 0.1 m/s; with it 197.8-202.9 and 210 ml
+  /// (docs/fluid.md, Known gaps).
+  bool separating_walls = true;
   int max_separation_passes = 8;
   /// Throws InputError naming the field when an option is out of range.
   void Validate() const;

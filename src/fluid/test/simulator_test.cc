@@ -227,12 +227,12 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, t
                          });
 
 // What the weir over a lip pours must not depend on where the grid cuts the cup, nor on
-// the cup being carried at a steady speed (Galilean invariance): with separating walls
-// (SimulatorOptions::separating_walls, not yet the default). The cylinder, half full,
-// tilted to 66 deg about its lip in 1 s and held 2 s, at dx 6 mm: where the walls held the
-// liquid by suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at
-// 0.1 m/s downwards 225.9 ml against 199.5 ml at rest; with separating walls 200.2-202.0 ml
-// and 210.3 ml (docs/fluid.md, Known gaps).
+// the cup being carried at a steady speed (Galilean invariance): separating walls
+// (SimulatorOptions::separating_walls, the default). The cylinder, half full, tilted to
+// 66 deg about its lip in 1 s and held 2 s, at dx 6 mm: where the walls held the liquid by
+// suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at 0.1 m/s
+// downwards 225.9 ml against 199.5 ml at rest; with separating walls 197.8-202.9 ml and
+// 210.4 ml (docs/fluid.md, Known gaps).
 double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& velocity) {
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double hold = 2.0;
@@ -240,7 +240,6 @@ double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& veloc
       "cup", c, TiltAndHold(DegToRad(66.0), Eigen::Vector3d(0.04, 0.0, 0.12), 1.5 + hold, shift, velocity));
   SimulatorOptions o;
   o.dx = 0.006;
-  o.separating_walls = true;
   Eigen::AlignedBox3d box(Eigen::Vector3d(-0.2, -0.07, -0.08), Eigen::Vector3d(0.2, 0.07, 0.2));
   box.extend(box.min() + velocity * (1 + hold));
   box.extend(box.max() + velocity * (1 + hold));
