@@ -78,13 +78,15 @@ struct SimulatorOptions {
   /// negative (a linear complementarity problem, solved nearly by Chandrasekaran's method:
   /// a cell found below zero is held at zero and the system solved again, at most
   /// max_separation_passes solves; docs/fluid.md step 6). Released cells are air for the
-  /// rest of the step and their particles take the grid's velocity (PIC). Without it
-  /// (false: the equality of the variational method, Batty, Bertails & Bridson 2007) a film
+  /// rest of the step and their particles take the grid's velocity (PIC). Without it a film
   /// over a lip or under a wall is held to the wall by suction, and how much depends on
   /// where the wall cuts the grid: a cup held at 66 deg kept 196.8-211.8 ml over sub-cell
-  /// shifts of the cup and 205-226 ml carried at 0.1 m/s; with it 197.8-202.9 and 210 ml
-  /// (docs/fluid.md, Known gaps).
-  bool separating_walls = true;
+  /// shifts of the cup and 205-226 ml carried at 0.1 m/s; with it 197.8-202.9 and 210 ml.
+  /// false (the default): walls hold the liquid both ways (the equality of the variational
+  /// method, Batty, Bertails & Bridson 2007). Not the default: with it a gush into a bowl
+  /// splashes out over its near rim, more as the cells shrink (the benchmark pour lands
+  /// 84 % at dx 5 mm and 70 % at 2.5 mm, against 97 % and 99 %; docs/fluid.md, Known gaps).
+  bool separating_walls = false;
   int max_separation_passes = 8;
   /// Throws InputError naming the field when an option is out of range.
   void Validate() const;

@@ -228,7 +228,7 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, t
 
 // What the weir over a lip pours must not depend on where the grid cuts the cup, nor on
 // the cup being carried at a steady speed (Galilean invariance): separating walls
-// (SimulatorOptions::separating_walls, the default). The cylinder, half full, tilted to
+// (SimulatorOptions::separating_walls, not the default). The cylinder, half full, tilted to
 // 66 deg about its lip in 1 s and held 2 s, at dx 6 mm: where the walls held the liquid by
 // suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at 0.1 m/s
 // downwards 225.9 ml against 199.5 ml at rest; with separating walls 197.8-202.9 ml and
@@ -240,6 +240,7 @@ double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& veloc
       "cup", c, TiltAndHold(DegToRad(66.0), Eigen::Vector3d(0.04, 0.0, 0.12), 1.5 + hold, shift, velocity));
   SimulatorOptions o;
   o.dx = 0.006;
+  o.separating_walls = true;
   Eigen::AlignedBox3d box(Eigen::Vector3d(-0.2, -0.07, -0.08), Eigen::Vector3d(0.2, 0.07, 0.2));
   box.extend(box.min() + velocity * (1 + hold));
   box.extend(box.max() + velocity * (1 + hold));
@@ -265,6 +266,34 @@ TEST(SimulatorTest, AWeirPoursTheSameWhereverTheGridCutsTheCupAndWhileTheCupIsCa
               rest * 1e6, lo * 1e6, hi * 1e6, carried * 1e6);
   EXPECT_LT(hi - lo, 0.02 * fill) << "the grid's cut decides " << (hi - lo) * 1e6 << " ml";
   EXPECT_LT(std::abs(carried - rest), 0.04 * fill) << "carried " << carried * 1e6 << " ml, at rest " << rest * 1e6;
+}
+
+// With separating walls, a fast tilt about the centre runs through: the cylinder, 46 % full,
+// to 103 deg in 1.9 s about its centre at dx 5 mm (pour 111 of its identification). Before
+// the particles of released cells took the grid's velocity, a film falling beside the wall
+// was driven to 15 g by FLIP's increment there and the run blew up at 2.33 s (docs/fluid.md,
+// step 6).
+TEST(SimulatorTest, AFastTiltAboutTheCentreRunsThroughWithSeparatingWalls) {
+  const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
+  const double peak = 1.7918, seconds = 1.9105;
+  const TiltMotion motion = MakeTiltMotion(c, peak, seconds, TiltPivot::kCenter, 0.005, 0.03);
+  SimulatorOptions o;
+  o.dx = 0.005;
+  o.viscosity = 0.001;
+  o.separating_walls = true;
+  Simulator sim(o, motion.domain, std::make_shared<ContainerSolid>("cup", c, motion.trajectory), nullptr, {});
+  const double seeded = sim.FillSource(0.4565 * c.bounding_volume());
+  StepReport r;
+  int separated = 0;
+  while (sim.time() < seconds + 0.75 && r.failure.empty()) {
+    r = sim.Step(1.0 / 60);
+    separated += r.separated_cells;
+  }
+  EXPECT_EQ(r.failure, "");
+  EXPECT_GT(separated, 0);  // the walls did let liquid go
+  EXPECT_LT(r.max_speed, 3.0);
+  EXPECT_LT(r.volume_in_source, 0.05 * seeded);  // tipped past 90 deg, the cup has emptied
+  EXPECT_EQ(r.counts.in_solid, 0);
 }
 
 TEST(SimulatorTest, ABlowUpStopsTheRunWithALineAndAWallTooFastIsRefused) {

@@ -93,29 +93,6 @@ TEST(RunPourTest, AStopPourIsRecordedUntilItsFlowHasStopped) {
     }
 }
 
-TEST(RunPourTest, AFastTiltAboutTheCentreRunsThroughWithWallsThatLetTheLiquidGo) {
-  // Pour 111 of the cylinder's identification (seed 1): 46 % full, to 103 deg in 1.9 s about
-  // the centre, at dx 5 mm. With separating walls, before the particles of released cells
-  // took the grid's velocity, a film falling beside the wall was driven to 15 g and the run
-  // blew up at 2.31 s for every particle jitter (docs/fluid.md, step 6).
-  const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
-  const auto tables = geometry::ContainerTables::Build(c);
-  PourSpec spec;
-  spec.kind = PourKind::kTilt;
-  spec.knot_times = {0.0, 0.7365, 1.5308, 1.6240, 1.9105};
-  spec.knot_thetas = {0.0, 0.5784, 1.4638, 1.5605, 1.7918};
-  spec.peak_theta = 1.7918;
-  spec.tilt_seconds = 1.9105;
-  spec.hold_seconds = 0.75;
-  spec.fill_fraction = 0.4565;
-  spec.pivot = fluid::TiltPivot::kCenter;
-  const PourResult r = SimulatePour(c, tables, Liquid{}, spec, 0.005);
-  EXPECT_EQ(r.failure, "");
-  ASSERT_FALSE(r.samples.empty());
-  EXPECT_NEAR(r.samples.back().time, spec.total_seconds(), 1.0 / 60);
-  EXPECT_EQ(r.final_counts.in_solid, 0);
-}
-
 TEST(RunPourTest, ASmallIdentificationPredictsAHeldOutPour) {
   // Six coarse pours: fit on four, test on two (the end-to-end check CI can afford).
   const geometry::Container c = Cup();
