@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "interrupt.h"
+#include "validation_options.h"
 #include "pourplan/common/error.h"
 #include "pourplan/common/file_io.h"
 #include "pourplan/common/format.h"
@@ -45,6 +46,7 @@ struct Outputs {
 
 struct RunSummary {
   int steps = 0, frames = 0, unconverged = 0;
+  long long separated_cells = 0;  // over all steps: cells the walls let go (separating walls)
   double wall_seconds = 0.0;
   double max_volume_drift = 0.0;  // largest |1 / density ratio - 1| over the measurable steps
   fluid::ParticleCounts counts;
@@ -83,6 +85,7 @@ RunSummary Run(fluid::Simulator& sim, double end_time, const Outputs& o) {
     }
     ++s.steps;
     if (!last.pressure_converged) ++s.unconverged;
+    s.separated_cells += last.separated_cells;
     if (!std::isnan(last.density_ratio)) {
       s.max_volume_drift = std::max(s.max_volume_drift, std::abs(1.0 / last.density_ratio - 1.0));
     }
@@ -130,6 +133,7 @@ nlohmann::ordered_json SummaryJson(const fluid::Simulator& sim, const RunSummary
   j["max_volume_drift"] = s.max_volume_drift;
   j["interrupted"] = Interrupted();
   j["pressure_unconverged_steps"] = s.unconverged;
+  j["separated_cells"] = s.separated_cells;
   j["failure"] = s.failure.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.failure);
   return j;
 }
@@ -197,14 +201,9 @@ struct TiltArgs {
   double viscosity = 0.0;
   std::string pivot = "lip";
   std::string transfer = "flip";
+  std::string walls = "hold";
   Outputs out;
 };
-
-fluid::SimulatorOptions::Transfer ParseTransfer(const std::string& text) {
-  if (text == "flip") return fluid::SimulatorOptions::Transfer::kFlip;
-  if (text == "apic") return fluid::SimulatorOptions::Transfer::kApic;
-  throw InputError("--transfer: expected flip or apic, found '" + text + "'");
-}
 
 int RunTilt(const TiltArgs& a) {
   const geometry::Container container = scene::LoadContainerArgument(a.container);
@@ -226,6 +225,7 @@ int RunTilt(const TiltArgs& a) {
   options.dx = a.dx;
   options.viscosity = a.viscosity;
   options.transfer = ParseTransfer(a.transfer);
+  options.separating_walls = ParseWalls(a.walls);
   NamingDx("--dx", a.dx, [&] { options.Validate(); });
 
   const fluid::TiltMotion motion =
@@ -260,6 +260,7 @@ struct SceneArgs {
   CLI::Option* dx_option = nullptr;
   double settle_seconds = std::nan("");  // NaN: the scene's validation.settle_s
   std::string transfer = "flip";
+  std::string walls = "hold";
   Outputs out;
 };
 
@@ -285,6 +286,7 @@ int RunScene(const SceneArgs& a) {
   options.density = sc.liquid.density;
   options.viscosity = sc.liquid.viscosity;
   options.transfer = ParseTransfer(a.transfer);
+  options.separating_walls = ParseWalls(a.walls);
   const std::string dx_origin = a.dx_option != nullptr && a.dx_option->count() > 0
                                     ? std::string("--dx")
                                     : a.scene + ": validation.dx_m";
@@ -342,6 +344,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   tilt->add_option("--pivot", args->pivot, "Tilt about the lip or the center")->capture_default_str();
   tilt->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")
       ->capture_default_str();
+  tilt->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
   AddOutputs(tilt, &args->out);
   tilt->callback([action, args] { *action = [args] { return RunTilt(*args); }; });
 
@@ -357,6 +360,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
                     "Simulated time after the last pose [s] (default: the scene's validation.settle_s)");
   scene->add_option("--transfer", sargs->transfer, "Particle-grid transfers: flip or apic")
       ->capture_default_str();
+  scene->add_option("--walls", sargs->walls, kWallsHelp)->capture_default_str();
   AddOutputs(scene, &sargs->out);
   scene->callback([action, sargs] { *action = [sargs] { return RunScene(*sargs); }; });
 }

@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ValidateArgs {
-  std::string scene, plan, out, frames_dir, transfer = "flip";
+  std::string scene, plan, out, frames_dir, transfer = "flip", walls = "hold";
   double dx = std::nan("");              // NaN: the scene's validation.dx_m
   double settle_seconds = std::nan("");  // NaN: the scene's validation.settle_s
   double max_settle_seconds = std::nan("");
@@ -62,11 +62,8 @@ int RunValidate(const ValidateArgs& a) {
   o.dx_origin = a.dx_given ? "--dx" : a.scene + ": validation.dx_m";
   o.settle_s = a.settle_given ? a.settle_seconds : sc.validation.settle_s;
   o.max_settle_s = a.max_settle_given ? a.max_settle_seconds : std::max(o.settle_s, 5.0);
-  if (a.transfer == "apic") {
-    o.transfer = fluid::SimulatorOptions::Transfer::kApic;
-  } else if (a.transfer != "flip") {
-    throw InputError("--transfer: expected flip or apic, found '" + a.transfer + "'");
-  }
+  o.transfer = ParseTransfer(a.transfer);
+  o.separating_walls = ParseWalls(a.walls);
   o.frames_dir = a.frames_dir;
   if (!a.frames_dir.empty()) o.view_frames_file = fs::path(a.frames_dir) / scene::kParticleFramesFileName;
   o.fps = a.fps;
@@ -152,6 +149,7 @@ void RegisterValidate(CLI::App& app, Action* action) {
       ->capture_default_str();
   cmd->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")
       ->capture_default_str();
+  cmd->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
   cmd->add_option("--min-quality", args->min_quality,
                   "Exit with 1 when the share landed in the target is below this [0, 1]")
       ->capture_default_str();

@@ -7,6 +7,18 @@
 
 namespace pourplan::apps {
 
+fluid::SimulatorOptions::Transfer ParseTransfer(const std::string& text) {
+  if (text == "flip") return fluid::SimulatorOptions::Transfer::kFlip;
+  if (text == "apic") return fluid::SimulatorOptions::Transfer::kApic;
+  throw InputError("--transfer: expected flip or apic, found '" + text + "'");
+}
+
+bool ParseWalls(const std::string& text) {
+  if (text == "hold") return false;
+  if (text == "separate") return true;
+  throw InputError("--walls: expected hold or separate, found '" + text + "'");
+}
+
 void ValidateValidationOptions(const scene::ValidationOptions& options) {
   try {
     options.Validate();

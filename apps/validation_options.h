@@ -1,9 +1,22 @@
 #pragma once
-// The validation options as the CLI's subcommands take them (validate, demo, bench paper).
+// The simulator's and the validation's options as the CLI's subcommands take them (simulate,
+// validate, demo, bench paper).
 
+#include <string>
+
+#include "pourplan/fluid/simulator.h"
 #include "pourplan/scene/validation.h"
 
 namespace pourplan::apps {
+
+/// --transfer: "flip" or "apic"; InputError naming the option otherwise.
+fluid::SimulatorOptions::Transfer ParseTransfer(const std::string& text);
+
+/// --walls: "hold" (walls hold the liquid both ways, the default) or "separate" (walls push but
+/// do not pull: SimulatorOptions::separating_walls); InputError naming the option otherwise.
+bool ParseWalls(const std::string& text);
+inline constexpr const char* kWallsHelp =
+    "Walls: hold (the liquid both ways) or separate (push but do not pull; docs/fluid.md step 6)";
 
 /// options.Validate(), with errors naming the command-line option (--dx, --settle-seconds,
 /// --max-settle-seconds, --fps) instead of the library's field.

@@ -187,6 +187,7 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   sim_options.density = scene.liquid.density;
   sim_options.viscosity = scene.liquid.viscosity;
   sim_options.transfer = options.transfer;
+  sim_options.separating_walls = options.separating_walls;
   sim_options.Validate();
   const FluidWorld world = BuildFluidWorld(scene, motion, options.dx_m);
   // A dx too fine for the scene's box is found only here: the error names where dx came from.

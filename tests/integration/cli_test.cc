@@ -293,6 +293,13 @@ TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
             j["particles_total"].get<int>());
   EXPECT_EQ(j["particles_in_solid"].get<int>(), 0);
   EXPECT_GT(j["steps"].get<int>(), 0);
+  // Walls that hold the liquid both ways (the default) never let a cell go; separating ones do.
+  EXPECT_EQ(j["separated_cells"].get<long long>(), 0);
+  const CliRun sep = Pourplan(
+      "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
+      "0.01 --walls separate --json");
+  ASSERT_EQ(sep.code, 0) << sep.err;
+  EXPECT_GT(nlohmann::json::parse(sep.out)["separated_cells"].get<long long>(), 0);
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "steps.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "particles_00000.vtk"));
   const std::string vtk = Slurp(dir_ / "sim" / "particles_00000.vtk");
@@ -317,6 +324,9 @@ TEST_F(CliTest, SimulateBadInput) {
   const CliRun t = Pourplan("simulate tilt cylinder --transfer mpm");
   EXPECT_EQ(t.code, 2);
   EXPECT_EQ(t.err, "pourplan: error: --transfer: expected flip or apic, found 'mpm'\n");
+  const CliRun walls = Pourplan("simulate tilt cylinder --walls glue");
+  EXPECT_EQ(walls.code, 2);
+  EXPECT_EQ(walls.err, "pourplan: error: --walls: expected hold or separate, found 'glue'\n");
   // A tilt in no time: the walls would move faster than any step can follow (it crashed, ran
   // for ever or flung particles at 1e19 m/s). Refused before a step, one line, exit 2.
   const CliRun h = Pourplan("simulate tilt cylinder --hold-seconds inf");

@@ -35,6 +35,7 @@ struct ValidationOptions {
   double max_settle_s = 5.0;
   double flight_tolerance = 0.001;  ///< share of the particles, in [0, 0.1]
   fluid::SimulatorOptions::Transfer transfer = fluid::SimulatorOptions::Transfer::kFlip;
+  bool separating_walls = false;  ///< fluid::SimulatorOptions::separating_walls
   double record_interval_s = 0.02;  ///< the time series' spacing [s], in [0.001, 1]
   /// Folder for VTK particle frames at `fps` (empty: none).
   std::filesystem::path frames_dir;
