@@ -203,6 +203,8 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
 
   ValidationReport r;
   r.dx_m = options.dx_m;
+  r.transfer = options.transfer == fluid::SimulatorOptions::Transfer::kApic ? "apic" : "flip";
+  r.walls = options.separating_walls ? "separate" : "hold";
   r.fill_m3 = scene.source.fill_volume_m3;
   r.seeded_volume_m3 = sim.FillSource(scene.source.fill_volume_m3);
   r.motion_seconds = motion.end_time();
@@ -411,6 +413,8 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file,
   j["simulated_seconds"] = r.simulated_seconds;
   j["motion_seconds"] = r.motion_seconds;
   j["dx_m"] = r.dx_m;
+  j["transfer"] = r.transfer;
+  j["walls"] = r.walls;
   j["particles_total"] = r.particles_total;
   j["fill_m3"] = r.fill_m3;
   j["seeded_volume_m3"] = r.seeded_volume_m3;

@@ -532,6 +532,8 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   EXPECT_GE(j["quality"].get<double>(), 0.0);
   EXPECT_LE(j["quality"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(j["dx_m"].get<double>(), 0.012);
+  EXPECT_EQ(j["transfer"], "flip");
+  EXPECT_EQ(j["walls"], "hold");
   // Even this coarse grid puts most of the demo's water in the bowl.
   EXPECT_GT(j["quality"].get<double>(), 0.5);
   const auto& series = j["series"];

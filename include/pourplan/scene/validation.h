@@ -98,6 +98,8 @@ struct ValidationReport {
   int landing_stride = 1;
   // The run.
   double dx_m = 0.0;
+  std::string transfer = "flip";  ///< the simulator's transfers: flip or apic
+  std::string walls = "hold";     ///< its walls: hold (both ways) or separate (push, never pull)
   double motion_seconds = 0.0;      ///< the plan's duration [s]
   double simulated_seconds = 0.0;   ///< simulated time [s]
   double validation_seconds = 0.0;  ///< wall time [s], setup included
