@@ -1011,7 +1011,6 @@ struct Simulator::Impl {
     PcgResult result;
     std::vector<double>& pressure = project_solution;
     const int passes = options.separating_walls ? options.max_separation_passes : 1;
-    int released_here = 0;
     for (int pass = 0; pass < passes; ++pass) {
       unknown.clear();
       unknown_wet.clear();
@@ -1085,14 +1084,13 @@ struct Simulator::Impl {
         }
       }
       if (released == 0) break;
-      released_here += released;
     }
     // Released cells are air for the rest of the step (the free surface at their centres, as
     // the last system had it): the pressure gradient reaches their faces only from liquid
     // beside them, the extrapolation gives the others the velocity of the liquid around
     // them, and the density correction treats the liquid beside them as surface.
-    if (stats != nullptr) stats->released += released_here;
-    if (released_here > 0) {
+    if (stats != nullptr) stats->released += static_cast<int>(released_list.size());
+    if (!released_list.empty()) {
       std::size_t kept = 0;
       for (std::size_t q = 0; q < wet.size(); ++q)
         if (state[q] != kReleased) wet[kept++] = wet[q];
