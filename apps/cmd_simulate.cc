@@ -202,6 +202,7 @@ struct TiltArgs {
   std::string pivot = "lip";
   std::string transfer = "flip";
   std::string walls = "hold";
+  double wall_friction = 0.0;
   Outputs out;
 };
 
@@ -226,6 +227,7 @@ int RunTilt(const TiltArgs& a) {
   options.viscosity = a.viscosity;
   options.transfer = ParseTransfer(a.transfer);
   options.separating_walls = ParseWalls(a.walls);
+  options.wall_friction = CheckWallFriction(a.wall_friction);
   NamingDx("--dx", a.dx, [&] { options.Validate(); });
 
   const fluid::TiltMotion motion =
@@ -261,6 +263,7 @@ struct SceneArgs {
   double settle_seconds = std::nan("");  // NaN: the scene's validation.settle_s
   std::string transfer = "flip";
   std::string walls = "hold";
+  double wall_friction = 0.0;
   Outputs out;
 };
 
@@ -287,6 +290,7 @@ int RunScene(const SceneArgs& a) {
   options.viscosity = sc.liquid.viscosity;
   options.transfer = ParseTransfer(a.transfer);
   options.separating_walls = ParseWalls(a.walls);
+  options.wall_friction = CheckWallFriction(a.wall_friction);
   const std::string dx_origin = a.dx_option != nullptr && a.dx_option->count() > 0
                                     ? std::string("--dx")
                                     : a.scene + ": validation.dx_m";
@@ -345,6 +349,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   tilt->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")
       ->capture_default_str();
   tilt->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
+  tilt->add_option("--wall-friction", args->wall_friction, kWallFrictionHelp)->capture_default_str();
   AddOutputs(tilt, &args->out);
   tilt->callback([action, args] { *action = [args] { return RunTilt(*args); }; });
 
@@ -361,6 +366,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   scene->add_option("--transfer", sargs->transfer, "Particle-grid transfers: flip or apic")
       ->capture_default_str();
   scene->add_option("--walls", sargs->walls, kWallsHelp)->capture_default_str();
+  scene->add_option("--wall-friction", sargs->wall_friction, kWallFrictionHelp)->capture_default_str();
   AddOutputs(scene, &sargs->out);
   scene->callback([action, sargs] { *action = [sargs] { return RunScene(*sargs); }; });
 }

@@ -31,6 +31,7 @@ struct ValidateArgs {
   double fps = 30.0, view_fps = 10.0;
   int view_particles = 3000;
   double min_quality = 0.0;
+  double wall_friction = 0.0;
   bool json = false;
   // Whether the user gave the option (NaN given on the command line is refused, not a default).
   bool dx_given = false, settle_given = false, max_settle_given = false;
@@ -47,6 +48,7 @@ int RunValidate(const ValidateArgs& a) {
   RequireFinite("--max-settle-seconds", a.max_settle_seconds, a.max_settle_given);
   if (!(a.min_quality >= 0 && a.min_quality <= 1))
     throw InputError("--min-quality: expected a share in [0, 1], found " + FormatNumber(a.min_quality));
+  CheckWallFriction(a.wall_friction);
   const scene::Scene sc = scene::LoadSceneFile(a.scene);
   const scene::LoadedPlan plan = scene::LoadPlanFile(a.plan);
   scene::CheckPlanMatchesScene(sc, plan, a.plan);
@@ -64,6 +66,7 @@ int RunValidate(const ValidateArgs& a) {
   o.max_settle_s = a.max_settle_given ? a.max_settle_seconds : std::max(o.settle_s, 5.0);
   o.transfer = ParseTransfer(a.transfer);
   o.separating_walls = ParseWalls(a.walls);
+  o.wall_friction = a.wall_friction;
   o.frames_dir = a.frames_dir;
   if (!a.frames_dir.empty()) o.view_frames_file = fs::path(a.frames_dir) / scene::kParticleFramesFileName;
   o.fps = a.fps;
@@ -150,6 +153,7 @@ void RegisterValidate(CLI::App& app, Action* action) {
   cmd->add_option("--transfer", args->transfer, "Particle-grid transfers: flip or apic")
       ->capture_default_str();
   cmd->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
+  cmd->add_option("--wall-friction", args->wall_friction, kWallFrictionHelp)->capture_default_str();
   cmd->add_option("--min-quality", args->min_quality,
                   "Exit with 1 when the share landed in the target is below this [0, 1]")
       ->capture_default_str();

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "pourplan/common/error.h"
+#include "pourplan/common/format.h"
 
 namespace pourplan::apps {
 
@@ -19,6 +20,12 @@ bool ParseWalls(const std::string& text) {
   throw InputError("--walls: expected hold or separate, found '" + text + "'");
 }
 
+double CheckWallFriction(double value) {
+  if (!(value >= 0 && value <= 1))
+    throw InputError("--wall-friction: expected a skin-friction coefficient in [0, 1], found " + FormatNumber(value));
+  return value;
+}
+
 void ValidateValidationOptions(const scene::ValidationOptions& options) {
   try {
     options.Validate();
@@ -29,7 +36,8 @@ void ValidateValidationOptions(const scene::ValidationOptions& options) {
                                         {"validation: max_settle_s", "--max-settle-seconds"},
                                         {"validation: fps", "--fps"},
                                         {"validation: view_fps", "--view-fps"},
-                                        {"validation: view_particles", "--view-particles"}})
+                                        {"validation: view_particles", "--view-particles"},
+                                        {"validation: wall_friction", "--wall-friction"}})
       if (m.rfind(field, 0) == 0) m = option + m.substr(field.size());
     throw InputError(m);
   }

@@ -18,6 +18,12 @@ bool ParseWalls(const std::string& text);
 inline constexpr const char* kWallsHelp =
     "Walls: hold (the liquid both ways) or separate (push but do not pull; docs/fluid.md step 6)";
 
+/// --wall-friction: a skin-friction coefficient in [0, 1] (SimulatorOptions::wall_friction);
+/// InputError naming the option otherwise.
+double CheckWallFriction(double value);
+inline constexpr const char* kWallFrictionHelp =
+    "Wall friction: the skin-friction coefficient c_f of the walls' stress (0: frictionless; docs/fluid.md)";
+
 /// options.Validate(), with errors naming the command-line option (--dx, --settle-seconds,
 /// --max-settle-seconds, --fps) instead of the library's field.
 void ValidateValidationOptions(const scene::ValidationOptions& options);

@@ -117,6 +117,10 @@ void SimulatorOptions::Validate() const {
   if (!(density_correction >= 0 && density_correction <= 1))
     fail("density_correction", "a share in [0, 1]", density_correction);
   if (max_separation_passes < 1) fail("max_separation_passes", "at least 1", max_separation_passes);
+  if (!(wall_friction >= 0 && wall_friction <= 1))
+    fail("wall_friction", "a skin-friction coefficient in [0, 1]", wall_friction);
+  if (!(wall_friction_band >= 0 && wall_friction_band <= 0.1))
+    fail("wall_friction_band", "a depth in [0, 0.1] m", wall_friction_band);
 }
 
 struct Simulator::Impl {
@@ -139,6 +143,8 @@ struct Simulator::Impl {
   bool grid_v_ready = false;
   std::mt19937 rng;
   std::vector<double> transfer_weight[3];  // scratch of TransferToGrid, kept between steps
+  std::vector<std::vector<std::pair<std::size_t, double>>> friction_changes;  // scratch, per z layer
+  std::vector<double> rough_static_phi;  // the fixed solids but the frictionless ones, at the nodes
   std::vector<int> extrapolate_stamp[3];   // scratch of Extrapolate
   int stamp_generation[3] = {0, 0, 0};
   // The closed faces (open fraction 0) of the active box, in index order, found by UpdateSolids;
@@ -583,6 +589,10 @@ struct Simulator::Impl {
     return false;
   }
 
+  // How far from a wall friction acts (ApplyWallFriction), 0 without friction.
+  double FrictionBand() const {
+    return options.wall_friction > 0 ? std::max(grid.dx, options.wall_friction_band) : 0.0;
+  }
   // Distance to the nearest of `list` at every node. Exact distances are needed only near the
   // surfaces. Nodes are visited in blocks of 4 x 4 x 4: when the distance at a block's centre
   // exceeds its half-diagonal by 2 dx, every node of the block lies more than 2 dx from the
@@ -597,6 +607,8 @@ struct Simulator::Impl {
     for (std::size_t s = 0; s < list.size(); ++s) list[s]->Bounds(t, &centres[s], &radii[s]);
     constexpr int kB = 4;
     const double half_diagonal = std::sqrt(3.0) * 0.5 * (kB - 1) * grid.dx;
+    // Exact within 2 dx of a surface, and as far as friction acts plus two cells.
+    const double reach = std::max(2 * grid.dx, FrictionBand() + 2 * grid.dx);
     const int* lo = nodes.lo;
     const int bx = (nodes.hi[0] - lo[0] + kB - 1) / kB, by = (nodes.hi[1] - lo[1] + kB - 1) / kB,
               bz = (nodes.hi[2] - lo[2] + kB - 1) / kB;
@@ -615,8 +627,8 @@ struct Simulator::Impl {
       for (std::size_t s = 0; s < ns; ++s) {
         const double bound = (mid - centres[s]).norm() - radii[s];
         double d = bound;
-        if (bound <= half_diagonal + 2 * grid.dx) d = list[s]->Distance(mid, t);
-        near[s] = std::abs(d) <= half_diagonal + 2 * grid.dx;
+        if (bound <= half_diagonal + reach) d = list[s]->Distance(mid, t);
+        near[s] = std::abs(d) <= half_diagonal + reach;
         any_near = any_near || near[s];
         if (!near[s]) far = std::min(far, d > 0 ? d - half_diagonal : d + half_diagonal);
       }
@@ -826,6 +838,120 @@ struct Simulator::Impl {
   void ApplyBodyForces(double dt) {
     ParallelForEach(FaceRange(2),
                     [&](int i, int j, int k) { grid.face[2][grid.FaceIndex(2, i, j, k)] -= kGravity * dt; });
+  }
+
+  // Wall friction (SimulatorOptions::wall_friction): the quadratic wall stress
+  // tau = rho c_f |u_t| u_t / 2 on the liquid's velocity along a wall, relative to the wall,
+  // spread over the liquid within `band` = max(dx, wall_friction_band) of the wall (the node
+  // distances; exact that far, NodeDistances): each face there takes tau / (rho h) per unit
+  // time, h the depth it is spread over, the band or the liquid's own depth along the wall's
+  // normal where that is less (the wall distance plus the liquid distance at the face; for a
+  // sheet thinner than a cell, its particles' transfer weight over the count per cell, at
+  // least a quarter of a cell). Over a band that many cells share, what a flow loses to the
+  // wall does not depend on dx. Backward Euler in |u_t|: the tangential speed is divided by
+  // 1 + dt c_f |u_t| / (2 h), which never reverses it. Every change is found from the
+  // velocities as they were, then written: the result does not depend on the thread count.
+  void ApplyWallFriction(double dt) {
+    const double cf = options.wall_friction;
+    if (!(cf > 0)) return;
+    const double dx = grid.dx, per_cell = static_cast<double>(options.particles_per_cell);
+    const double band = FrictionBand();
+    const Range3 cells = CellRange();
+    if (cells.Empty()) return;
+    // The fixed solids' distances without the frictionless ones (computed once).
+    const std::vector<double>* rough_phi = &static_node_phi;
+    if (std::any_of(static_solids.begin(), static_solids.end(), [](const Solid* s) { return s->frictionless(); })) {
+      if (rough_static_phi.empty()) {
+        std::vector<const Solid*> rough;
+        for (const Solid* s : static_solids)
+          if (!s->frictionless()) rough.push_back(s);
+        const Range3 all{{0, 0, 0}, {grid.nx + 1, grid.ny + 1, grid.nz + 1}};
+        rough_static_phi.assign(grid.node_solid_phi.size(), kFar);
+        NodeDistances(rough, time, all, &rough_static_phi);
+      }
+      rough_phi = &rough_static_phi;
+    }
+    // The trilinear gradient of a node field in the cell holding p (unnormalised).
+    auto node_gradient = [&](const std::vector<double>& phi, const Eigen::Vector3d& p) {
+      const Eigen::Vector3d g = (p - grid.origin) / dx;
+      const int n[3] = {grid.nx, grid.ny, grid.nz};
+      int i0[3];
+      double fr[3];
+      for (int d = 0; d < 3; ++d) {
+        const double c = std::clamp(g[d], 0.0, n[d] - 1e-9);
+        i0[d] = std::min(static_cast<int>(c), n[d] - 1);
+        fr[d] = c - i0[d];
+      }
+      Eigen::Vector3d grad = Eigen::Vector3d::Zero();
+      for (int dk = 0; dk < 2; ++dk)
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const double wx = di ? fr[0] : 1 - fr[0], wy = dj ? fr[1] : 1 - fr[1], wz = dk ? fr[2] : 1 - fr[2];
+            const double value = phi[grid.NodeIndex(i0[0] + di, i0[1] + dj, i0[2] + dk)];
+            grad += value * Eigen::Vector3d((di ? 1.0 : -1.0) * wy * wz, wx * (dj ? 1.0 : -1.0) * wz,
+                                            wx * wy * (dk ? 1.0 : -1.0));
+          }
+      return grad;
+    };
+    for (int a = 0; a < 3; ++a) {
+      const Range3 faces = FaceRange(a);
+      const int layers = faces.hi[2] - faces.lo[2];
+      if (layers <= 0) continue;
+      friction_changes.resize(static_cast<std::size_t>(layers));
+      tbb::parallel_for(faces.lo[2], faces.hi[2], [&](int k) {
+        std::vector<std::pair<std::size_t, double>>& out =
+            friction_changes[static_cast<std::size_t>(k - faces.lo[2])];
+        out.clear();
+        for (int j = faces.lo[1]; j < faces.hi[1]; ++j)
+          for (int i = faces.lo[0]; i < faces.hi[0]; ++i) {
+            const std::size_t f = grid.FaceIndex(a, i, j, k);
+            const double weight = transfer_weight[a][f];
+            if (!grid.face_valid[a][f] || !(grid.face_weight[a][f] > 0) || !(weight > 1e-9)) continue;
+            const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
+            const double ds = InterpolateNodes(*rough_phi, p);
+            const double dm = moving_solids.empty() ? kFar : InterpolateNodes(moving_node_phi, p);
+            const bool moving = dm < ds;
+            const double d = std::min(ds, dm);
+            if (!(d >= 0 && d < band)) continue;
+            Eigen::Vector3d normal = node_gradient(moving ? moving_node_phi : *rough_phi, p);
+            const double norm = normal.norm();
+            if (!(norm > 1e-9)) continue;
+            normal /= norm;
+            Eigen::Vector3d wall = Eigen::Vector3d::Zero();
+            if (moving) {
+              const Solid* nearest = moving_solids.front();
+              if (moving_solids.size() > 1) {
+                double best = kFar;
+                for (const Solid* s : moving_solids) {
+                  const double ds_s = s->Distance(p, time);
+                  if (ds_s < best) best = ds_s, nearest = s;
+                }
+              }
+              if (nearest->frictionless()) continue;
+              wall = nearest->Velocity(p, time);
+            }
+            Eigen::Vector3d rel = grid.Velocity(p) - wall;
+            rel -= rel.dot(normal) * normal;
+            const double speed = rel.norm();
+            if (!(speed > 0)) continue;
+            // The liquid's depth over the wall here: from the wall to the free surface.
+            const int lo_cell[3] = {std::max(0, i - (a == 0)), std::max(0, j - (a == 1)), std::max(0, k - (a == 2))};
+            const int hi_cell[3] = {std::min(grid.nx - 1, i), std::min(grid.ny - 1, j), std::min(grid.nz - 1, k)};
+            const double phi = 0.5 * (grid.liquid_phi[grid.CellIndex(lo_cell[0], lo_cell[1], lo_cell[2])] +
+                                      grid.liquid_phi[grid.CellIndex(hi_cell[0], hi_cell[1], hi_cell[2])]);
+            const double spread = std::clamp(d + std::max(0.0, -phi), dx, band);
+            if (!(d < spread)) continue;
+            // The share of the stress at this distance: 2 / L (1 - d / L) over [0, L), whose
+            // sum over the faces of a column is 1 / dx for any whole number of cells; over
+            // the liquid this face stands for (its transfer weight over the count per cell).
+            const double share = 2 / spread * (1 - d / spread) * std::min(4.0, per_cell / weight);
+            const double k_drag = dt * cf * speed / 2 * share;
+            out.emplace_back(f, -rel[a] * k_drag / (1 + k_drag));
+          }
+      });
+      for (const auto& layer : friction_changes)
+        for (const auto& [f, change] : layer) grid.face[a][f] += change;
+    }
   }
 
   // Viscous stress, implicitly (backward Euler), in the stress form: viscosity_solver.h.
@@ -1205,7 +1331,7 @@ struct Simulator::Impl {
   // then gives closed faces the solid's velocity. Each layer visits only the invalid
   // neighbours of the faces the previous layer made valid, computes all their values from
   // the valid set as it was, then writes them: the order of visits does not matter.
-  void Extrapolate(int layers) {
+  void Extrapolate(int layers, bool constrain = true) {
     tbb::parallel_for(0, 3, [&](int a) {
       const int nx = grid.FaceDim(a, 0), ny = grid.FaceDim(a, 1), nz = grid.FaceDim(a, 2);
       std::vector<char>& valid = grid.face_valid[a];
@@ -1264,7 +1390,7 @@ struct Simulator::Impl {
         frontier.swap(candidates);
       }
     });
-    ConstrainClosedFaces();
+    if (constrain) ConstrainClosedFaces();
   }
 
   // Closed (solid) faces: no flow into the wall, free slip along it. Where the extrapolation
@@ -1637,7 +1763,17 @@ StepReport Simulator::Step(double max_dt) {
   report.seconds_pressure += since(t0);
   t0 = Clock::now();
   report.density_iterations = m.CorrectDensity();
-  m.Extrapolate(3);
+  if (m.options.wall_friction > 0) {
+    // Friction acts on the step's final velocities, extrapolated ones included: a cell
+    // released from a wall (separating walls) takes its faces from the liquid around it, and
+    // friction applied before the projection would be lost there. The closed faces are then
+    // constrained from the slowed velocities, so particles by a wall see it too.
+    m.Extrapolate(3, false);
+    m.ApplyWallFriction(dt);
+    m.ConstrainClosedFaces();
+  } else {
+    m.Extrapolate(3);
+  }
   report.seconds_correct += since(t0);
   t0 = Clock::now();
   m.TransferToParticles();

@@ -116,6 +116,8 @@ void ValidationOptions::Validate() const {
   if (!(view_fps > 0 && view_fps <= 100)) BadOption("view_fps", "a frame rate in (0, 100]", view_fps);
   if (!(view_particles >= 1 && view_particles <= 1000000))
     BadOption("view_particles", "a particle count in [1, 1000000]", view_particles);
+  if (!(wall_friction >= 0 && wall_friction <= 1))
+    BadOption("wall_friction", "a skin-friction coefficient in [0, 1]", wall_friction);
 }
 
 void CheckPlanMatchesScene(const Scene& scene, const LoadedPlan& plan, const std::string& plan_file) {
@@ -188,6 +190,7 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   sim_options.viscosity = scene.liquid.viscosity;
   sim_options.transfer = options.transfer;
   sim_options.separating_walls = options.separating_walls;
+  sim_options.wall_friction = options.wall_friction;
   sim_options.Validate();
   const FluidWorld world = BuildFluidWorld(scene, motion, options.dx_m);
   // A dx too fine for the scene's box is found only here: the error names where dx came from.
@@ -205,6 +208,7 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   r.dx_m = options.dx_m;
   r.transfer = options.transfer == fluid::SimulatorOptions::Transfer::kApic ? "apic" : "flip";
   r.walls = options.separating_walls ? "separate" : "hold";
+  r.wall_friction = options.wall_friction;
   r.fill_m3 = scene.source.fill_volume_m3;
   r.seeded_volume_m3 = sim.FillSource(scene.source.fill_volume_m3);
   r.motion_seconds = motion.end_time();
@@ -415,6 +419,7 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file,
   j["dx_m"] = r.dx_m;
   j["transfer"] = r.transfer;
   j["walls"] = r.walls;
+  j["wall_friction"] = r.wall_friction;
   j["particles_total"] = r.particles_total;
   j["fill_m3"] = r.fill_m3;
   j["seeded_volume_m3"] = r.seeded_volume_m3;

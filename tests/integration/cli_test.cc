@@ -300,6 +300,11 @@ TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
       "0.01 --walls separate --json");
   ASSERT_EQ(sep.code, 0) << sep.err;
   EXPECT_GT(nlohmann::json::parse(sep.out)["separated_cells"].get<long long>(), 0);
+  const CliRun rough = Pourplan(
+      "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
+      "0.01 --wall-friction 0.005 --json");
+  ASSERT_EQ(rough.code, 0) << rough.err;
+  EXPECT_EQ(nlohmann::json::parse(rough.out)["particles_in_solid"].get<int>(), 0);
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "steps.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "particles_00000.vtk"));
   const std::string vtk = Slurp(dir_ / "sim" / "particles_00000.vtk");
@@ -327,6 +332,10 @@ TEST_F(CliTest, SimulateBadInput) {
   const CliRun walls = Pourplan("simulate tilt cylinder --walls glue");
   EXPECT_EQ(walls.code, 2);
   EXPECT_EQ(walls.err, "pourplan: error: --walls: expected hold or separate, found 'glue'\n");
+  const CliRun rough = Pourplan("simulate tilt cylinder --wall-friction -0.5");
+  EXPECT_EQ(rough.code, 2);
+  EXPECT_EQ(rough.err,
+            "pourplan: error: --wall-friction: expected a skin-friction coefficient in [0, 1], found -0.5\n");
   // A tilt in no time: the walls would move faster than any step can follow (it crashed, ran
   // for ever or flung particles at 1e19 m/s). Refused before a step, one line, exit 2.
   const CliRun h = Pourplan("simulate tilt cylinder --hold-seconds inf");
@@ -534,6 +543,7 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   EXPECT_DOUBLE_EQ(j["dx_m"].get<double>(), 0.012);
   EXPECT_EQ(j["transfer"], "flip");
   EXPECT_EQ(j["walls"], "hold");
+  EXPECT_EQ(j["wall_friction"].get<double>(), 0.0);
   // Even this coarse grid puts most of the demo's water in the bowl.
   EXPECT_GT(j["quality"].get<double>(), 0.5);
   const auto& series = j["series"];
@@ -614,6 +624,8 @@ TEST_F(CliTest, ValidateBadInput) {
           "--dx: expected a cell size in [0.001, 0.05] m, found 1e-09");
   refused("'" + scene + "' plan.json --settle-seconds inf",
           "--settle-seconds: expected a finite number, found inf");
+  refused("'" + scene + "' plan.json --wall-friction 2",
+          "--wall-friction: expected a skin-friction coefficient in [0, 1], found 2");
   // The report may not overwrite the plan.
   const CliRun same = Pourplan("validate '" + scene + "' plan.json -o plan.json");
   EXPECT_EQ(same.code, 2);

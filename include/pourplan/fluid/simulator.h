@@ -88,6 +88,16 @@ struct SimulatorOptions {
   /// 84 % at dx 5 mm and 70 % at 2.5 mm, against 97 % and 99 %; docs/fluid.md, Known gaps).
   bool separating_walls = false;
   int max_separation_passes = 8;
+  /// Wall friction: the skin-friction coefficient c_f of a quadratic wall stress
+  /// tau = rho c_f |u_t| u_t / 2 on the liquid sliding along a wall (u_t its velocity along the
+  /// wall, relative to it), in [0, 1]; 0 (the default): frictionless walls. The stress is a
+  /// force per wall area, so what a sheet loses to it does not depend on dx. Smooth walls
+  /// under water sheets at Reynolds numbers 1e4-1e6 give c_f about 0.002 (laminar) to 0.006
+  /// (turbulent). docs/fluid.md, step 3.
+  double wall_friction = 0.0;
+  /// How far from a wall [m] the friction's stress is spread (at least a cell): the liquid
+  /// within it shares what the wall takes, so the loss does not depend on dx below it.
+  double wall_friction_band = 0.005;
   /// Throws InputError naming the field when an option is out of range.
   void Validate() const;
 };

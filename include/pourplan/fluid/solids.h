@@ -32,6 +32,14 @@ class Solid {
   virtual void Bounds(double t, Eigen::Vector3d* centre, double* radius) const = 0;
   /// True when the solid never moves (the simulator then computes its cells once).
   virtual bool IsStatic() const { return false; }
+  /// A frictionless solid takes no wall friction (SimulatorOptions::wall_friction) whatever
+  /// the option says: a plane of symmetry, such as the side walls that make a slab of liquid
+  /// stand for a two-dimensional flow.
+  bool frictionless() const { return frictionless_; }
+  void set_frictionless(bool frictionless) { frictionless_ = frictionless; }
+
+ private:
+  bool frictionless_ = false;
 };
 
 /// A container (wall + base) whose local frame follows `motion`.

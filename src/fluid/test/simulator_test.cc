@@ -342,6 +342,69 @@ TEST(SimulatorTest, ABlowUpStopsTheRunWithALineAndAWallTooFastIsRefused) {
   EXPECT_THROW(Simulator(tiny, box, nullptr, nullptr, {}), InputError);
 }
 
+// Wall friction (SimulatorOptions::wall_friction): a layer 1 cm deep sliding at 1 m/s along
+// a floor, in a slab between frictionless side walls, loses momentum as the quadratic wall
+// stress says, tau = rho c_f U^2 / 2 over its depth: U / U0 = 1 / (1 + c_f U0 t / (2 h))
+// while the layer stays level, alike at 5 and 2.5 mm (the stress is spread over the band,
+// 5 mm, not over the first cell, which alone would make a finer grid lose less: 0.67, 0.73,
+// 0.79 at 5, 2.5, 1.25 mm). Without friction the layer keeps its momentum; with the option
+// out of range the simulator refuses it, naming the field.
+TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
+  auto slide = [](double dx, double cf) {
+    const double length = 0.6, width = 4 * dx, height = 0.04, depth = 0.01, seconds = 0.2;
+    auto wall = [](const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                   bool frictionless) {
+      auto w = std::make_shared<BoxSolid>(name, hi - lo, Eigen::Isometry3d(Eigen::Translation3d(0.5 * (lo + hi))));
+      w->set_frictionless(frictionless);
+      return std::shared_ptr<const Solid>(w);
+    };
+    using V = Eigen::Vector3d;
+    const std::vector<std::shared_ptr<const Solid>> solids = {
+        wall("floor", V(-0.02, -0.02, -0.02), V(length + 0.02, width + 0.02, 0), false),
+        wall("back", V(-0.02, -0.02, 0), V(0, width + 0.02, height), false),
+        wall("end", V(length, -0.02, 0), V(length + 0.02, width + 0.02, height), false),
+        wall("-y", V(0, -0.02, 0), V(length, 0, height), true),
+        wall("+y", V(0, width, 0), V(length, width + 0.02, height), true)};
+    SimulatorOptions o;
+    o.dx = dx;
+    o.wall_friction = cf;
+    Simulator sim(o, Eigen::AlignedBox3d(V(-2 * dx, -2 * dx, -2 * dx), V(length + 2 * dx, width + 2 * dx, height)),
+                  nullptr, nullptr, solids);
+    sim.FillBox(Eigen::AlignedBox3d(V(0.05, 0, 0), V(0.25, width, depth)));
+    sim.SetVelocityField([](const V&) { return V(1.0, 0, 0); });
+    auto momentum = [&] {
+      double sum = 0.0;
+      for (const V& v : sim.velocities()) sum += v.x();
+      return sum;
+    };
+    const double start = momentum();
+    while (sim.time() < seconds - 1e-9) EXPECT_TRUE(sim.Step(seconds - sim.time()).failure.empty());
+    EXPECT_EQ(sim.Count().in_solid, 0);
+    EXPECT_EQ(sim.Count().spilled, 0);
+    return momentum() / start;
+  };
+  const double level = 1 / (1 + 0.05 * 1.0 * 0.2 / (2 * 0.01));  // 2/3
+  const double coarse = slide(0.005, 0.05), fine = slide(0.0025, 0.05), free = slide(0.005, 0.0);
+  std::printf("momentum kept after 0.2 s: c_f 0.05 %.4f (5 mm), %.4f (2.5 mm), level layer %.4f; frictionless %.4f\n",
+              coarse, fine, level, free);
+  EXPECT_NEAR(coarse, level, 0.03);
+  EXPECT_NEAR(fine, level, 0.03);
+  EXPECT_NEAR(coarse, fine, 0.02);
+  EXPECT_NEAR(free, 1.0, 0.002);
+
+  SimulatorOptions bad;
+  bad.wall_friction = -0.1;
+  try {
+    bad.Validate();
+    ADD_FAILURE() << "a negative wall friction was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wall_friction"), std::string::npos) << e.what();
+  }
+  bad.wall_friction = 0.005;
+  bad.wall_friction_band = std::nan("");
+  EXPECT_THROW(bad.Validate(), InputError);
+}
+
 TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsOpening) {
   // A 90 % full cup turned upside down in half a second about its centre, for walls from
   // 0.8 to 3 cells thick: every particle is accounted for at every step, none is
