@@ -841,16 +841,18 @@ struct Simulator::Impl {
   }
 
   // Wall friction (SimulatorOptions::wall_friction): the quadratic wall stress
-  // tau = rho c_f |u_t| u_t / 2 on the liquid's velocity along a wall, relative to the wall,
-  // spread over the liquid within `band` = max(dx, wall_friction_band) of the wall (the node
-  // distances; exact that far, NodeDistances): each face there takes tau / (rho h) per unit
-  // time, h the depth it is spread over, the band or the liquid's own depth along the wall's
-  // normal where that is less (the wall distance plus the liquid distance at the face; for a
-  // sheet thinner than a cell, its particles' transfer weight over the count per cell, at
-  // least a quarter of a cell). Over a band that many cells share, what a flow loses to the
-  // wall does not depend on dx. Backward Euler in |u_t|: the tangential speed is divided by
-  // 1 + dt c_f |u_t| / (2 h), which never reverses it. Every change is found from the
-  // velocities as they were, then written: the result does not depend on the thread count.
+  // tau = rho c_f |u_t| u_t / 2 on the liquid's velocity along a wall, relative to the wall
+  // (the normal from the node distances, exact that far: NodeDistances). It is spread over
+  // the liquid within L of the wall, L the band (max(dx, wall_friction_band)) or, where less,
+  // the liquid's own depth there (the wall distance plus the liquid distance at the face, at
+  // least a cell): a face at distance d takes the share 2 / L (1 - d / L), whose sum over the
+  // faces of a column is 1 / dx for any whole number of cells, divided by the liquid it
+  // stands for (its particles' transfer weight over the count per cell, at least a quarter),
+  // so a sheet thinner than a cell slows at its own rate. Spread over a band, what a flow
+  // loses to the wall does not depend on dx. Backward Euler in |u_t|: the tangential speed
+  // is divided by 1 + dt c_f |u_t| share / 2, which never reverses it. Every change is found
+  // from the velocities as they were, then written: the result does not depend on the
+  // thread count.
   void ApplyWallFriction(double dt) {
     const double cf = options.wall_friction;
     if (!(cf > 0)) return;
