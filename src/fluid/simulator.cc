@@ -143,7 +143,7 @@ struct Simulator::Impl {
   bool grid_v_ready = false;
   std::mt19937 rng;
   std::vector<double> transfer_weight[3];  // scratch of TransferToGrid, kept between steps
-  std::vector<std::vector<std::pair<std::size_t, double>>> friction_changes;  // scratch, per z layer
+  std::vector<std::vector<std::pair<std::size_t, double>>> friction_changes[3];  // scratch, per z layer
   std::vector<double> rough_static_phi;  // the fixed solids but the frictionless ones, at the nodes
   std::vector<int> extrapolate_stamp[3];   // scratch of Extrapolate
   int stamp_generation[3] = {0, 0, 0};
@@ -898,11 +898,14 @@ struct Simulator::Impl {
     for (int a = 0; a < 3; ++a) {
       const Range3 faces = FaceRange(a);
       const int layers = faces.hi[2] - faces.lo[2];
-      if (layers <= 0) continue;
-      friction_changes.resize(static_cast<std::size_t>(layers));
+      if (layers <= 0) {
+        friction_changes[a].clear();
+        continue;
+      }
+      friction_changes[a].resize(static_cast<std::size_t>(layers));
       tbb::parallel_for(faces.lo[2], faces.hi[2], [&](int k) {
         std::vector<std::pair<std::size_t, double>>& out =
-            friction_changes[static_cast<std::size_t>(k - faces.lo[2])];
+            friction_changes[a][static_cast<std::size_t>(k - faces.lo[2])];
         out.clear();
         for (int j = faces.lo[1]; j < faces.hi[1]; ++j)
           for (int i = faces.lo[0]; i < faces.hi[0]; ++i) {
@@ -951,7 +954,10 @@ struct Simulator::Impl {
             out.emplace_back(f, -rel[a] * k_drag / (1 + k_drag));
           }
       });
-      for (const auto& layer : friction_changes)
+    }
+    // Written only now: every component's change was found from the same velocities.
+    for (int a = 0; a < 3; ++a) {
+      for (const auto& layer : friction_changes[a])
         for (const auto& [f, change] : layer) grid.face[a][f] += change;
     }
   }

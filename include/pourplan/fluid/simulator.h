@@ -91,9 +91,11 @@ struct SimulatorOptions {
   /// Wall friction: the skin-friction coefficient c_f of a quadratic wall stress
   /// tau = rho c_f |u_t| u_t / 2 on the liquid sliding along a wall (u_t its velocity along the
   /// wall, relative to it), in [0, 1]; 0 (the default): frictionless walls. The stress is a
-  /// force per wall area, so what a sheet loses to it does not depend on dx. Smooth walls
-  /// under water sheets at Reynolds numbers 1e4-1e6 give c_f about 0.002 (laminar) to 0.006
-  /// (turbulent). docs/fluid.md, step 3.
+  /// force per wall area spread over wall_friction_band, so what a flow loses to it does not
+  /// depend on dx (a sliding layer keeps 0.667 / 0.664 of its momentum at 5 / 2.5 mm). Smooth
+  /// walls under water sheets at Reynolds numbers 1e4-1e6 give c_f about 0.002 (laminar) to
+  /// 0.006 (turbulent). Not the default: the shipped models were identified without it, and
+  /// it does not cure the separating walls' splash (docs/fluid.md, step 7c and Known gaps).
   double wall_friction = 0.0;
   /// How far from a wall [m] the friction's stress is spread (at least a cell): the liquid
   /// within it shares what the wall takes, so the loss does not depend on dx below it.
