@@ -342,18 +342,38 @@ struct Simulator::Impl {
   }
 
   // ---- helpers ---------------------------------------------------------------------------
-  // Trilinear interpolation of a node field (clamped to the grid). For a distance field f with
-  // exact values near surfaces and lower bounds of |f| elsewhere, f(p) >= value - 0.87 dx.
-  double InterpolateNodes(const std::vector<double>& phi, const Eigen::Vector3d& p) const {
+  // The cell of nodes holding p (clamped to the grid): its lower node and p's fractions in it.
+  void NodeCell(const Eigen::Vector3d& p, int i0[3], double fr[3]) const {
     const Eigen::Vector3d g = (p - grid.origin) / grid.dx;
     const int n[3] = {grid.nx, grid.ny, grid.nz};
-    int i0[3];
-    double fr[3];
     for (int d = 0; d < 3; ++d) {
       const double c = std::clamp(g[d], 0.0, n[d] - 1e-9);
       i0[d] = std::min(static_cast<int>(c), n[d] - 1);
       fr[d] = c - i0[d];
     }
+  }
+  // The gradient of that interpolant in the cell holding p, times dx (for its direction).
+  Eigen::Vector3d NodeGradient(const std::vector<double>& phi, const Eigen::Vector3d& p) const {
+    int i0[3];
+    double fr[3];
+    NodeCell(p, i0, fr);
+    Eigen::Vector3d grad = Eigen::Vector3d::Zero();
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const double wx = di ? fr[0] : 1 - fr[0], wy = dj ? fr[1] : 1 - fr[1], wz = dk ? fr[2] : 1 - fr[2];
+          const double value = phi[grid.NodeIndex(i0[0] + di, i0[1] + dj, i0[2] + dk)];
+          grad += value * Eigen::Vector3d((di ? 1.0 : -1.0) * wy * wz, wx * (dj ? 1.0 : -1.0) * wz,
+                                          wx * wy * (dk ? 1.0 : -1.0));
+        }
+    return grad;
+  }
+  // Trilinear interpolation of a node field (clamped to the grid). For a distance field f with
+  // exact values near surfaces and lower bounds of |f| elsewhere, f(p) >= value - 0.87 dx.
+  double InterpolateNodes(const std::vector<double>& phi, const Eigen::Vector3d& p) const {
+    int i0[3];
+    double fr[3];
+    NodeCell(p, i0, fr);
     double sum = 0.0;
     for (int dk = 0; dk < 2; ++dk)
       for (int dj = 0; dj < 2; ++dj)
@@ -873,28 +893,6 @@ struct Simulator::Impl {
       }
       rough_phi = &rough_static_phi;
     }
-    // The trilinear gradient of a node field in the cell holding p (unnormalised).
-    auto node_gradient = [&](const std::vector<double>& phi, const Eigen::Vector3d& p) {
-      const Eigen::Vector3d g = (p - grid.origin) / dx;
-      const int n[3] = {grid.nx, grid.ny, grid.nz};
-      int i0[3];
-      double fr[3];
-      for (int d = 0; d < 3; ++d) {
-        const double c = std::clamp(g[d], 0.0, n[d] - 1e-9);
-        i0[d] = std::min(static_cast<int>(c), n[d] - 1);
-        fr[d] = c - i0[d];
-      }
-      Eigen::Vector3d grad = Eigen::Vector3d::Zero();
-      for (int dk = 0; dk < 2; ++dk)
-        for (int dj = 0; dj < 2; ++dj)
-          for (int di = 0; di < 2; ++di) {
-            const double wx = di ? fr[0] : 1 - fr[0], wy = dj ? fr[1] : 1 - fr[1], wz = dk ? fr[2] : 1 - fr[2];
-            const double value = phi[grid.NodeIndex(i0[0] + di, i0[1] + dj, i0[2] + dk)];
-            grad += value * Eigen::Vector3d((di ? 1.0 : -1.0) * wy * wz, wx * (dj ? 1.0 : -1.0) * wz,
-                                            wx * wy * (dk ? 1.0 : -1.0));
-          }
-      return grad;
-    };
     for (int a = 0; a < 3; ++a) {
       const Range3 faces = FaceRange(a);
       const int layers = faces.hi[2] - faces.lo[2];
@@ -918,7 +916,7 @@ struct Simulator::Impl {
             const bool moving = dm < ds;
             const double d = std::min(ds, dm);
             if (!(d >= 0 && d < band)) continue;
-            Eigen::Vector3d normal = node_gradient(moving ? moving_node_phi : *rough_phi, p);
+            Eigen::Vector3d normal = NodeGradient(moving ? moving_node_phi : *rough_phi, p);
             const double norm = normal.norm();
             if (!(norm > 1e-9)) continue;
             normal /= norm;
