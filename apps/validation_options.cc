@@ -22,7 +22,8 @@ bool ParseWalls(const std::string& text) {
 
 double CheckWallFriction(double value) {
   if (!(value >= 0 && value <= 1))
-    throw InputError("--wall-friction: expected a skin-friction coefficient in [0, 1], found " + FormatNumber(value));
+    throw InputError("--wall-friction: expected a skin-friction coefficient in [0, 1], found " +
+                     FormatNumber(value));
   return value;
 }
 

@@ -144,8 +144,8 @@ struct Simulator::Impl {
   std::mt19937 rng;
   std::vector<double> transfer_weight[3];  // scratch of TransferToGrid, kept between steps
   std::vector<std::vector<std::pair<std::size_t, double>>> friction_changes[3];  // scratch, per z layer
-  std::vector<double> rough_static_phi;  // the fixed solids but the frictionless ones, at the nodes
-  std::vector<int> extrapolate_stamp[3];   // scratch of Extrapolate
+  std::vector<double> rough_static_phi;   // the fixed solids but the frictionless ones, at the nodes
+  std::vector<int> extrapolate_stamp[3];  // scratch of Extrapolate
   int stamp_generation[3] = {0, 0, 0};
   // The closed faces (open fraction 0) of the active box, in index order, found by UpdateSolids;
   // ConstrainClosedFaces' values for them.
@@ -882,7 +882,8 @@ struct Simulator::Impl {
     if (cells.Empty()) return;
     // The fixed solids' distances without the frictionless ones (computed once).
     const std::vector<double>* rough_phi = &static_node_phi;
-    if (std::any_of(static_solids.begin(), static_solids.end(), [](const Solid* s) { return s->frictionless(); })) {
+    if (std::any_of(static_solids.begin(), static_solids.end(),
+                    [](const Solid* s) { return s->frictionless(); })) {
       if (rough_static_phi.empty()) {
         std::vector<const Solid*> rough;
         for (const Solid* s : static_solids)
@@ -938,8 +939,10 @@ struct Simulator::Impl {
             const double speed = rel.norm();
             if (!(speed > 0)) continue;
             // The liquid's depth over the wall here: from the wall to the free surface.
-            const int lo_cell[3] = {std::max(0, i - (a == 0)), std::max(0, j - (a == 1)), std::max(0, k - (a == 2))};
-            const int hi_cell[3] = {std::min(grid.nx - 1, i), std::min(grid.ny - 1, j), std::min(grid.nz - 1, k)};
+            const int lo_cell[3] = {std::max(0, i - (a == 0)), std::max(0, j - (a == 1)),
+                                    std::max(0, k - (a == 2))};
+            const int hi_cell[3] = {std::min(grid.nx - 1, i), std::min(grid.ny - 1, j),
+                                    std::min(grid.nz - 1, k)};
             const double phi = 0.5 * (grid.liquid_phi[grid.CellIndex(lo_cell[0], lo_cell[1], lo_cell[2])] +
                                       grid.liquid_phi[grid.CellIndex(hi_cell[0], hi_cell[1], hi_cell[2])]);
             const double spread = std::clamp(d + std::max(0.0, -phi), dx, band);

@@ -35,8 +35,8 @@ struct ValidationOptions {
   double max_settle_s = 5.0;
   double flight_tolerance = 0.001;  ///< share of the particles, in [0, 0.1]
   fluid::SimulatorOptions::Transfer transfer = fluid::SimulatorOptions::Transfer::kFlip;
-  bool separating_walls = false;  ///< fluid::SimulatorOptions::separating_walls
-  double wall_friction = 0.0;     ///< fluid::SimulatorOptions::wall_friction, in [0, 1]
+  bool separating_walls = false;    ///< fluid::SimulatorOptions::separating_walls
+  double wall_friction = 0.0;       ///< fluid::SimulatorOptions::wall_friction, in [0, 1]
   double record_interval_s = 0.02;  ///< the time series' spacing [s], in [0.001, 1]
   /// Folder for VTK particle frames at `fps` (empty: none).
   std::filesystem::path frames_dir;
@@ -99,9 +99,9 @@ struct ValidationReport {
   int landing_stride = 1;
   // The run.
   double dx_m = 0.0;
-  std::string transfer = "flip";  ///< the simulator's transfers: flip or apic
-  std::string walls = "hold";     ///< its walls: hold (both ways) or separate (push, never pull)
-  double wall_friction = 0.0;     ///< its walls' skin-friction coefficient (0: frictionless)
+  std::string transfer = "flip";    ///< the simulator's transfers: flip or apic
+  std::string walls = "hold";       ///< its walls: hold (both ways) or separate (push, never pull)
+  double wall_friction = 0.0;       ///< its walls' skin-friction coefficient (0: frictionless)
   double motion_seconds = 0.0;      ///< the plan's duration [s]
   double simulated_seconds = 0.0;   ///< simulated time [s]
   double validation_seconds = 0.0;  ///< wall time [s], setup included

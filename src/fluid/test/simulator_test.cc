@@ -354,7 +354,8 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
     const double length = 0.6, width = 4 * dx, height = 0.04, depth = 0.01, seconds = 0.2;
     auto wall = [](const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                    bool frictionless) {
-      auto w = std::make_shared<BoxSolid>(name, hi - lo, Eigen::Isometry3d(Eigen::Translation3d(0.5 * (lo + hi))));
+      auto w =
+          std::make_shared<BoxSolid>(name, hi - lo, Eigen::Isometry3d(Eigen::Translation3d(0.5 * (lo + hi))));
       w->set_frictionless(frictionless);
       return std::shared_ptr<const Solid>(w);
     };
@@ -368,8 +369,9 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
     SimulatorOptions o;
     o.dx = dx;
     o.wall_friction = cf;
-    Simulator sim(o, Eigen::AlignedBox3d(V(-2 * dx, -2 * dx, -2 * dx), V(length + 2 * dx, width + 2 * dx, height)),
-                  nullptr, nullptr, solids);
+    Simulator sim(
+        o, Eigen::AlignedBox3d(V(-2 * dx, -2 * dx, -2 * dx), V(length + 2 * dx, width + 2 * dx, height)),
+        nullptr, nullptr, solids);
     sim.FillBox(Eigen::AlignedBox3d(V(0.05, 0, 0), V(0.25, width, depth)));
     sim.SetVelocityField([](const V&) { return V(1.0, 0, 0); });
     auto momentum = [&] {
@@ -385,8 +387,9 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
   };
   const double level = 1 / (1 + 0.05 * 1.0 * 0.2 / (2 * 0.01));  // 2/3
   const double coarse = slide(0.005, 0.05), fine = slide(0.0025, 0.05), free = slide(0.005, 0.0);
-  std::printf("momentum kept after 0.2 s: c_f 0.05 %.4f (5 mm), %.4f (2.5 mm), level layer %.4f; frictionless %.4f\n",
-              coarse, fine, level, free);
+  std::printf(
+      "momentum kept after 0.2 s: c_f 0.05 %.4f (5 mm), %.4f (2.5 mm), level layer %.4f; frictionless %.4f\n",
+      coarse, fine, level, free);
   EXPECT_NEAR(coarse, level, 0.03);
   EXPECT_NEAR(fine, level, 0.03);
   EXPECT_NEAR(coarse, fine, 0.02);
