@@ -13,6 +13,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 namespace {
 namespace fs = std::filesystem;
@@ -312,35 +313,28 @@ TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
 }
 
 TEST_F(CliTest, SimulateBadInput) {
-  const CliRun f = Pourplan("simulate tilt cylinder --fill-fraction 1.5");
-  EXPECT_EQ(f.code, 2);
-  EXPECT_EQ(f.err, "pourplan: error: --fill-fraction: expected a fraction in (0, 1], found 1.5\n");
-  const CliRun d = Pourplan("simulate tilt cylinder --dx -1");
-  EXPECT_EQ(d.code, 2);
-  EXPECT_EQ(d.err, "pourplan: error: --dx: expected a cell size > 0 m, found -1\n");
+  // Each refused with exit 2 and exactly this line.
+  const std::pair<const char*, const char*> refused[] = {
+      {"--fill-fraction 1.5", "--fill-fraction: expected a fraction in (0, 1], found 1.5"},
+      {"--dx -1", "--dx: expected a cell size > 0 m, found -1"},
+      {"--pivot top", "--pivot: expected lip or center, found 'top'"},
+      {"--transfer mpm", "--transfer: expected flip or apic, found 'mpm'"},
+      {"--walls glue", "--walls: expected hold or separate, found 'glue'"},
+      {"--wall-friction -0.5", "--wall-friction: expected a skin-friction coefficient in [0, 1], found -0.5"},
+      {"--hold-seconds inf", "--hold-seconds: expected a time in [0, 600] s, found inf"},
+  };
+  for (const auto& [args, message] : refused) {
+    const CliRun x = Pourplan(std::string("simulate tilt cylinder ") + args);
+    EXPECT_EQ(x.code, 2) << args;
+    EXPECT_EQ(x.err, std::string("pourplan: error: ") + message + "\n");
+  }
   // Too fine for the box: the flag and its value, not the library's field.
   const CliRun fine = Pourplan("simulate tilt cylinder --dx 1e-300");
   EXPECT_EQ(fine.code, 2);
   EXPECT_EQ(fine.err.rfind("pourplan: error: --dx 1e-300: expected at most 6e+07 cells in the domain", 0), 0u)
       << fine.err;
-  const CliRun p = Pourplan("simulate tilt cylinder --pivot top");
-  EXPECT_EQ(p.code, 2);
-  EXPECT_EQ(p.err, "pourplan: error: --pivot: expected lip or center, found 'top'\n");
-  const CliRun t = Pourplan("simulate tilt cylinder --transfer mpm");
-  EXPECT_EQ(t.code, 2);
-  EXPECT_EQ(t.err, "pourplan: error: --transfer: expected flip or apic, found 'mpm'\n");
-  const CliRun walls = Pourplan("simulate tilt cylinder --walls glue");
-  EXPECT_EQ(walls.code, 2);
-  EXPECT_EQ(walls.err, "pourplan: error: --walls: expected hold or separate, found 'glue'\n");
-  const CliRun rough = Pourplan("simulate tilt cylinder --wall-friction -0.5");
-  EXPECT_EQ(rough.code, 2);
-  EXPECT_EQ(rough.err,
-            "pourplan: error: --wall-friction: expected a skin-friction coefficient in [0, 1], found -0.5\n");
   // A tilt in no time: the walls would move faster than any step can follow (it crashed, ran
   // for ever or flung particles at 1e19 m/s). Refused before a step, one line, exit 2.
-  const CliRun h = Pourplan("simulate tilt cylinder --hold-seconds inf");
-  EXPECT_EQ(h.code, 2);
-  EXPECT_EQ(h.err, "pourplan: error: --hold-seconds: expected a time in [0, 600] s, found inf\n");
   for (const char* seconds : {"1e-160", "1e-20", "1e-6"}) {
     const CliRun w =
         Pourplan(std::string("simulate tilt cylinder --fill-fraction 0.5 --to-deg 180 --tilt-seconds ") +
