@@ -177,6 +177,8 @@ struct Simulator::Impl {
   std::vector<const Solid*> static_solids, moving_solids, all_solid_list;
   std::vector<double> static_node_phi, moving_node_phi;
   std::vector<double> static_face_weight[3];
+  std::vector<std::size_t> static_closed[3];  // faces the fixed solids alone close, in index order
+  std::vector<char> node_block_near;          // scratch of NodeDistances
   ViscositySolver viscosity;
   PoissonSystem project_sys;    // the last pressure system (CorrectDensity reuses it)
   double project_factor = 0.0;  // its gradient factor
@@ -201,6 +203,8 @@ struct Simulator::Impl {
     bool Empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
   };
   int act_lo[3] = {0, 0, 0}, act_hi[3] = {0, 0, 0};
+  // The faces the last per-step pass for the moving solids visited (UpdateSolids).
+  Range3 moving_faces[3] = {{{0, 0, 0}, {0, 0, 0}}, {{0, 0, 0}, {0, 0, 0}}, {{0, 0, 0}, {0, 0, 0}}};
   int ActiveMargin() const { return 6 + static_cast<int>(std::ceil(options.cfl)); }
   Range3 CellRange() const { return {{act_lo[0], act_lo[1], act_lo[2]}, {act_hi[0], act_hi[1], act_hi[2]}}; }
   // Faces of component a bounding the box's cells; nodes at the box's cell corners.
@@ -577,11 +581,17 @@ struct Simulator::Impl {
         Range3 faces = all;
         for (int d = 0; d < 3; ++d) faces.hi[d] = grid.FaceDim(a, d);
         ComputeFaces(a, static_solids, t, faces, nullptr, &static_face_weight[a], nullptr);
+        // Every face the moving solids' pass does not visit keeps these.
+        grid.face_weight[a] = static_face_weight[a];
+        static_closed[a].clear();
+        for (std::size_t f = 0; f < static_face_weight[a].size(); ++f)
+          if (static_face_weight[a][f] <= 0) static_closed[a].push_back(f);
       }
       static_done = true;
     }
     const Range3 nodes = NodeRange();
-    NodeDistances(moving_solids, t, nodes, &moving_node_phi);
+    Range3 near{{0, 0, 0}, {0, 0, 0}};
+    NodeDistances(moving_solids, t, nodes, &moving_node_phi, &near);
     if (!nodes.Empty()) {
       tbb::parallel_for(nodes.lo[2], nodes.hi[2], [&](int k) {
         for (int j = nodes.lo[1]; j < nodes.hi[1]; ++j)
@@ -591,9 +601,38 @@ struct Simulator::Impl {
           }
       });
     }
-    for (int a = 0; a < 3; ++a)
-      ComputeFaces(a, all_solid_list, t, FaceRange(a), &moving_node_phi, &grid.face_weight[a],
-                   &grid.face_solid[a]);
+    for (int a = 0; a < 3; ++a) {
+      // Only faces with a corner node in a block near a moving solid can differ from the
+      // fixed solids' kept faces (a face's corners: its node and the nodes one along the other
+      // two axes); the rest of the box keeps those, and the faces the last pass visited but
+      // this one does not get them back.
+      const Range3 faces = FaceRange(a);
+      Range3 visit{{0, 0, 0}, {0, 0, 0}};
+      if (!near.Empty() && !faces.Empty())
+        for (int d = 0; d < 3; ++d) {
+          visit.lo[d] = std::max(faces.lo[d], near.lo[d] - (d == a ? 0 : 1));
+          visit.hi[d] = std::min(faces.hi[d], near.hi[d]);
+        }
+      if (visit.Empty()) visit = Range3{{0, 0, 0}, {0, 0, 0}};
+      ForEach(moving_faces[a], [&](int i, int j, int k) {
+        if (visit.Contains(i, j, k)) return;
+        const std::size_t f = grid.FaceIndex(a, i, j, k);
+        grid.face_weight[a][f] = static_face_weight[a][f];
+        grid.face_solid[a][f] = 0.0;
+      });
+      moving_faces[a] = visit;
+      ComputeFaces(a, all_solid_list, t, visit, &moving_node_phi, &grid.face_weight[a], &grid.face_solid[a]);
+      // The closed faces of the box: those the pass found, and the fixed solids' elsewhere.
+      const std::size_t fx = static_cast<std::size_t>(grid.FaceDim(a, 0)),
+                        fy = static_cast<std::size_t>(grid.FaceDim(a, 1));
+      for (std::size_t f : static_closed[a]) {
+        const int i = static_cast<int>(f % fx), j = static_cast<int>((f / fx) % fy),
+                  k = static_cast<int>(f / (fx * fy));
+        if (faces.Contains(i, j, k) && !visit.Contains(i, j, k)) closed_faces[a].push_back(f);
+      }
+      closed_ready[a].assign(closed_faces[a].size(), 0);
+      closed_wall[a].resize(closed_faces[a].size());
+    }
     solids_time = t;
   }
   // True when a moving solid comes within 2 dx of a corner of face (a; i, j, k).
@@ -619,8 +658,9 @@ struct Simulator::Impl {
   // surface on the same side, and gets that bound (the distance is 1-Lipschitz) instead of
   // an exact value. Consumers only use exact values within a cell of the surface.
   void NodeDistances(const std::vector<const Solid*>& list, double t, const Range3& nodes,
-                     std::vector<double>* out) {
+                     std::vector<double>* out, Range3* near_box = nullptr) {
     out->resize(grid.node_solid_phi.size(), kFar);
+    if (near_box != nullptr) *near_box = Range3{{0, 0, 0}, {0, 0, 0}};
     if (nodes.Empty()) return;
     std::vector<Eigen::Vector3d> centres(list.size());
     std::vector<double> radii(list.size());
@@ -632,6 +672,8 @@ struct Simulator::Impl {
     const int* lo = nodes.lo;
     const int bx = (nodes.hi[0] - lo[0] + kB - 1) / kB, by = (nodes.hi[1] - lo[1] + kB - 1) / kB,
               bz = (nodes.hi[2] - lo[2] + kB - 1) / kB;
+    std::vector<char>& block_near = node_block_near;
+    block_near.assign(static_cast<std::size_t>(bx) * by * bz, 0);
     tbb::parallel_for(0, bx * by * bz, [&](int b) {
       const int i0 = lo[0] + kB * (b % bx), j0 = lo[1] + kB * ((b / bx) % by),
                 k0 = lo[2] + kB * (b / (bx * by));
@@ -652,6 +694,7 @@ struct Simulator::Impl {
         any_near = any_near || near[s];
         if (!near[s]) far = std::min(far, d > 0 ? d - half_diagonal : d + half_diagonal);
       }
+      block_near[static_cast<std::size_t>(b)] = any_near;
       for (int k = k0; k <= k1; ++k)
         for (int j = j0; j <= j1; ++j)
           for (int i = i0; i <= i1; ++i) {
@@ -665,6 +708,19 @@ struct Simulator::Impl {
             (*out)[grid.NodeIndex(i, j, k)] = best;
           }
     });
+    if (near_box == nullptr) return;
+    // The nodes of the blocks near a solid: every other node is more than `reach` from all.
+    Range3 box{{nodes.hi[0], nodes.hi[1], nodes.hi[2]}, {lo[0], lo[1], lo[2]}};
+    for (int b = 0; b < bx * by * bz; ++b) {
+      if (!block_near[static_cast<std::size_t>(b)]) continue;
+      const int i0 = lo[0] + kB * (b % bx), j0 = lo[1] + kB * ((b / bx) % by), k0 = lo[2] + kB * (b / (bx * by));
+      const int b0[3] = {i0, j0, k0};
+      for (int d = 0; d < 3; ++d) {
+        box.lo[d] = std::min(box.lo[d], b0[d]);
+        box.hi[d] = std::max(box.hi[d], std::min(nodes.hi[d], b0[d] + kB));
+      }
+    }
+    if (!box.Empty()) *near_box = box;
   }
 
   // Open fraction (and, when `velocity` is given, the solid's velocity) of every face of
@@ -674,7 +730,10 @@ struct Simulator::Impl {
   void ComputeFaces(int a, const std::vector<const Solid*>& list, double t, const Range3& faces,
                     const std::vector<double>* moving_phi, std::vector<double>* weight,
                     std::vector<double>* velocity) {
-    if (faces.Empty()) return;
+    if (faces.Empty()) {
+      if (velocity != nullptr) closed_faces[a].clear();
+      return;
+    }
     double thinnest = grid.dx;
     for (const Solid* solid : list) thinnest = std::min(thinnest, solid->Thinnest());
     const double thin_step = 0.25 * thinnest;
@@ -762,8 +821,6 @@ struct Simulator::Impl {
       closed_faces[a].clear();
       for (const auto& layer : layers)
         closed_faces[a].insert(closed_faces[a].end(), layer.begin(), layer.end());
-      closed_ready[a].assign(closed_faces[a].size(), 0);
-      closed_wall[a].resize(closed_faces[a].size());
     }
   }
 
