@@ -1,10 +1,10 @@
 // The simulator's convergence benchmark (issue: full simulator): a 300 ml cylinder pour,
 // tilted 0 -> 120 deg about the lip over 3 s and held 1 s, into the built-in bowl below the
-// lip, at several cell sizes (and, as measured levers, a larger CFL number and reflected
-// steps). Reports steps, ms per step, each stage's share of the step's wall time, the mean
-// pressure iterations, wall time, and the final fractions (left in the cup, in the bowl,
-// elsewhere). Run: make bench-sim (writes bench/results/simulator.json). Slow: about 14
-// minutes.
+// lip, at several cell sizes (and, as measured levers, a larger CFL number with plain,
+// reflected or predicted steps). Reports steps, ms per step, each stage's share of the
+// step's wall time, the mean pressure iterations, wall time, and the final fractions (left
+// in the cup, in the bowl, elsewhere). Run: make bench-sim (writes
+// bench/results/simulator.json). Slow: about 17 minutes.
 
 #include <benchmark/benchmark.h>
 
@@ -21,7 +21,7 @@ using namespace pourplan;
 void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
   const double cfl = static_cast<double>(state.range(1)) * 0.1;
-  const bool reflection = state.range(2) != 0;
+  const bool reflection = state.range(2) == 1, predictor = state.range(2) == 2;
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
   const geometry::Container bowl = scene::LoadContainerArgument("bowl");
   for (auto _ : state) {
@@ -38,6 +38,7 @@ void BM_CylinderPour(benchmark::State& state) {
     o.dx = dx;
     o.cfl = cfl;
     o.reflection = reflection;
+    o.pressure_predictor = predictor;
     fluid::Simulator sim(o, domain, std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory),
                          target, {});
     const double seeded = sim.FillSource(300e-6);
@@ -59,6 +60,7 @@ void BM_CylinderPour(benchmark::State& state) {
     }
     state.counters["cfl"] = cfl;
     state.counters["reflection"] = reflection;
+    state.counters["pressure_predictor"] = predictor;
     state.counters["steps"] = steps;
     state.counters["particles"] = r.counts.total;
     state.counters["seeded_ml"] = seeded * 1e6;
@@ -78,9 +80,9 @@ void BM_CylinderPour(benchmark::State& state) {
   }
 }
 // dx in units of 0.1 mm (5, 4 and 2.5 mm; the last takes minutes), the CFL number in
-// tenths and advection-reflection (0/1): the default (CFL 1, plain steps), then CFL 3 with
-// plain and with reflected steps at 5 and 2.5 mm (levers measured, not the default:
-// docs/fluid.md).
+// tenths and the step (0 plain, 1 advection-reflection, 2 the pressure predictor): the
+// default (CFL 1, plain steps), then CFL 3 with plain, reflected and predicted steps at 5 and
+// 2.5 mm (levers measured, not the default: docs/fluid.md).
 BENCHMARK(BM_CylinderPour)
     ->Args({50, 10, 0})
     ->Args({40, 10, 0})
@@ -89,6 +91,8 @@ BENCHMARK(BM_CylinderPour)
     ->Args({25, 30, 0})
     ->Args({50, 30, 1})
     ->Args({25, 30, 1})
+    ->Args({50, 30, 2})
+    ->Args({25, 30, 2})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -121,6 +121,9 @@ void SimulatorOptions::Validate() const {
     fail("wall_friction", "a skin-friction coefficient in [0, 1]", wall_friction);
   if (!(wall_friction_band >= 0 && wall_friction_band <= 0.1))
     fail("wall_friction_band", "a depth in [0, 0.1] m", wall_friction_band);
+  if (pressure_predictor && reflection)
+    throw InputError("simulator options: pressure_predictor: expected off with reflection (each is a way "
+                     "of taking the splitting's loss away; pick one)");
 }
 
 struct Simulator::Impl {
@@ -187,6 +190,15 @@ struct Simulator::Impl {
   std::vector<std::size_t> project_unknown, project_unknown_wet;
   std::vector<double> correction[3];  // scratch of CorrectDensity: displacement on the faces
   int seeded_per_cell = 8;
+  // Pressure predictor (SimulatorOptions::pressure_predictor): the acceleration the last
+  // projection gave each face between two liquid cells [m/s^2], and the faces it was given on.
+  std::vector<double> press_accel[3], prev_accel[3];  // this step's and the step before's
+  std::vector<std::size_t> accel_faces[3], prev_faces[3];
+  int accel_records = 0;
+  double accel_interval = 1.0;  // the time between the two records [s]
+  bool record_accel = false;    // set by Step for the projection the records come from
+  double record_dt = 1.0;       // that projection's step
+  std::vector<char> accel_mark[3];  // scratch of ExtendAccel
 
   // ---- the active box ----------------------------------------------------------------------
   // Cells [act_lo, act_hi) along each axis: every live particle lies inside with ActiveMargin()
@@ -485,6 +497,31 @@ struct Simulator::Impl {
   // in the solid's own frame: a path that would enter a solid stops at the last point outside.
   void AdvectParticles(double dt) {
     const double t0 = time, t1 = time + dt;
+    const bool predict = options.pressure_predictor && accel_records >= 2;
+    auto accel_at = [&](const std::vector<double>(&f)[3], const Eigen::Vector3d& q) {
+      return Eigen::Vector3d(grid.Interpolate(f[0], 0, q), grid.Interpolate(f[1], 1, q),
+                             grid.Interpolate(f[2], 2, q));
+    };
+    constexpr double kLimit = 0.25;  // the largest correction, as a share of the acceleration
+    // Time from the older record to the newer (the last step's length), in this step's units.
+    const double ahead = predict ? dt / accel_interval : 0.0;
+    // The projection gives a particle the pressure's acceleration where it ends the step;
+    // the predictor moves that to the path's middle: a turning flow's velocity turns with it.
+    auto predictor = [&](std::size_t p, const Eigen::Vector3d& mid, const Eigen::Vector3d& end) {
+      if (!predict) return;
+      // The pressure's acceleration at the middle of the step and of the path against the
+      // end's, each extrapolated in time from the last two steps' fields A1 (last) and A0,
+      // h apart: A1 + (dt / 2h)(A1 - A0) at mid, A1 + (dt / h)(A1 - A0) at end. A field that
+      // moves with the liquid then gives nothing (to second order), a still one its change
+      // along the path. A change of more than kLimit of the acceleration itself is an
+      // impact, not a turn: cut to that.
+      const Eigen::Vector3d a_mid = accel_at(press_accel, mid), a_end = accel_at(press_accel, end);
+      Eigen::Vector3d corr = a_mid + 0.5 * ahead * (a_mid - accel_at(prev_accel, mid)) - a_end -
+                             ahead * (a_end - accel_at(prev_accel, end));
+      const double bound = kLimit * a_end.norm(), size = corr.norm();
+      if (size > bound) corr *= size > 0 ? bound / size : 0.0;
+      v[p] += dt * corr;
+    };
     std::vector<Eigen::Vector3d> centres(solids.size());
     std::vector<double> radii(solids.size());
     for (std::size_t s = 0; s < solids.size(); ++s) solids[s]->Bounds(t1, &centres[s], &radii[s]);
@@ -503,6 +540,7 @@ struct Simulator::Impl {
       if (nodes_now && InterpolateNodes(grid.node_solid_phi, start) - grid.dx >
                            travel + 2 * max_wall_speed * dt + grid.dx) {
         // No path from any solid's view enters it, and the end lies outside every one.
+        predictor(p, mid, end);
         x[p] = end;
         if (!domain.contains(end)) alive[p] = 0;
         return;
@@ -555,6 +593,7 @@ struct Simulator::Impl {
         RemoveInflow(*solids[static_cast<std::size_t>(which)], end, t1, &v[p]);
         affine[p].setZero();
       }
+      predictor(p, mid, end);
       x[p] = end;
       if (!domain.contains(end)) alive[p] = 0;
     });
@@ -1293,8 +1332,62 @@ struct Simulator::Impl {
                       [&](int i, int j, int k) { grid.face_valid[a][grid.FaceIndex(a, i, j, k)] = 0; });
     project_factor = scale * dx;
     SubtractGradient(pressure, project_factor, grid.face, true);
+    if (record_accel) ExtendAccel(2);
     project_sys = std::move(sys);
     return result;
+  }
+
+  // Pressure predictor: the acceleration recorded between liquid cells carried `layers` faces
+  // outwards (the mean of the recorded neighbours), so that it does not drop to zero at the
+  // liquid's surface and walls (a particle crossing that band would be kicked).
+  void ExtendAccel(int layers) {
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t nx = static_cast<std::size_t>(grid.FaceDim(a, 0)),
+                        ny = static_cast<std::size_t>(grid.FaceDim(a, 1)),
+                        nz = static_cast<std::size_t>(grid.FaceDim(a, 2));
+      std::vector<char>& mark = accel_mark[a];
+      mark.assign(grid.FaceCount(a), 0);
+      for (std::size_t f : accel_faces[a]) mark[f] = 1;
+      std::vector<std::size_t> frontier = accel_faces[a], next;
+      std::vector<double> values;
+      auto neighbours = [&](std::size_t f, auto&& visit) {
+        const std::size_t i = f % nx, j = (f / nx) % ny, k = f / (nx * ny);
+        if (i > 0) visit(f - 1);
+        if (i + 1 < nx) visit(f + 1);
+        if (j > 0) visit(f - nx);
+        if (j + 1 < ny) visit(f + nx);
+        if (k > 0) visit(f - nx * ny);
+        if (k + 1 < nz) visit(f + nx * ny);
+      };
+      for (int layer = 0; layer < layers; ++layer) {
+        next.clear();
+        for (std::size_t f : frontier)
+          neighbours(f, [&](std::size_t g) {
+            if (mark[g] == 0) {
+              mark[g] = 2;
+              next.push_back(g);
+            }
+          });
+        values.resize(next.size());
+        for (std::size_t q = 0; q < next.size(); ++q) {
+          double sum = 0.0;
+          int count = 0;
+          neighbours(next[q], [&](std::size_t g) {
+            if (mark[g] == 1) {
+              sum += press_accel[a][g];
+              ++count;
+            }
+          });
+          values[q] = count > 0 ? sum / count : 0.0;
+        }
+        for (std::size_t q = 0; q < next.size(); ++q) {
+          press_accel[a][next[q]] = values[q];
+          mark[next[q]] = 1;
+          accel_faces[a].push_back(next[q]);
+        }
+        frontier.swap(next);
+      }
+    }
   }
 
   // field -= factor * (ghost-fluid gradient of q) on every open face next to liquid, q given
@@ -1306,6 +1399,20 @@ struct Simulator::Impl {
     const double dx = grid.dx;
     const std::vector<int>& row = project_row;
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
+    const bool record = record_accel && mark_valid;
+    if (record) {
+      for (int a = 0; a < 3; ++a) {
+        press_accel[a].resize(grid.FaceCount(a), 0.0);
+        prev_accel[a].resize(grid.FaceCount(a), 0.0);
+        for (std::size_t f : prev_faces[a]) prev_accel[a][f] = 0.0;
+        for (std::size_t f : accel_faces[a]) prev_accel[a][f] = press_accel[a][f];
+        prev_faces[a].swap(accel_faces[a]);
+        for (std::size_t f : prev_faces[a]) press_accel[a][f] = 0.0;
+        accel_faces[a].clear();
+      }
+      ++accel_records;
+      accel_interval = record_dt;
+    }
     auto phi_at = [&](int i, int j, int k, std::size_t* c) {
       if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return 3 * dx;
       *c = grid.CellIndex(i, j, k);
@@ -1328,8 +1435,13 @@ struct Simulator::Impl {
       const double phi_hi = phi_at(i, j, k, &unused);
       double theta = 1.0;
       if (phi_lo >= 0 || phi_hi >= 0) theta = std::max(0.01, FractionInside(phi_lo, phi_hi));
-      field[a][fi] -= factor * (q_at(i, j, k) - q_at(lo[0], lo[1], lo[2])) / theta;
+      const double change = -factor * (q_at(i, j, k) - q_at(lo[0], lo[1], lo[2])) / theta;
+      field[a][fi] += change;
       if (mark_valid) grid.face_valid[a][fi] = 1;
+      if (record && theta == 1.0 && grid.face_weight[a][fi] >= 1.0) {
+        accel_faces[a].push_back(fi);
+        press_accel[a][fi] = change / record_dt;
+      }
     };
     for (std::size_t c : project_wet) {
       const int i = static_cast<int>(c % sy),
@@ -1825,7 +1937,10 @@ StepReport Simulator::Step(double max_dt) {
   m.ComputeLiquidPhi();
   report.density_ratio = m.DensityRatio();
   report.viscosity_iterations += m.ApplyViscosity(dt);
+  m.record_accel = m.options.pressure_predictor;
+  m.record_dt = dt;
   const PcgResult pcg = m.Project(dt, &report.liquid_cells, &stats);
+  m.record_accel = false;
   report.seconds_pressure += since(t0);
   t0 = Clock::now();
   report.density_iterations = m.CorrectDensity();

@@ -48,6 +48,16 @@ struct SimulatorOptions {
   /// drains too slowly there); an impacting stream splashes more (a pour into a bowl at
   /// 2.5 mm lands 98.2 % against 99.2 %). Off by default.
   bool reflection = false;
+  /// Pressure predictor: the projection gives a particle the pressure's acceleration where it
+  /// ends the step; the advection adds the difference to that acceleration at the middle of
+  /// the step and of the particle's path, both extrapolated from the last two projections'
+  /// fields (and cut to a quarter of the acceleration: an impact is not a turn). A turning
+  /// flow's velocity then turns along the path (second order), and a field carried with the
+  /// liquid gives nothing (Galilean). Measured (docs/fluid.md): FLIP's spin kept after 1 s
+  /// 53 -> 64 %; at CFL 3 the held cup keeps 375 ml (the plain step 378.5, over the test's
+  /// bound); but at CFL 1 the pour into a bowl splashes more (5 mm: 94 % landed, seed mean,
+  /// against 98 %). Two more interpolations per particle. Off by default; not with reflection.
+  bool pressure_predictor = false;
   /// Particle-grid transfers: FLIP blended with PIC by flip_ratio (the paper's solver), or
   /// APIC (Jiang et al. 2015): each particle carries its velocity's gradient as well, so
   /// rotation and shear survive the round trip through the grid without FLIP's noise.

@@ -68,7 +68,7 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // step into advection and projection, omega^2 dt / 2 per second (measured 45 dt), the rest
   // the round wall on the grid (docs/fluid.md, a known gap). What is asserted is the
   // transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
-  auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio, bool reflection) {
+  auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio, bool reflection, bool predictor = false) {
     auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
                                                 PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
     SimulatorOptions o;
@@ -76,6 +76,7 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
     o.transfer = transfer;
     o.flip_ratio = flip_ratio;
     o.reflection = reflection;
+    o.pressure_predictor = predictor;
     Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
     sim.FillSource(300e-6);
     const double omega = 10.0;
@@ -101,8 +102,14 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   const double flip = spun(SimulatorOptions::Transfer::kFlip, 0.95, false);
   // Advection-reflection takes the splitting's part away (measured 0.53 -> 0.69 with APIC).
   const double reflected = spun(SimulatorOptions::Transfer::kApic, 0.0, true);
-  std::printf("angular momentum kept after 1 s: APIC %.3f, PIC %.3f, FLIP 0.95 %.3f, APIC reflected %.3f\n",
-              apic, pic, flip, reflected);
+  // So does the pressure predictor, for FLIP too (measured 0.53 -> 0.64; reflection leaves
+  // FLIP's 0.53, its loss being the PIC share each step takes).
+  const double predicted = spun(SimulatorOptions::Transfer::kFlip, 0.95, false, true);
+  std::printf(
+      "angular momentum kept after 1 s: APIC %.3f, PIC %.3f, FLIP 0.95 %.3f, APIC reflected %.3f, FLIP 0.95 "
+      "with the pressure predictor %.3f\n",
+      apic, pic, flip, reflected, predicted);
+  EXPECT_GT(predicted, flip + 0.08);
   EXPECT_NEAR(apic, flip, 0.05);
   EXPECT_GT(apic, 3 * pic);
   EXPECT_GT(apic, 0.45);  // against the wall losses growing
@@ -183,10 +190,12 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
   return PoseTrajectory(times, poses);
 }
 
-// The default step, and three times its CFL number with advection-reflection: the plain step
-// at CFL 3 drains the weir too slowly (378.5 ml, over the bound), the reflected one keeps
-// 372.6 ml, as the default step does (docs/fluid.md).
-class CapacityTest : public ::testing::TestWithParam<bool> {};
+// The default step, and three times its CFL number with advection-reflection or with the
+// pressure predictor: the plain step at CFL 3 drains the weir too slowly (378.5 ml, over the
+// bound), the reflected one keeps 372.6 ml, as the default step does, the predicted one
+// 375.4 ml (docs/fluid.md).
+enum class CapacityStep { kDefault, kCfl3Reflected, kCfl3Predicted };
+class CapacityTest : public ::testing::TestWithParam<CapacityStep> {};
 
 TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // Two modules, one answer: tilted slowly to 50 deg and held until nearly still, the
@@ -201,9 +210,10 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   auto cup = std::make_shared<ContainerSolid>("cup", c, TiltAndHold(theta, Eigen::Vector3d(0.0, 0.0, 0.06), 1.5));
   SimulatorOptions o;
   o.dx = 0.005;
-  if (GetParam()) {
+  if (GetParam() != CapacityStep::kDefault) {
     o.cfl = 3.0;
-    o.reflection = true;
+    o.reflection = GetParam() == CapacityStep::kCfl3Reflected;
+    o.pressure_predictor = GetParam() == CapacityStep::kCfl3Predicted;
   }
   // Poured liquid soon leaves this box and stops costing anything.
   Simulator sim(o,
@@ -221,9 +231,18 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
       << "held " << r.volume_in_source * 1e6 << " ml, tables say " << capacity * 1e6 << " ml";
   EXPECT_EQ(r.counts.in_solid, 0);
 }
-INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest, ::testing::Values(false, true),
+INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
+                         ::testing::Values(CapacityStep::kDefault, CapacityStep::kCfl3Reflected,
+                                           CapacityStep::kCfl3Predicted),
                          [](const auto& param_info) {
-                           return param_info.param ? "Cfl3Reflected" : "Default";
+                           switch (param_info.param) {
+                             case CapacityStep::kCfl3Reflected:
+                               return "Cfl3Reflected";
+                             case CapacityStep::kCfl3Predicted:
+                               return "Cfl3Predicted";
+                             default:
+                               return "Default";
+                           }
                          });
 
 // What the weir over a lip pours must not depend on where the grid cuts the cup, nor on
@@ -350,7 +369,7 @@ TEST(SimulatorTest, ABlowUpStopsTheRunWithALineAndAWallTooFastIsRefused) {
 // 0.79 at 5, 2.5, 1.25 mm). Without friction the layer keeps its momentum; with the option
 // out of range the simulator refuses it, naming the field.
 TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
-  auto slide = [](double dx, double cf) {
+  auto slide = [](double dx, double cf, bool predictor = false) {
     const double length = 0.6, width = 4 * dx, height = 0.04, depth = 0.01, seconds = 0.2;
     auto wall = [](const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                    bool frictionless) {
@@ -369,6 +388,7 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
     SimulatorOptions o;
     o.dx = dx;
     o.wall_friction = cf;
+    o.pressure_predictor = predictor;
     Simulator sim(
         o, Eigen::AlignedBox3d(V(-2 * dx, -2 * dx, -2 * dx), V(length + 2 * dx, width + 2 * dx, height)),
         nullptr, nullptr, solids);
@@ -387,9 +407,15 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
   };
   const double level = 1 / (1 + 0.05 * 1.0 * 0.2 / (2 * 0.01));  // 2/3
   const double coarse = slide(0.005, 0.05), fine = slide(0.0025, 0.05), free = slide(0.005, 0.0);
+  // The pressure predictor is Galilean: the layer's pressure moves with it, which gives no
+  // correction (its first version, last step's field at the path's middle against its end,
+  // took 0.5 % of the momentum here).
+  const double predicted = slide(0.005, 0.0, true);
   std::printf(
-      "momentum kept after 0.2 s: c_f 0.05 %.4f (5 mm), %.4f (2.5 mm), level layer %.4f; frictionless %.4f\n",
-      coarse, fine, level, free);
+      "momentum kept after 0.2 s: c_f 0.05 %.4f (5 mm), %.4f (2.5 mm), level layer %.4f; frictionless %.4f, "
+      "with the pressure predictor %.4f\n",
+      coarse, fine, level, free, predicted);
+  EXPECT_NEAR(predicted, 1.0, 0.002);
   EXPECT_NEAR(coarse, level, 0.03);
   EXPECT_NEAR(fine, level, 0.03);
   EXPECT_NEAR(coarse, fine, 0.02);
@@ -406,6 +432,16 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
   bad.wall_friction = 0.005;
   bad.wall_friction_band = std::nan("");
   EXPECT_THROW(bad.Validate(), InputError);
+  // The pressure predictor and reflection are two cures for one loss: refused together.
+  SimulatorOptions both;
+  both.pressure_predictor = true;
+  both.reflection = true;
+  try {
+    both.Validate();
+    ADD_FAILURE() << "the pressure predictor with reflection was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pressure_predictor"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsOpening) {
