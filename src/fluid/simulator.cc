@@ -1342,51 +1342,10 @@ struct Simulator::Impl {
   // liquid's surface and walls (a particle crossing that band would be kicked).
   void ExtendAccel(int layers) {
     for (int a = 0; a < 3; ++a) {
-      const std::size_t nx = static_cast<std::size_t>(grid.FaceDim(a, 0)),
-                        ny = static_cast<std::size_t>(grid.FaceDim(a, 1)),
-                        nz = static_cast<std::size_t>(grid.FaceDim(a, 2));
       std::vector<char>& mark = accel_mark[a];
       mark.assign(grid.FaceCount(a), 0);
       for (std::size_t f : accel_faces[a]) mark[f] = 1;
-      std::vector<std::size_t> frontier = accel_faces[a], next;
-      std::vector<double> values;
-      auto neighbours = [&](std::size_t f, auto&& visit) {
-        const std::size_t i = f % nx, j = (f / nx) % ny, k = f / (nx * ny);
-        if (i > 0) visit(f - 1);
-        if (i + 1 < nx) visit(f + 1);
-        if (j > 0) visit(f - nx);
-        if (j + 1 < ny) visit(f + nx);
-        if (k > 0) visit(f - nx * ny);
-        if (k + 1 < nz) visit(f + nx * ny);
-      };
-      for (int layer = 0; layer < layers; ++layer) {
-        next.clear();
-        for (std::size_t f : frontier)
-          neighbours(f, [&](std::size_t g) {
-            if (mark[g] == 0) {
-              mark[g] = 2;
-              next.push_back(g);
-            }
-          });
-        values.resize(next.size());
-        for (std::size_t q = 0; q < next.size(); ++q) {
-          double sum = 0.0;
-          int count = 0;
-          neighbours(next[q], [&](std::size_t g) {
-            if (mark[g] == 1) {
-              sum += press_accel[a][g];
-              ++count;
-            }
-          });
-          values[q] = count > 0 ? sum / count : 0.0;
-        }
-        for (std::size_t q = 0; q < next.size(); ++q) {
-          press_accel[a][next[q]] = values[q];
-          mark[next[q]] = 1;
-          accel_faces[a].push_back(next[q]);
-        }
-        frontier.swap(next);
-      }
+      ExtrapolateField(a, layers, FaceRange(a), &press_accel[a], &mark, accel_faces[a], &accel_faces[a]);
     }
   }
 
@@ -1505,68 +1464,76 @@ struct Simulator::Impl {
     return result.iterations;
   }
 
-  // Carries valid face velocities outwards by `layers` faces (averaging valid neighbours),
-  // then gives closed faces the solid's velocity. Each layer visits only the invalid
-  // neighbours of the faces the previous layer made valid, computes all their values from
-  // the valid set as it was, then writes them: the order of visits does not matter.
+  // One face field of component a carried outwards by `layers` faces from the valid faces
+  // `frontier`, within `box`: each layer visits only the invalid neighbours of the faces the
+  // layer before made valid, computes all their values (the mean of their valid neighbours)
+  // from the valid set as it was, then writes them, so the order of visits does not matter.
+  // The faces it makes valid are appended to `added` when given.
+  void ExtrapolateField(int a, int layers, const Range3& box, std::vector<double>* field, std::vector<char>* valid_in,
+                        std::vector<std::size_t> frontier, std::vector<std::size_t>* added) {
+    const int nx = grid.FaceDim(a, 0), ny = grid.FaceDim(a, 1);
+    std::vector<double>& face = *field;
+    std::vector<char>& valid = *valid_in;
+    std::vector<int>& stamp = extrapolate_stamp[a];
+    stamp.resize(face.size(), 0);
+    std::vector<std::size_t> candidates;
+    std::vector<double> values;
+    const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = static_cast<std::size_t>(nx) * ny;
+    auto neighbours = [&](std::size_t f, auto&& visit) {
+      const int i = static_cast<int>(f % sy), j = static_cast<int>((f / sy) % ny), k = static_cast<int>(f / sz);
+      if (i > box.lo[0]) visit(f - sx);
+      if (i + 1 < box.hi[0]) visit(f + sx);
+      if (j > box.lo[1]) visit(f - sy);
+      if (j + 1 < box.hi[1]) visit(f + sy);
+      if (k > box.lo[2]) visit(f - sz);
+      if (k + 1 < box.hi[2]) visit(f + sz);
+    };
+    for (int layer = 0; layer < layers; ++layer) {
+      ++stamp_generation[a];
+      const int gen = stamp_generation[a];
+      candidates.clear();
+      for (std::size_t f : frontier) {
+        neighbours(f, [&](std::size_t g) {
+          if (!valid[g] && stamp[g] != gen) {
+            stamp[g] = gen;
+            candidates.push_back(g);
+          }
+        });
+      }
+      values.resize(candidates.size());
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        double sum = 0;
+        int count = 0;
+        neighbours(candidates[c], [&](std::size_t g) {
+          if (valid[g]) {
+            sum += face[g];
+            ++count;
+          }
+        });
+        values[c] = sum / count;
+      }
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        face[candidates[c]] = values[c];
+        valid[candidates[c]] = 1;
+      }
+      if (added != nullptr) added->insert(added->end(), candidates.begin(), candidates.end());
+      frontier.swap(candidates);
+    }
+  }
+
+  // Carries valid face velocities outwards by `layers` faces within the active box (which
+  // ends more than `layers` faces from any particle; ExtrapolateField), then gives closed
+  // faces the solid's velocity.
   void Extrapolate(int layers, bool constrain = true) {
     tbb::parallel_for(0, 3, [&](int a) {
-      const int nx = grid.FaceDim(a, 0), ny = grid.FaceDim(a, 1), nz = grid.FaceDim(a, 2);
       std::vector<char>& valid = grid.face_valid[a];
-      std::vector<double>& face = grid.face[a];
-      std::vector<int>& stamp = extrapolate_stamp[a];
-      stamp.resize(face.size(), 0);
-      std::vector<std::size_t> frontier, candidates;
-      std::vector<double> values;
+      std::vector<std::size_t> frontier;
       const Range3 box = FaceRange(a);
       ForEach(box, [&](int i, int j, int k) {
         const std::size_t f = grid.FaceIndex(a, i, j, k);
         if (valid[f]) frontier.push_back(f);
       });
-      (void)nz;
-      const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = static_cast<std::size_t>(nx) * ny;
-      const std::size_t slab = sz;
-      // Within the active box (which ends more than `layers` faces from any particle).
-      auto neighbours = [&](std::size_t f, auto&& visit) {
-        const int i = static_cast<int>(f % sy), j = static_cast<int>((f / sy) % ny),
-                  k = static_cast<int>(f / slab);
-        if (i > box.lo[0]) visit(f - sx);
-        if (i + 1 < box.hi[0]) visit(f + sx);
-        if (j > box.lo[1]) visit(f - sy);
-        if (j + 1 < box.hi[1]) visit(f + sy);
-        if (k > box.lo[2]) visit(f - sz);
-        if (k + 1 < box.hi[2]) visit(f + sz);
-      };
-      for (int layer = 0; layer < layers; ++layer) {
-        ++stamp_generation[a];
-        const int gen = stamp_generation[a];
-        candidates.clear();
-        for (std::size_t f : frontier) {
-          neighbours(f, [&](std::size_t g) {
-            if (!valid[g] && stamp[g] != gen) {
-              stamp[g] = gen;
-              candidates.push_back(g);
-            }
-          });
-        }
-        values.resize(candidates.size());
-        for (std::size_t c = 0; c < candidates.size(); ++c) {
-          double sum = 0;
-          int count = 0;
-          neighbours(candidates[c], [&](std::size_t g) {
-            if (valid[g]) {
-              sum += face[g];
-              ++count;
-            }
-          });
-          values[c] = sum / count;
-        }
-        for (std::size_t c = 0; c < candidates.size(); ++c) {
-          face[candidates[c]] = values[c];
-          valid[candidates[c]] = 1;
-        }
-        frontier.swap(candidates);
-      }
+      ExtrapolateField(a, layers, box, &grid.face[a], &valid, std::move(frontier), nullptr);
     });
     if (constrain) ConstrainClosedFaces();
   }

@@ -55,8 +55,8 @@ struct SimulatorOptions {
   /// flow's velocity then turns along the path (second order), and a field carried with the
   /// liquid gives nothing (Galilean). Measured (docs/fluid.md): FLIP's spin kept after 1 s
   /// 53 -> 64 %; at CFL 3 the held cup keeps 375 ml (the plain step 378.5, over the test's
-  /// bound); but at CFL 1 the pour into a bowl splashes more (5 mm: 94 % landed, seed mean,
-  /// against 98 %). Two more interpolations per particle. Off by default; not with reflection.
+  /// bound); but at CFL 1 the pour into a bowl splashes more (5 mm: 95 % landed, seed mean,
+  /// against 98 %). 21-27 % more per step. Off by default; not with reflection.
   bool pressure_predictor = false;
   /// Particle-grid transfers: FLIP blended with PIC by flip_ratio (the paper's solver), or
   /// APIC (Jiang et al. 2015): each particle carries its velocity's gradient as well, so
