@@ -68,7 +68,8 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // step into advection and projection, omega^2 dt / 2 per second (measured 45 dt), the rest
   // the round wall on the grid (docs/fluid.md, a known gap). What is asserted is the
   // transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
-  auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio, bool reflection, bool predictor = false) {
+  auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio, bool reflection,
+                 bool predictor = false) {
     auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
                                                 PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
     SimulatorOptions o;
@@ -193,7 +194,7 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
 // The default step, and three times its CFL number with advection-reflection or with the
 // pressure predictor: the plain step at CFL 3 drains the weir too slowly (378.5 ml, over the
 // bound), the reflected one keeps 372.6 ml, as the default step does, the predicted one
-// 375.4 ml (docs/fluid.md).
+// 376.4 ml (docs/fluid.md).
 enum class CapacityStep { kDefault, kCfl3Reflected, kCfl3Predicted };
 class CapacityTest : public ::testing::TestWithParam<CapacityStep> {};
 
@@ -236,12 +237,9 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
                                            CapacityStep::kCfl3Predicted),
                          [](const auto& param_info) {
                            switch (param_info.param) {
-                             case CapacityStep::kCfl3Reflected:
-                               return "Cfl3Reflected";
-                             case CapacityStep::kCfl3Predicted:
-                               return "Cfl3Predicted";
-                             default:
-                               return "Default";
+                             case CapacityStep::kCfl3Reflected: return "Cfl3Reflected";
+                             case CapacityStep::kCfl3Predicted: return "Cfl3Predicted";
+                             default: return "Default";
                            }
                          });
 
