@@ -122,8 +122,9 @@ void SimulatorOptions::Validate() const {
   if (!(wall_friction_band >= 0 && wall_friction_band <= 0.1))
     fail("wall_friction_band", "a depth in [0, 0.1] m", wall_friction_band);
   if (pressure_predictor && reflection)
-    throw InputError("simulator options: pressure_predictor: expected off with reflection (each is a way "
-                     "of taking the splitting's loss away; pick one)");
+    throw InputError(
+        "simulator options: pressure_predictor: expected off with reflection (each is a way "
+        "of taking the splitting's loss away; pick one)");
 }
 
 struct Simulator::Impl {
@@ -195,9 +196,9 @@ struct Simulator::Impl {
   std::vector<double> press_accel[3], prev_accel[3];  // this step's and the step before's
   std::vector<std::size_t> accel_faces[3], prev_faces[3];
   int accel_records = 0;
-  double accel_interval = 1.0;  // the time between the two records [s]
-  bool record_accel = false;    // set by Step for the projection the records come from
-  double record_dt = 1.0;       // that projection's step
+  double accel_interval = 1.0;      // the time between the two records [s]
+  bool record_accel = false;        // set by Step for the projection the records come from
+  double record_dt = 1.0;           // that projection's step
   std::vector<char> accel_mark[3];  // scratch of ExtendAccel
 
   // ---- the active box ----------------------------------------------------------------------
@@ -752,7 +753,8 @@ struct Simulator::Impl {
     Range3 box{{nodes.hi[0], nodes.hi[1], nodes.hi[2]}, {lo[0], lo[1], lo[2]}};
     for (int b = 0; b < bx * by * bz; ++b) {
       if (!block_near[static_cast<std::size_t>(b)]) continue;
-      const int i0 = lo[0] + kB * (b % bx), j0 = lo[1] + kB * ((b / bx) % by), k0 = lo[2] + kB * (b / (bx * by));
+      const int i0 = lo[0] + kB * (b % bx), j0 = lo[1] + kB * ((b / bx) % by),
+                k0 = lo[2] + kB * (b / (bx * by));
       const int b0[3] = {i0, j0, k0};
       for (int d = 0; d < 3; ++d) {
         box.lo[d] = std::min(box.lo[d], b0[d]);
@@ -1469,8 +1471,9 @@ struct Simulator::Impl {
   // layer before made valid, computes all their values (the mean of their valid neighbours)
   // from the valid set as it was, then writes them, so the order of visits does not matter.
   // The faces it makes valid are appended to `added` when given.
-  void ExtrapolateField(int a, int layers, const Range3& box, std::vector<double>* field, std::vector<char>* valid_in,
-                        std::vector<std::size_t> frontier, std::vector<std::size_t>* added) {
+  void ExtrapolateField(int a, int layers, const Range3& box, std::vector<double>* field,
+                        std::vector<char>* valid_in, std::vector<std::size_t> frontier,
+                        std::vector<std::size_t>* added) {
     const int nx = grid.FaceDim(a, 0), ny = grid.FaceDim(a, 1);
     std::vector<double>& face = *field;
     std::vector<char>& valid = *valid_in;
@@ -1480,7 +1483,8 @@ struct Simulator::Impl {
     std::vector<double> values;
     const std::size_t sx = 1, sy = static_cast<std::size_t>(nx), sz = static_cast<std::size_t>(nx) * ny;
     auto neighbours = [&](std::size_t f, auto&& visit) {
-      const int i = static_cast<int>(f % sy), j = static_cast<int>((f / sy) % ny), k = static_cast<int>(f / sz);
+      const int i = static_cast<int>(f % sy), j = static_cast<int>((f / sy) % ny),
+                k = static_cast<int>(f / sz);
       if (i > box.lo[0]) visit(f - sx);
       if (i + 1 < box.hi[0]) visit(f + sx);
       if (j > box.lo[1]) visit(f - sy);
