@@ -197,7 +197,7 @@ struct Simulator::Impl {
   std::vector<std::size_t> accel_faces[3], prev_faces[3];
   int accel_records = 0;
   double accel_interval = 1.0;      // the time between the two records [s]
-  bool record_accel = false;        // set by Step for the projection the records come from
+  bool record_accel = false;        // while the step's final projection records (BeginAccelRecord)
   double record_dt = 1.0;           // that projection's step
   std::vector<char> accel_mark[3];  // scratch of ExtendAccel
 
@@ -653,7 +653,6 @@ struct Simulator::Impl {
           visit.lo[d] = std::max(faces.lo[d], near.lo[d] - (d == a ? 0 : 1));
           visit.hi[d] = std::min(faces.hi[d], near.hi[d]);
         }
-      if (visit.Empty()) visit = Range3{{0, 0, 0}, {0, 0, 0}};
       ForEach(moving_faces[a], [&](int i, int j, int k) {
         if (visit.Contains(i, j, k)) return;
         const std::size_t f = grid.FaceIndex(a, i, j, k);
@@ -1334,9 +1333,26 @@ struct Simulator::Impl {
                       [&](int i, int j, int k) { grid.face_valid[a][grid.FaceIndex(a, i, j, k)] = 0; });
     project_factor = scale * dx;
     SubtractGradient(pressure, project_factor, grid.face, true);
-    if (record_accel) ExtendAccel(2);
     project_sys = std::move(sys);
     return result;
+  }
+
+  // Pressure predictor: the last record becomes the one before, and the projection of a step
+  // dt long records afresh (SubtractGradient lists the faces and their accelerations).
+  void BeginAccelRecord(double dt) {
+    for (int a = 0; a < 3; ++a) {
+      press_accel[a].resize(grid.FaceCount(a), 0.0);
+      prev_accel[a].resize(grid.FaceCount(a), 0.0);
+      for (std::size_t f : prev_faces[a]) prev_accel[a][f] = 0.0;
+      for (std::size_t f : accel_faces[a]) prev_accel[a][f] = press_accel[a][f];
+      prev_faces[a].swap(accel_faces[a]);
+      for (std::size_t f : prev_faces[a]) press_accel[a][f] = 0.0;
+      accel_faces[a].clear();
+    }
+    ++accel_records;
+    accel_interval = dt;
+    record_dt = dt;
+    record_accel = true;
   }
 
   // Pressure predictor: the acceleration recorded between liquid cells carried `layers` faces
@@ -1361,19 +1377,6 @@ struct Simulator::Impl {
     const std::vector<int>& row = project_row;
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     const bool record = record_accel && mark_valid;
-    if (record) {
-      for (int a = 0; a < 3; ++a) {
-        press_accel[a].resize(grid.FaceCount(a), 0.0);
-        prev_accel[a].resize(grid.FaceCount(a), 0.0);
-        for (std::size_t f : prev_faces[a]) prev_accel[a][f] = 0.0;
-        for (std::size_t f : accel_faces[a]) prev_accel[a][f] = press_accel[a][f];
-        prev_faces[a].swap(accel_faces[a]);
-        for (std::size_t f : prev_faces[a]) press_accel[a][f] = 0.0;
-        accel_faces[a].clear();
-      }
-      ++accel_records;
-      accel_interval = record_dt;
-    }
     auto phi_at = [&](int i, int j, int k, std::size_t* c) {
       if (i < 0 || j < 0 || k < 0 || i >= grid.nx || j >= grid.ny || k >= grid.nz) return 3 * dx;
       *c = grid.CellIndex(i, j, k);
@@ -1908,10 +1911,12 @@ StepReport Simulator::Step(double max_dt) {
   m.ComputeLiquidPhi();
   report.density_ratio = m.DensityRatio();
   report.viscosity_iterations += m.ApplyViscosity(dt);
-  m.record_accel = m.options.pressure_predictor;
-  m.record_dt = dt;
+  if (m.options.pressure_predictor) m.BeginAccelRecord(dt);
   const PcgResult pcg = m.Project(dt, &report.liquid_cells, &stats);
-  m.record_accel = false;
+  if (m.record_accel) {
+    m.record_accel = false;
+    m.ExtendAccel(2);
+  }
   report.seconds_pressure += since(t0);
   t0 = Clock::now();
   report.density_iterations = m.CorrectDensity();
