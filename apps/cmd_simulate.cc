@@ -203,6 +203,7 @@ struct TiltArgs {
   std::string transfer = "flip";
   std::string walls = "hold";
   double wall_friction = 0.0;
+  double cfl = 1.0;
   Outputs out;
 };
 
@@ -228,6 +229,7 @@ int RunTilt(const TiltArgs& a) {
   options.transfer = ParseTransfer(a.transfer);
   options.separating_walls = ParseWalls(a.walls);
   options.wall_friction = CheckWallFriction(a.wall_friction);
+  options.cfl = CheckCfl(a.cfl);
   NamingDx("--dx", a.dx, [&] { options.Validate(); });
 
   const fluid::TiltMotion motion =
@@ -264,6 +266,7 @@ struct SceneArgs {
   std::string transfer = "flip";
   std::string walls = "hold";
   double wall_friction = 0.0;
+  double cfl = 1.0;
   Outputs out;
 };
 
@@ -291,6 +294,7 @@ int RunScene(const SceneArgs& a) {
   options.transfer = ParseTransfer(a.transfer);
   options.separating_walls = ParseWalls(a.walls);
   options.wall_friction = CheckWallFriction(a.wall_friction);
+  options.cfl = CheckCfl(a.cfl);
   const std::string dx_origin = a.dx_option != nullptr && a.dx_option->count() > 0
                                     ? std::string("--dx")
                                     : a.scene + ": validation.dx_m";
@@ -350,6 +354,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
       ->capture_default_str();
   tilt->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
   tilt->add_option("--wall-friction", args->wall_friction, kWallFrictionHelp)->capture_default_str();
+  tilt->add_option("--cfl", args->cfl, kCflHelp)->capture_default_str();
   AddOutputs(tilt, &args->out);
   tilt->callback([action, args] { *action = [args] { return RunTilt(*args); }; });
 
@@ -367,6 +372,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
       ->capture_default_str();
   scene->add_option("--walls", sargs->walls, kWallsHelp)->capture_default_str();
   scene->add_option("--wall-friction", sargs->wall_friction, kWallFrictionHelp)->capture_default_str();
+  scene->add_option("--cfl", sargs->cfl, kCflHelp)->capture_default_str();
   AddOutputs(scene, &sargs->out);
   scene->callback([action, sargs] { *action = [sargs] { return RunScene(*sargs); }; });
 }

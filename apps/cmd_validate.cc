@@ -32,6 +32,7 @@ struct ValidateArgs {
   int view_particles = 3000;
   double min_quality = 0.0;
   double wall_friction = 0.0;
+  double cfl = 1.0;
   bool json = false;
   // Whether the user gave the option (NaN given on the command line is refused, not a default).
   bool dx_given = false, settle_given = false, max_settle_given = false;
@@ -49,6 +50,7 @@ int RunValidate(const ValidateArgs& a) {
   if (!(a.min_quality >= 0 && a.min_quality <= 1))
     throw InputError("--min-quality: expected a share in [0, 1], found " + FormatNumber(a.min_quality));
   CheckWallFriction(a.wall_friction);
+  CheckCfl(a.cfl);
   const scene::Scene sc = scene::LoadSceneFile(a.scene);
   const scene::LoadedPlan plan = scene::LoadPlanFile(a.plan);
   scene::CheckPlanMatchesScene(sc, plan, a.plan);
@@ -67,6 +69,7 @@ int RunValidate(const ValidateArgs& a) {
   o.transfer = ParseTransfer(a.transfer);
   o.separating_walls = ParseWalls(a.walls);
   o.wall_friction = a.wall_friction;
+  o.cfl = a.cfl;
   o.frames_dir = a.frames_dir;
   if (!a.frames_dir.empty()) o.view_frames_file = fs::path(a.frames_dir) / scene::kParticleFramesFileName;
   o.fps = a.fps;
@@ -154,6 +157,7 @@ void RegisterValidate(CLI::App& app, Action* action) {
       ->capture_default_str();
   cmd->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
   cmd->add_option("--wall-friction", args->wall_friction, kWallFrictionHelp)->capture_default_str();
+  cmd->add_option("--cfl", args->cfl, kCflHelp)->capture_default_str();
   cmd->add_option("--min-quality", args->min_quality,
                   "Exit with 1 when the share landed in the target is below this [0, 1]")
       ->capture_default_str();

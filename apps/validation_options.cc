@@ -27,6 +27,12 @@ double CheckWallFriction(double value) {
   return value;
 }
 
+double CheckCfl(double value) {
+  if (!(value > 0 && value <= 5))
+    throw InputError("--cfl: expected a number of cells in (0, 5], found " + FormatNumber(value));
+  return value;
+}
+
 void ValidateValidationOptions(const scene::ValidationOptions& options) {
   try {
     options.Validate();
@@ -38,7 +44,8 @@ void ValidateValidationOptions(const scene::ValidationOptions& options) {
                                         {"validation: fps", "--fps"},
                                         {"validation: view_fps", "--view-fps"},
                                         {"validation: view_particles", "--view-particles"},
-                                        {"validation: wall_friction", "--wall-friction"}})
+                                        {"validation: wall_friction", "--wall-friction"},
+                                        {"validation: cfl", "--cfl"}})
       if (m.rfind(field, 0) == 0) m = option + m.substr(field.size());
     throw InputError(m);
   }

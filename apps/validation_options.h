@@ -24,6 +24,13 @@ double CheckWallFriction(double value);
 inline constexpr const char* kWallFrictionHelp =
     "Wall friction: the skin-friction coefficient c_f of the walls' stress (0: frictionless; docs/fluid.md)";
 
+/// --cfl: the most cells a particle or wall moves in a step, in (0, 5]
+/// (SimulatorOptions::cfl); InputError naming the option otherwise.
+double CheckCfl(double value);
+inline constexpr const char* kCflHelp =
+    "Step: the most cells a particle or wall moves in one, in (0, 5]; 3 takes about a third of the steps "
+    "(docs/fluid.md, the step)";
+
 /// options.Validate(), with errors naming the command-line option (--dx, --settle-seconds,
 /// --max-settle-seconds, --fps) instead of the library's field.
 void ValidateValidationOptions(const scene::ValidationOptions& options);

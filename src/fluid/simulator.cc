@@ -199,6 +199,7 @@ struct Simulator::Impl {
   double accel_interval = 1.0;      // the time between the two records [s]
   bool record_accel = false;        // while the step's final projection records (BeginAccelRecord)
   double record_dt = 1.0;           // that projection's step
+  double cfl1_dt = 1.0;  // this step's CFL-1 length, max_dt at most (the FLIP blend's unit) [s]
   std::vector<char> accel_mark[3];  // scratch of ExtendAccel
 
   // ---- the active box ----------------------------------------------------------------------
@@ -1609,14 +1610,18 @@ struct Simulator::Impl {
   // u_r = 2 u - u~ (u~ the transferred field, u its projection: the pressure's increment
   // applied twice) as they would take u, closed faces keeping u (the wall's own velocity).
   // grid_v is u either way: the advection that follows moves them through it.
-  void TransferToParticles(bool reflect = false) {
+  // h: the time since the last transfer to the particles (the blend's exponent, flip_ratio).
+  void TransferToParticles(double h, bool reflect = false) {
     grid_v.resize(x.size());
     grid_v_ready = true;
     if (reflect)
       for (int a = 0; a < 3; ++a)
         for (std::size_t f : closed_faces[a]) grid.face_old[a][f] = grid.face[a][f];
     const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
-    const double alpha = options.flip_ratio;
+    // FLIP's share per CFL-1 step, compounded over a longer one (SimulatorOptions::flip_ratio).
+    const double alpha = options.flip_blend_per_step || !(h > cfl1_dt)
+                             ? options.flip_ratio
+                             : std::pow(options.flip_ratio, h / cfl1_dt);
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
       if (apic && !reflect) {
@@ -1867,6 +1872,7 @@ StepReport Simulator::Step(double max_dt) {
   double dt = std::min(max_dt, m.options.max_dt);
   if (speed > 0) dt = std::min(dt, m.options.cfl * m.grid.dx / speed);
   dt = std::max(dt, 1e-6);
+  m.cfl1_dt = speed > 0 ? std::min(m.options.max_dt, m.grid.dx / speed) : m.options.max_dt;
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   // Moves the particles for h, brings the solids to the new time and transfers to the grid.
@@ -1902,7 +1908,7 @@ StepReport Simulator::Step(double max_dt) {
     m.Extrapolate(3);
     report.seconds_correct += since(t0);
     t0 = Clock::now();
-    m.TransferToParticles(true);
+    m.TransferToParticles(half, true);
     report.seconds_transfer += since(t0);
   }
   advect_and_transfer(half);
@@ -1933,7 +1939,7 @@ StepReport Simulator::Step(double max_dt) {
   }
   report.seconds_correct += since(t0);
   t0 = Clock::now();
-  m.TransferToParticles();
+  m.TransferToParticles(half);
   report.seconds_transfer += since(t0);
 
   report.time = m.time;

@@ -306,6 +306,18 @@ TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
       "0.01 --wall-friction 0.005 --json");
   ASSERT_EQ(rough.code, 0) << rough.err;
   EXPECT_EQ(nlohmann::json::parse(rough.out)["particles_in_solid"].get<int>(), 0);
+  // A longer step: about a third of the steps for the same motion, nothing inside a wall.
+  const CliRun plain = Pourplan(
+      "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
+      "0.01 --json");
+  const CliRun longer = Pourplan(
+      "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
+      "0.01 --cfl 3 --json");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  ASSERT_EQ(longer.code, 0) << longer.err;
+  const auto jp = nlohmann::json::parse(plain.out), jl = nlohmann::json::parse(longer.out);
+  EXPECT_LT(jl["steps"].get<int>(), jp["steps"].get<int>());
+  EXPECT_EQ(jl["particles_in_solid"].get<int>(), 0);
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "steps.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "particles_00000.vtk"));
   const std::string vtk = Slurp(dir_ / "sim" / "particles_00000.vtk");
@@ -321,6 +333,8 @@ TEST_F(CliTest, SimulateBadInput) {
       {"--transfer mpm", "--transfer: expected flip or apic, found 'mpm'"},
       {"--walls glue", "--walls: expected hold or separate, found 'glue'"},
       {"--wall-friction -0.5", "--wall-friction: expected a skin-friction coefficient in [0, 1], found -0.5"},
+      {"--cfl 0", "--cfl: expected a number of cells in (0, 5], found 0"},
+      {"--cfl 6", "--cfl: expected a number of cells in (0, 5], found 6"},
       {"--hold-seconds inf", "--hold-seconds: expected a time in [0, 600] s, found inf"},
   };
   for (const auto& [args, message] : refused) {
@@ -538,6 +552,7 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   EXPECT_EQ(j["transfer"], "flip");
   EXPECT_EQ(j["walls"], "hold");
   EXPECT_EQ(j["wall_friction"].get<double>(), 0.0);
+  EXPECT_EQ(j["cfl"].get<double>(), 1.0);
   // Even this coarse grid puts most of the demo's water in the bowl.
   EXPECT_GT(j["quality"].get<double>(), 0.5);
   const auto& series = j["series"];
@@ -620,6 +635,7 @@ TEST_F(CliTest, ValidateBadInput) {
           "--settle-seconds: expected a finite number, found inf");
   refused("'" + scene + "' plan.json --wall-friction 2",
           "--wall-friction: expected a skin-friction coefficient in [0, 1], found 2");
+  refused("'" + scene + "' plan.json --cfl nan", "--cfl: expected a number of cells in (0, 5], found nan");
   // The report may not overwrite the plan.
   const CliRun same = Pourplan("validate '" + scene + "' plan.json -o plan.json");
   EXPECT_EQ(same.code, 2);

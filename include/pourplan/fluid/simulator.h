@@ -63,7 +63,15 @@ struct SimulatorOptions {
   /// rotation and shear survive the round trip through the grid without FLIP's noise.
   enum class Transfer { kFlip, kApic };
   Transfer transfer = Transfer::kFlip;
-  double flip_ratio = 0.95;    ///< kFlip: 0 = PIC, 1 = pure FLIP
+  /// kFlip: 0 = PIC, 1 = pure FLIP. The share for a step in which the fastest particle (or
+  /// wall) crosses one cell, CFL 1 (or the step is max_dt): a longer step, at a larger cfl,
+  /// takes flip_ratio^(dt / dt1), dt1 that CFL-1 step, so the PIC part damps the liquid per
+  /// cell it travels, not per step, and a step's length does not change how much a sheet
+  /// or a slosh is damped. At cfl 1 every step is dt1 or shorter and takes flip_ratio.
+  double flip_ratio = 0.95;
+  /// The legacy blend: flip_ratio for every step whatever its length (a step at CFL 3 then
+  /// damps a third as much per cell travelled as a CFL-1 step). For measurement only.
+  bool flip_blend_per_step = false;
   int particles_per_cell = 8;  ///< seeding density, jittered
   double density = 1000.0;     ///< [kg/m^3]
   /// Dynamic viscosity [Pa s], >= 0 (0: inviscid). Applied implicitly (backward Euler) in the
