@@ -1,10 +1,10 @@
 // The simulator's convergence benchmark (issue: full simulator): a 300 ml cylinder pour,
 // tilted 0 -> 120 deg about the lip over 3 s and held 1 s, into the built-in bowl below the
 // lip, at several cell sizes (and, as measured levers, a larger CFL number with plain,
-// reflected or predicted steps). Reports steps, ms per step, each stage's share of the
+// reflected, predicted or legacy-blend steps). Reports steps, ms per step, each stage's share of the
 // step's wall time, the mean pressure iterations, wall time, and the final fractions (left
 // in the cup, in the bowl, elsewhere). Run: make bench-sim (writes
-// bench/results/simulator.json). Slow: about 17 minutes.
+// bench/results/simulator.json). Slow: about 20 minutes.
 
 #include <benchmark/benchmark.h>
 
@@ -21,7 +21,8 @@ using namespace pourplan;
 void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
   const double cfl = static_cast<double>(state.range(1)) * 0.1;
-  const bool reflection = state.range(2) == 1, predictor = state.range(2) == 2;
+  const bool reflection = state.range(2) == 1, predictor = state.range(2) == 2, legacy_blend = state.range(2) == 3;
+  const unsigned seed = static_cast<unsigned>(state.range(3));
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
   const geometry::Container bowl = scene::LoadContainerArgument("bowl");
   for (auto _ : state) {
@@ -39,6 +40,8 @@ void BM_CylinderPour(benchmark::State& state) {
     o.cfl = cfl;
     o.reflection = reflection;
     o.pressure_predictor = predictor;
+    o.flip_blend_per_step = legacy_blend;
+    o.seed = seed;
     fluid::Simulator sim(o, domain, std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory),
                          target, {});
     const double seeded = sim.FillSource(300e-6);
@@ -61,6 +64,8 @@ void BM_CylinderPour(benchmark::State& state) {
     state.counters["cfl"] = cfl;
     state.counters["reflection"] = reflection;
     state.counters["pressure_predictor"] = predictor;
+    state.counters["legacy_blend"] = legacy_blend;
+    state.counters["seed"] = seed;
     state.counters["steps"] = steps;
     state.counters["particles"] = r.counts.total;
     state.counters["seeded_ml"] = seeded * 1e6;
@@ -80,19 +85,26 @@ void BM_CylinderPour(benchmark::State& state) {
   }
 }
 // dx in units of 0.1 mm (5, 4 and 2.5 mm; the last takes minutes), the CFL number in
-// tenths and the step (0 plain, 1 advection-reflection, 2 the pressure predictor): the
-// default (CFL 1, plain steps), then CFL 3 with plain, reflected and predicted steps at 5 and
-// 2.5 mm (levers measured, not the default: docs/fluid.md).
+// tenths, the step (0 plain, 1 advection-reflection, 2 the pressure predictor, 3 plain with
+// the legacy FLIP blend, the same share per step whatever its length) and the particles'
+// jitter seed: the default (CFL 1, plain steps), then CFL 3 with plain, reflected, predicted
+// and legacy-blend steps at 5 and 2.5 mm (levers measured, not the default: docs/fluid.md),
+// and the plain CFL 3 row at 2.5 mm with two more seeds (one seed moves a 2.5 mm run by
+// about a point).
 BENCHMARK(BM_CylinderPour)
-    ->Args({50, 10, 0})
-    ->Args({40, 10, 0})
-    ->Args({25, 10, 0})
-    ->Args({50, 30, 0})
-    ->Args({25, 30, 0})
-    ->Args({50, 30, 1})
-    ->Args({25, 30, 1})
-    ->Args({50, 30, 2})
-    ->Args({25, 30, 2})
+    ->Args({50, 10, 0, 1})
+    ->Args({40, 10, 0, 1})
+    ->Args({25, 10, 0, 1})
+    ->Args({50, 30, 0, 1})
+    ->Args({25, 30, 0, 1})
+    ->Args({25, 30, 0, 2})
+    ->Args({25, 30, 0, 3})
+    ->Args({50, 30, 3, 1})
+    ->Args({25, 30, 3, 1})
+    ->Args({50, 30, 1, 1})
+    ->Args({25, 30, 1, 1})
+    ->Args({50, 30, 2, 1})
+    ->Args({25, 30, 2, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
