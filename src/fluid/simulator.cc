@@ -199,7 +199,7 @@ struct Simulator::Impl {
   double accel_interval = 1.0;      // the time between the two records [s]
   bool record_accel = false;        // while the step's final projection records (BeginAccelRecord)
   double record_dt = 1.0;           // that projection's step
-  double cfl1_dt = 1.0;  // this step's CFL-1 length, max_dt at most (the FLIP blend's unit) [s]
+  double blend_steps = 1.0;  // this step's length in the FLIP blend's units (SimulatorOptions::flip_ratio)
   std::vector<char> accel_mark[3];  // scratch of ExtendAccel
 
   // ---- the active box ----------------------------------------------------------------------
@@ -1610,18 +1610,19 @@ struct Simulator::Impl {
   // u_r = 2 u - u~ (u~ the transferred field, u its projection: the pressure's increment
   // applied twice) as they would take u, closed faces keeping u (the wall's own velocity).
   // grid_v is u either way: the advection that follows moves them through it.
-  // h: the time since the last transfer to the particles (the blend's exponent, flip_ratio).
-  void TransferToParticles(double h, bool reflect = false) {
+  // share: the part of the step since the last transfer to the particles (1, or 1/2 for each
+  // of a reflected step's halves), for the blend's exponent (SimulatorOptions::flip_ratio).
+  void TransferToParticles(double share, bool reflect = false) {
     grid_v.resize(x.size());
     grid_v_ready = true;
     if (reflect)
       for (int a = 0; a < 3; ++a)
         for (std::size_t f : closed_faces[a]) grid.face_old[a][f] = grid.face[a][f];
     const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
-    // FLIP's share per CFL-1 step, compounded over a longer one (SimulatorOptions::flip_ratio).
-    const double alpha = options.flip_blend_per_step || !(h > cfl1_dt)
-                             ? options.flip_ratio
-                             : std::pow(options.flip_ratio, h / cfl1_dt);
+    // FLIP's share per blend unit, compounded over this transfer's units (SimulatorOptions::flip_ratio).
+    const double units = share * blend_steps;
+    const double alpha =
+        options.flip_blend_per_step || units == 1.0 ? options.flip_ratio : std::pow(options.flip_ratio, units);
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
       if (apic && !reflect) {
@@ -1872,7 +1873,13 @@ StepReport Simulator::Step(double max_dt) {
   double dt = std::min(max_dt, m.options.max_dt);
   if (speed > 0) dt = std::min(dt, m.options.cfl * m.grid.dx / speed);
   dt = std::max(dt, 1e-6);
-  m.cfl1_dt = speed > 0 ? std::min(m.options.max_dt, m.grid.dx / speed) : m.options.max_dt;
+  // The step as the options make it (before the caller's max_dt cuts it) in the blend's
+  // units: with the defaults (CFL 1, kDefaultMaxDt) exactly 1.
+  {
+    const double uncut = speed > 0 ? std::min(m.options.max_dt, m.options.cfl * m.grid.dx / speed) : m.options.max_dt;
+    const double unit = speed > 0 ? std::min(kDefaultMaxDt, m.grid.dx / speed) : kDefaultMaxDt;
+    m.blend_steps = uncut == unit ? 1.0 : uncut / unit;
+  }
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   // Moves the particles for h, brings the solids to the new time and transfers to the grid.
@@ -1908,7 +1915,7 @@ StepReport Simulator::Step(double max_dt) {
     m.Extrapolate(3);
     report.seconds_correct += since(t0);
     t0 = Clock::now();
-    m.TransferToParticles(half, true);
+    m.TransferToParticles(0.5, true);
     report.seconds_transfer += since(t0);
   }
   advect_and_transfer(half);
@@ -1939,7 +1946,7 @@ StepReport Simulator::Step(double max_dt) {
   }
   report.seconds_correct += since(t0);
   t0 = Clock::now();
-  m.TransferToParticles(half);
+  m.TransferToParticles(m.options.reflection ? 0.5 : 1.0);
   report.seconds_transfer += since(t0);
 
   report.time = m.time;

@@ -33,10 +33,14 @@
 
 namespace pourplan::fluid {
 
+/// The longest step by default [s], and the FLIP blend's unit of time where nothing moves a
+/// cell faster (SimulatorOptions::flip_ratio).
+inline constexpr double kDefaultMaxDt = 1.0 / 120.0;
+
 struct SimulatorOptions {
   double dx = 0.005;            ///< cell size [m], > 0
   double cfl = 1.0;             ///< the most cells a particle or wall moves in a step, (0, 5]
-  double max_dt = 1.0 / 120.0;  ///< longest step [s]
+  double max_dt = kDefaultMaxDt;  ///< longest step [s]
   /// Advection-reflection (Zehnder, Narain & Thomaszewski 2018): each step is two half
   /// steps; the first advects and projects, and the particles take the reflected velocity
   /// 2 u - u~ (u~ the transferred field, u its projection) into the second, which adds the
@@ -63,14 +67,17 @@ struct SimulatorOptions {
   /// rotation and shear survive the round trip through the grid without FLIP's noise.
   enum class Transfer { kFlip, kApic };
   Transfer transfer = Transfer::kFlip;
-  /// kFlip: 0 = PIC, 1 = pure FLIP. The share for a step in which the fastest particle (or
-  /// wall) crosses one cell, CFL 1 (or the step is max_dt): a longer step, at a larger cfl,
-  /// takes flip_ratio^(dt / dt1), dt1 that CFL-1 step, so the PIC part damps the liquid per
-  /// cell it travels, not per step, and a step's length does not change how much a sheet
-  /// or a slosh is damped. At cfl 1 every step is dt1 or shorter and takes flip_ratio.
+  /// kFlip: 0 = PIC, 1 = pure FLIP. The share for a step of the blend's unit, the time in
+  /// which the fastest particle (or wall) crosses one cell but at most kDefaultMaxDt: a step
+  /// of another length dt (as the cfl and max_dt make it, before a caller's shorter
+  /// max_dt cuts it) takes flip_ratio^(dt / unit), so the PIC part damps the liquid per cell
+  /// it travels (or per 1/120 s where it moves slower), not per step, and neither the cfl
+  /// nor max_dt changes how much a sheet or a slosh is damped. With the defaults every step
+  /// is one unit and takes flip_ratio.
   double flip_ratio = 0.95;
   /// The legacy blend: flip_ratio for every step whatever its length (a step at CFL 3 then
-  /// damps a third as much per cell travelled as a CFL-1 step). For measurement only.
+  /// damps a third as much per cell travelled as a CFL-1 step, one of 1/240 s twice as much
+  /// per second as one of 1/120 s). For measurement only.
   bool flip_blend_per_step = false;
   int particles_per_cell = 8;  ///< seeding density, jittered
   double density = 1000.0;     ///< [kg/m^3]
