@@ -21,7 +21,8 @@ using namespace pourplan;
 void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
   const double cfl = static_cast<double>(state.range(1)) * 0.1;
-  const bool reflection = state.range(2) == 1, predictor = state.range(2) == 2, legacy_blend = state.range(2) == 3;
+  const bool reflection = state.range(2) == 1, predictor = state.range(2) == 2,
+             legacy_blend = state.range(2) == 3;
   const unsigned seed = static_cast<unsigned>(state.range(3));
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
   const geometry::Container bowl = scene::LoadContainerArgument("bowl");

@@ -1621,8 +1621,8 @@ struct Simulator::Impl {
     const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
     // FLIP's share per blend unit, compounded over this transfer's units (SimulatorOptions::flip_ratio).
     const double units = share * blend_steps;
-    const double alpha =
-        options.flip_blend_per_step || units == 1.0 ? options.flip_ratio : std::pow(options.flip_ratio, units);
+    const double alpha = options.flip_blend_per_step || units == 1.0 ? options.flip_ratio
+                                                                     : std::pow(options.flip_ratio, units);
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
       if (apic && !reflect) {
@@ -1876,7 +1876,8 @@ StepReport Simulator::Step(double max_dt) {
   // The step as the options make it (before the caller's max_dt cuts it) in the blend's
   // units: with the defaults (CFL 1, kDefaultMaxDt) exactly 1.
   {
-    const double uncut = speed > 0 ? std::min(m.options.max_dt, m.options.cfl * m.grid.dx / speed) : m.options.max_dt;
+    const double uncut =
+        speed > 0 ? std::min(m.options.max_dt, m.options.cfl * m.grid.dx / speed) : m.options.max_dt;
     const double unit = speed > 0 ? std::min(kDefaultMaxDt, m.grid.dx / speed) : kDefaultMaxDt;
     m.blend_steps = uncut == unit ? 1.0 : uncut / unit;
   }
