@@ -117,6 +117,45 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   EXPECT_GT(reflected, apic + 0.1);
 }
 
+TEST(SimulatorTest, FlipDampsASpinPerSecondWhateverTheStep) {
+  // The spin above with FLIP 0.95 at the default longest step (1/120 s) and at 1/240 s. The
+  // PIC share is per unit of the blend (a cell's travel, at most 1/120 s; docs/fluid.md, the
+  // step), so the shorter steps damp the spin no more per second: they keep as much (measured
+  // 0.530 and 0.534). With the old blend, the share per step whatever its length, the
+  // doubled steps damp it twice as much per second (measured 0.489).
+  auto spun = [](double max_dt, bool per_step) {
+    auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
+                                                PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+    SimulatorOptions o;
+    o.dx = 0.005;
+    o.max_dt = max_dt;
+    o.flip_blend_per_step = per_step;
+    Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
+    sim.FillSource(300e-6);
+    sim.SetVelocityField(
+        [](const Eigen::Vector3d& x) { return Eigen::Vector3d(-10.0 * x.y(), 10.0 * x.x(), 0); });
+    auto spin = [&] {
+      double l = 0.0;
+      for (std::size_t p = 0; p < sim.positions().size(); ++p)
+        l += sim.positions()[p].x() * sim.velocities()[p].y() -
+             sim.positions()[p].y() * sim.velocities()[p].x();
+      return l;
+    };
+    const double start = spin();
+    while (sim.time() < 1.0) sim.Step(1.0 / 60);
+    EXPECT_EQ(sim.Count().in_solid, 0);
+    return spin() / start;
+  };
+  const double coarse = spun(kDefaultMaxDt, false), fine = spun(kDefaultMaxDt / 2, false),
+               fine_per_step = spun(kDefaultMaxDt / 2, true);
+  std::printf(
+      "FLIP 0.95 spin kept after 1 s: steps of 1/120 s %.3f, 1/240 s %.3f, 1/240 s with the blend per step "
+      "%.3f\n",
+      coarse, fine, fine_per_step);
+  EXPECT_GT(fine, coarse - 0.01);
+  EXPECT_LT(fine_per_step, coarse - 0.03);
+}
+
 TEST(SimulatorTest, ApicEmptiesATiltedCupAtCoarseCellsWithoutBlowingUp) {
   // The built-in cylinder, 60 % full, tilted to 120 deg about its lip in 3 s and held 1 s,
   // with APIC at dx 6 and 7 mm. Its last few hundred particles, sliding out along the walls,
