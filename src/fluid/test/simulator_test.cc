@@ -58,6 +58,33 @@ TEST_P(HydrostaticRestTest, HydrostaticRestInAStaticCup) {
 INSTANTIATE_TEST_SUITE_P(SimulatorTest, HydrostaticRestTest, ::testing::Values(false, true),
                          [](const auto& param_info) { return param_info.param ? "Reflected" : "Plain"; });
 
+// 300 ml turning as a rigid body at 10 rad/s about the axis of a static round cup, for 1 s:
+// the share of its angular momentum about the axis kept. Every particle must stay in the cup
+// and out of the wall.
+double SpinKeptAfterOneSecond(const SimulatorOptions& options) {
+  auto cup =
+      std::make_shared<ContainerSolid>("cup", Cup(), PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+  Simulator sim(options, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
+  sim.FillSource(300e-6);
+  const double omega = 10.0;
+  sim.SetVelocityField(
+      [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(-omega * x.y(), omega * x.x(), 0); });
+  auto spin = [&] {  // angular momentum about the axis per particle mass [m^2/s]
+    double l = 0.0;
+    for (std::size_t p = 0; p < sim.positions().size(); ++p)
+      l +=
+          sim.positions()[p].x() * sim.velocities()[p].y() - sim.positions()[p].y() * sim.velocities()[p].x();
+    return l;
+  };
+  const double start = spin();
+  const int total = sim.Count().total;
+  StepReport r;
+  while (sim.time() < 1.0) r = sim.Step(1.0 / 60);
+  EXPECT_EQ(r.counts.in_source, total);
+  EXPECT_EQ(r.counts.in_solid, 0);
+  return spin() / start;
+}
+
 TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // 300 ml turning as a rigid body at 10 rad/s about the axis of a static round cup. With
   // free-slip walls nothing but the grid's picture of the round wall exerts a torque about
@@ -70,33 +97,13 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
   auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio, bool reflection,
                  bool predictor = false) {
-    auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
-                                                PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
     SimulatorOptions o;
     o.dx = 0.005;
     o.transfer = transfer;
     o.flip_ratio = flip_ratio;
     o.reflection = reflection;
     o.pressure_predictor = predictor;
-    Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
-    sim.FillSource(300e-6);
-    const double omega = 10.0;
-    sim.SetVelocityField(
-        [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(-omega * x.y(), omega * x.x(), 0); });
-    auto spin = [&] {  // angular momentum about the axis per particle mass [m^2/s]
-      double l = 0.0;
-      for (std::size_t p = 0; p < sim.positions().size(); ++p)
-        l += sim.positions()[p].x() * sim.velocities()[p].y() -
-             sim.positions()[p].y() * sim.velocities()[p].x();
-      return l;
-    };
-    const double start = spin();
-    const int total = sim.Count().total;
-    StepReport r;
-    while (sim.time() < 1.0) r = sim.Step(1.0 / 60);
-    EXPECT_EQ(r.counts.in_source, total);
-    EXPECT_EQ(r.counts.in_solid, 0);
-    return spin() / start;
+    return SpinKeptAfterOneSecond(o);
   };
   const double apic = spun(SimulatorOptions::Transfer::kApic, 0.0, false);
   const double pic = spun(SimulatorOptions::Transfer::kFlip, 0.0, false);
@@ -124,27 +131,11 @@ TEST(SimulatorTest, FlipDampsASpinPerSecondWhateverTheStep) {
   // 0.530 and 0.534). With the old blend, the share per step whatever its length, the
   // doubled steps damp it twice as much per second (measured 0.489).
   auto spun = [](double max_dt, bool per_step) {
-    auto cup = std::make_shared<ContainerSolid>("cup", Cup(),
-                                                PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
     SimulatorOptions o;
     o.dx = 0.005;
     o.max_dt = max_dt;
     o.flip_blend_per_step = per_step;
-    Simulator sim(o, BoxAround(0.06, -0.02, 0.14), cup, nullptr, {});
-    sim.FillSource(300e-6);
-    sim.SetVelocityField(
-        [](const Eigen::Vector3d& x) { return Eigen::Vector3d(-10.0 * x.y(), 10.0 * x.x(), 0); });
-    auto spin = [&] {
-      double l = 0.0;
-      for (std::size_t p = 0; p < sim.positions().size(); ++p)
-        l += sim.positions()[p].x() * sim.velocities()[p].y() -
-             sim.positions()[p].y() * sim.velocities()[p].x();
-      return l;
-    };
-    const double start = spin();
-    while (sim.time() < 1.0) sim.Step(1.0 / 60);
-    EXPECT_EQ(sim.Count().in_solid, 0);
-    return spin() / start;
+    return SpinKeptAfterOneSecond(o);
   };
   const double coarse = spun(kDefaultMaxDt, false), fine = spun(kDefaultMaxDt / 2, false),
                fine_per_step = spun(kDefaultMaxDt / 2, true);
