@@ -1870,17 +1870,13 @@ StepReport Simulator::Step(double max_dt) {
     return report;
   }
   const double speed = particle_speed + m.MaxWallSpeed(m.time);
-  double dt = std::min(max_dt, m.options.max_dt);
-  if (speed > 0) dt = std::min(dt, m.options.cfl * m.grid.dx / speed);
-  dt = std::max(dt, 1e-6);
-  // The step as the options make it (before the caller's max_dt cuts it) in the blend's
-  // units: with the defaults (CFL 1, kDefaultMaxDt) exactly 1.
-  {
-    const double uncut =
-        speed > 0 ? std::min(m.options.max_dt, m.options.cfl * m.grid.dx / speed) : m.options.max_dt;
-    const double unit = speed > 0 ? std::min(kDefaultMaxDt, m.grid.dx / speed) : kDefaultMaxDt;
-    m.blend_steps = uncut == unit ? 1.0 : uncut / unit;
-  }
+  // The step as the options make it, then cut by the caller's max_dt; the first in the FLIP
+  // blend's units (SimulatorOptions::flip_ratio), exactly 1 with the defaults (CFL 1,
+  // kDefaultMaxDt), so that a frame end does not change the damping.
+  const double uncut =
+      speed > 0 ? std::min(m.options.max_dt, m.options.cfl * m.grid.dx / speed) : m.options.max_dt;
+  const double dt = std::max(std::min(max_dt, uncut), 1e-6);
+  m.blend_steps = uncut / (speed > 0 ? std::min(kDefaultMaxDt, m.grid.dx / speed) : kDefaultMaxDt);
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   // Moves the particles for h, brings the solids to the new time and transfers to the grid.
