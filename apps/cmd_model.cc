@@ -58,16 +58,41 @@ int RunReplay(const CheckArgs& a, const scene::ModelFile& mf) {
     std::vector<const identify::PourResult*> pours;
     for (const auto& p : *list) pours.push_back(&p);
     const identify::ReplayErrors e = identify::Replay(tables, mf.Selected(), pours);
+    nlohmann::ordered_json per_pour = nlohmann::ordered_json::array();
+    for (const auto& p : e.per_pour) {
+      per_pour.push_back({{"index", p.spec.index},
+                          {"kind", identify::ToString(p.spec.kind)},
+                          {"pivot", p.spec.pivot == fluid::TiltPivot::kLip ? "lip" : "center"},
+                          {"fill_fraction", p.spec.fill_fraction},
+                          {"peak_theta_deg", RadToDeg(p.spec.peak_theta)},
+                          {"peak_rate_deg_s", RadToDeg(p.peak_rate)},
+                          {"max_volume_error", p.volume_error},
+                          {"max_volume_error_seconds", p.volume_error_seconds},
+                          {"final_volume_error", p.final_volume_error}});
+    }
     j[name] = {{"pours", e.pours},
                {"max_volume_error", e.max_volume_error},
                {"mean_volume_error", e.mean_volume_error},
                {"max_final_volume_error", e.max_final_volume_error},
-               {"mean_final_volume_error", e.mean_final_volume_error}};
+               {"mean_final_volume_error", e.mean_final_volume_error},
+               {"per_pour", per_pour}};
     if (!a.json && e.pours > 0) {
       std::printf(
           "  %-15s %3d pours: over time max %.2f %% mean %.2f %%; at the end max %.2f %% mean %.2f %%\n",
           name, e.pours, 100 * e.max_volume_error, 100 * e.mean_volume_error, 100 * e.max_final_volume_error,
           100 * e.mean_final_volume_error);
+      // The worst few over time, with what they were.
+      std::vector<const identify::PourReplayError*> worst;
+      for (const auto& p : e.per_pour) worst.push_back(&p);
+      std::stable_sort(worst.begin(), worst.end(), [](const auto* l, const auto* r) {
+        return std::abs(l->volume_error) > std::abs(r->volume_error);
+      });
+      for (std::size_t k = 0; k < worst.size() && k < 3; ++k) {
+        const auto& p = *worst[k];
+        std::printf("    %s, peak %.0f deg/s: %+.2f %% at %.2f s, %+.2f %% at the end\n",
+                    p.spec.Describe().c_str(), RadToDeg(p.peak_rate), 100 * p.volume_error,
+                    p.volume_error_seconds, 100 * p.final_volume_error);
+      }
     }
   }
   if (a.json) std::printf("%s\n", j.dump(2).c_str());

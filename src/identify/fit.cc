@@ -83,6 +83,22 @@ ReplayErrors Replay(const geometry::ContainerTables& tables, const model::ModelC
   for (const auto* p : pours) {
     if (p->samples.empty()) continue;
     const model::VolumeReplay r = model::ReplayVolume(tables, m, p->samples);
+    PourReplayError one;
+    one.spec = p->spec;
+    const double vol0 = p->samples.front().vol_before;
+    double previous = 0.0;  // every recorded pour starts upright
+    for (std::size_t i = 0; i < r.time.size(); ++i) {
+      const model::PourSample& s = p->samples[i];
+      if (s.dt > 0) one.peak_rate = std::max(one.peak_rate, std::abs(s.theta - previous) / s.dt);
+      previous = s.theta;
+      const double error = vol0 > 0 ? (r.predicted[i] - r.simulated[i]) / vol0 : 0.0;
+      if (std::abs(error) > std::abs(one.volume_error)) {
+        one.volume_error = error;
+        one.volume_error_seconds = r.time[i];
+      }
+    }
+    one.final_volume_error = -r.poured_error_fraction;
+    e.per_pour.push_back(std::move(one));
     e.max_volume_error = std::max(e.max_volume_error, r.max_error_fraction);
     e.mean_volume_error += r.max_error_fraction;
     e.max_final_volume_error = std::max(e.max_final_volume_error, std::abs(r.poured_error_fraction));

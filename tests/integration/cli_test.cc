@@ -863,6 +863,34 @@ TEST_F(CliTest, IdentifyShardsMergeIntoTheModelOfOneRun) {
   EXPECT_GE(j["forms"]["lagged"]["lag_seconds"].get<double>(), 0.0);
   EXPECT_EQ(j["forms"]["paper"]["lag_seconds"].get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(dir_ / "plots" / "synthesis_volume.svg"));
+  // The model replayed on a shard's recorded pours, pour by pour: each pour's errors are the
+  // ones the summary takes its worst and mean from.
+  const CliRun replay = Pourplan("model check merged.yaml --samples a.json --json");
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  const auto rj = nlohmann::json::parse(replay.out);
+  for (const char* list : {"pours", "stop_test_pours"}) {
+    const auto& l = rj[list];
+    ASSERT_EQ(l["per_pour"].size(), l["pours"].get<std::size_t>()) << list;
+    ASSERT_GT(l["per_pour"].size(), 0u) << list;
+    double worst = 0.0, worst_final = 0.0, mean_final = 0.0;
+    for (const auto& p : l["per_pour"]) {
+      worst = std::max(worst, std::abs(p["max_volume_error"].get<double>()));
+      worst_final = std::max(worst_final, std::abs(p["final_volume_error"].get<double>()));
+      mean_final +=
+          std::abs(p["final_volume_error"].get<double>()) / static_cast<double>(l["per_pour"].size());
+      EXPECT_GE(std::abs(p["max_volume_error"].get<double>()),
+                std::abs(p["final_volume_error"].get<double>()) - 1e-12);
+      EXPECT_GT(p["peak_rate_deg_s"].get<double>(), 0.0);
+      EXPECT_TRUE(p["pivot"] == "lip" || p["pivot"] == "center") << p;
+    }
+    EXPECT_DOUBLE_EQ(worst, l["max_volume_error"].get<double>()) << list;
+    EXPECT_DOUBLE_EQ(worst_final, l["max_final_volume_error"].get<double>()) << list;
+    EXPECT_NEAR(mean_final, l["mean_final_volume_error"].get<double>(), 1e-12) << list;
+  }
+  EXPECT_EQ(rj["stop_test_pours"]["per_pour"][0]["kind"], "stop");
+  const CliRun replay_text = Pourplan("model check merged.yaml --samples a.json");
+  ASSERT_EQ(replay_text.code, 0) << replay_text.err;
+  EXPECT_NE(replay_text.out.find(" deg/s: "), std::string::npos) << replay_text.out;
   const CliRun whole = Pourplan(common + " -o whole.yaml --json");
   ASSERT_EQ(whole.code, 0) << whole.err;
   const auto w = nlohmann::json::parse(whole.out);

@@ -22,12 +22,25 @@ struct FitOptions {
   double wall_seconds_before = 0.0;     ///< simulation time to add to the fit's own
 };
 
+/// One pour's replay: which pour, how fast it tilted, and the model's errors on it, as
+/// `pourplan model check` signs them: the model minus the simulator of the volume left, as a
+/// share of the volume the replay starts from.
+struct PourReplayError {
+  PourSpec spec;
+  double peak_rate = 0.0;             ///< the fastest tilt rate between samples [rad/s]
+  double volume_error = 0.0;          ///< where its magnitude is largest over the pour
+  double volume_error_seconds = 0.0;  ///< when [s]
+  double final_volume_error = 0.0;    ///< at the last sample
+};
+
 /// Volume errors of a model replayed on whole pours (model::ReplayVolume, each from its
-/// first measured volume), as shares of each pour's fill.
+/// first measured volume), as shares of each pour's fill; and each pour's own, in the order
+/// given.
 struct ReplayErrors {
   int pours = 0;
   double max_volume_error = 0.0, mean_volume_error = 0.0;              ///< over time: worst, mean
   double max_final_volume_error = 0.0, mean_final_volume_error = 0.0;  ///< |poured| at the end
+  std::vector<PourReplayError> per_pour;
 };
 ReplayErrors Replay(const geometry::ContainerTables& tables, const model::ModelCoefficients& m,
                     const std::vector<const PourResult*>& pours);
