@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "pourplan/common/error.h"
-#include "pourplan/common/format.h"
 #include "pourplan/common/math.h"
 
 namespace pourplan::identify {
@@ -64,15 +64,19 @@ const char* ToString(PourKind kind) {
 }
 
 std::string PourSpec::Describe() const {
-  const std::string about = std::string(" about the ") +
-                            (pivot == fluid::TiltPivot::kLip ? "lip" : "centre") + ", " +
-                            FormatNumber(100 * fill_fraction) + " % full";
+  // For people: tilts to 0.1 deg, times to 0.01 s, fills to 0.1 % (the sample file keeps
+  // every digit).
+  char text[160];
+  const char* about = pivot == fluid::TiltPivot::kLip ? "lip" : "centre";
   if (kind == PourKind::kStop) {
-    return "pour " + std::to_string(index) + ": stop pour to " + FormatNumber(RadToDeg(peak_theta)) +
-           " deg and back upright in " + FormatNumber(tilt_seconds) + " s" + about;
+    std::snprintf(text, sizeof text,
+                  "pour %d: stop pour to %.1f deg and back upright in %.2f s about the %s, %.1f %% full",
+                  index, RadToDeg(peak_theta), tilt_seconds, about, 100 * fill_fraction);
+  } else {
+    std::snprintf(text, sizeof text, "pour %d: to %.1f deg in %.2f s about the %s, %.1f %% full", index,
+                  RadToDeg(peak_theta), tilt_seconds, about, 100 * fill_fraction);
   }
-  return "pour " + std::to_string(index) + ": to " + FormatNumber(RadToDeg(peak_theta)) + " deg in " +
-         FormatNumber(tilt_seconds) + " s" + about;
+  return text;
 }
 
 double OnsetTilt(const geometry::ContainerTables& tables, double fill_fraction) {
