@@ -62,7 +62,7 @@ int RunReplay(const CheckArgs& a, const scene::ModelFile& mf) {
     for (const auto& p : e.per_pour) {
       per_pour.push_back({{"index", p.spec.index},
                           {"kind", identify::ToString(p.spec.kind)},
-                          {"pivot", p.spec.pivot == fluid::TiltPivot::kLip ? "lip" : "center"},
+                          {"pivot", fluid::ToString(p.spec.pivot)},
                           {"fill_fraction", p.spec.fill_fraction},
                           {"peak_theta_deg", RadToDeg(p.spec.peak_theta)},
                           {"peak_rate_deg_s", RadToDeg(p.peak_rate)},

@@ -1621,8 +1621,8 @@ struct Simulator::Impl {
     const bool apic = options.transfer == SimulatorOptions::Transfer::kApic;
     // FLIP's share per blend unit, compounded over this transfer's units (SimulatorOptions::flip_ratio).
     const double units = share * blend_steps;
-    const double alpha = options.flip_blend_per_step || units == 1.0 ? options.flip_ratio
-                                                                     : std::pow(options.flip_ratio, units);
+    const double alpha =
+        options.flip_blend_per_step ? options.flip_ratio : std::pow(options.flip_ratio, units);
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
       if (apic && !reflect) {

@@ -11,6 +11,10 @@ double TiltAngleAt(double t, double final_theta, double seconds) {
   return final_theta * s * s * (3 - 2 * s);
 }
 
+const char* ToString(TiltPivot pivot) {
+  return pivot == TiltPivot::kLip ? "lip" : "center";
+}
+
 Eigen::Vector3d TiltPivotPoint(const geometry::Container& container, TiltPivot pivot) {
   return pivot == TiltPivot::kLip ? Eigen::Vector3d(container.lip_radius(), 0, container.height())
                                   : Eigen::Vector3d(0, 0, 0.5 * container.height());

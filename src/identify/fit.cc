@@ -98,13 +98,13 @@ ReplayErrors Replay(const geometry::ContainerTables& tables, const model::ModelC
       }
     }
     one.final_volume_error = -r.poured_error_fraction;
+    e.max_volume_error = std::max(e.max_volume_error, std::abs(one.volume_error));
+    e.mean_volume_error += std::abs(one.volume_error);
+    e.max_final_volume_error = std::max(e.max_final_volume_error, std::abs(one.final_volume_error));
+    e.mean_final_volume_error += std::abs(one.final_volume_error);
     e.per_pour.push_back(std::move(one));
-    e.max_volume_error = std::max(e.max_volume_error, r.max_error_fraction);
-    e.mean_volume_error += r.max_error_fraction;
-    e.max_final_volume_error = std::max(e.max_final_volume_error, std::abs(r.poured_error_fraction));
-    e.mean_final_volume_error += std::abs(r.poured_error_fraction);
-    ++e.pours;
   }
+  e.pours = static_cast<int>(e.per_pour.size());
   if (e.pours > 0) {
     e.mean_volume_error /= e.pours;
     e.mean_final_volume_error /= e.pours;

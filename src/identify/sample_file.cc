@@ -64,7 +64,7 @@ void SaveSampleSet(const SampleSet& set, const std::filesystem::path& path) {
       q["tilt_seconds"] = p.spec.tilt_seconds;
       q["hold_seconds"] = p.spec.hold_seconds;
       q["fill_fraction"] = p.spec.fill_fraction;
-      q["pivot"] = p.spec.pivot == fluid::TiltPivot::kLip ? "lip" : "center";
+      q["pivot"] = fluid::ToString(p.spec.pivot);
       q["knot_times"] = p.spec.knot_times;
       q["knot_thetas"] = p.spec.knot_thetas;
       if (p.spec.jitter_seed != 1) q["jitter_seed"] = p.spec.jitter_seed;

@@ -12,6 +12,8 @@
 namespace pourplan::fluid {
 
 enum class TiltPivot { kLip, kCenter };
+/// "lip" or "center", as files and options spell it.
+const char* ToString(TiltPivot pivot);
 
 /// theta(t) [rad]: 0 at t = 0, `final_theta` from t = `seconds` on, zero rate at both ends.
 double TiltAngleAt(double t, double final_theta, double seconds);
