@@ -82,6 +82,10 @@ bool MarchHits(Distance&& distance, const Eigen::Vector3d& a, const Eigen::Vecto
     if (d < 0.0) return true;
     *last = q;
     if (s >= len) return false;
+    if (s == 0.0 && d >= len) {  // the whole segment lies within the first sample's ball
+      *last = b;
+      return false;
+    }
     s = std::min(len, s + std::max(d, min_step));
   }
 }
@@ -549,6 +553,10 @@ struct Simulator::Impl {
       }
       const bool far_from_fixed =
           static_done && InterpolateNodes(static_node_phi, start) - grid.dx > travel + grid.dx;
+      // Without a hit the end lies outside every solid: outside the marched ones' (their
+      // march ended there), beyond the bounding spheres of the others, or farther from the
+      // fixed ones than the path is long.
+      bool any_hit = false;
       for (std::size_t s = 0; s < solids.size(); ++s) {
         const Solid& solid = *solids[s];
         const double reach = (end - centres[s]).norm() - radii[s];
@@ -562,6 +570,7 @@ struct Simulator::Impl {
         const bool hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, from, end,
                                    step, &last);
         if (hit) {
+          any_hit = true;
           const Eigen::Vector3d intended = end;
           // Slide: keep the part of the rest of the path along the wall, if that stays out.
           const Eigen::Vector3d n = SurfaceNormal(solid, last, t1);
@@ -587,7 +596,7 @@ struct Simulator::Impl {
         }
       }
       // A particle still inside (it started inside, or two solids overlap): push it out.
-      for (int it = 0; it < 3; ++it) {
+      for (int it = 0; it < 3 && any_hit; ++it) {
         int which = -1;
         const double d = SolidDistance(end, t1, &which);
         if (d >= 0.0) break;

@@ -31,7 +31,11 @@ ContainerSolid::ContainerSolid(std::string name, geometry::Container container, 
     : name_(std::move(name)),
       container_(std::move(container)),
       motion_(std::move(motion)),
-      id_(next_solid_id.fetch_add(1)) {}
+      id_(next_solid_id.fetch_add(1)) {
+  const double lo = -container_.spec().base_thickness, hi = container_.height();
+  bound_centre_ = Eigen::Vector3d(0, 0, 0.5 * (lo + hi));
+  bound_radius_ = std::hypot(container_.max_outer_radius(), 0.5 * (hi - lo));
+}
 
 const ContainerSolid::State& ContainerSolid::StateAt(double t) const {
   for (const CachedState& c : cache) {
@@ -66,9 +70,8 @@ Eigen::Vector3d ContainerSolid::Carry(const Eigen::Vector3d& x, double t0, doubl
 }
 
 void ContainerSolid::Bounds(double t, Eigen::Vector3d* centre, double* radius) const {
-  const double lo = -container_.spec().base_thickness, hi = container_.height();
-  *centre = StateAt(t).pose * Eigen::Vector3d(0, 0, 0.5 * (lo + hi));
-  *radius = std::hypot(container_.max_outer_radius(), 0.5 * (hi - lo));
+  *centre = StateAt(t).pose * bound_centre_;
+  *radius = bound_radius_;
 }
 
 bool ContainerSolid::InsideBoundingVolume(const Eigen::Vector3d& x, double t) const {

@@ -73,6 +73,9 @@ class ContainerSolid : public Solid {
   geometry::Container container_;
   PoseTrajectory motion_;
   std::uint64_t id_;
+  // The bounding sphere in the container's frame (Bounds asks for it at every point query).
+  Eigen::Vector3d bound_centre_;
+  double bound_radius_ = 0.0;
 };
 
 /// A fixed solid of any shape, given by its signed distance in its own frame (negative inside;
