@@ -128,7 +128,8 @@ int RunCheck(const CheckArgs& a) {
     }
     fill = *a.fill_ml / bounding_ml;
   }
-  if (a.pivot != "lip" && a.pivot != "center")
+  fluid::TiltPivot pivot = fluid::TiltPivot::kLip;
+  if (!fluid::ParseTiltPivot(a.pivot, &pivot))
     throw InputError("--pivot: expected lip or center, found '" + a.pivot + "'");
   const double dx = a.dx.value_or(mf.dx);
   fluid::SimulatorOptions check;
@@ -148,7 +149,7 @@ int RunCheck(const CheckArgs& a) {
   identify::PourSpec spec;
   spec.kind = identify::PourKind::kStop;
   spec.fill_fraction = fill;
-  spec.pivot = a.pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
+  spec.pivot = pivot;
   for (std::size_t i = 0; i < tilt.times.size(); ++i) {
     spec.knot_times.push_back(tilt.times[i] - tilt.times.front());
     spec.knot_thetas.push_back(tilt.thetas[i]);

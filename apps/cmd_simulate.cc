@@ -220,7 +220,8 @@ int RunTilt(const TiltArgs& a) {
     Bad("--viscosity", "a dynamic viscosity in [0, " + FormatNumber(fluid::kMaxLiquidViscosity) + "] Pa s",
         a.viscosity);
   ValidateOutputs(a.out);
-  if (a.pivot != "lip" && a.pivot != "center") {
+  fluid::TiltPivot pivot = fluid::TiltPivot::kLip;
+  if (!fluid::ParseTiltPivot(a.pivot, &pivot)) {
     throw InputError("--pivot: expected lip or center, found '" + a.pivot + "'");
   }
   fluid::SimulatorOptions options;
@@ -233,8 +234,7 @@ int RunTilt(const TiltArgs& a) {
   NamingDx("--dx", a.dx, [&] { options.Validate(); });
 
   const fluid::TiltMotion motion =
-      fluid::MakeTiltMotion(container, DegToRad(a.to_deg), a.tilt_seconds,
-                            a.pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter, a.dx);
+      fluid::MakeTiltMotion(container, DegToRad(a.to_deg), a.tilt_seconds, pivot, a.dx);
   auto source = std::make_shared<fluid::ContainerSolid>("source", container, motion.trajectory);
   const auto made = NamingMotion("--tilt-seconds " + FormatNumber(a.tilt_seconds), [&] {
     return NamingDx("--dx", a.dx, [&] {

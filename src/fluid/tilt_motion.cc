@@ -15,6 +15,16 @@ const char* ToString(TiltPivot pivot) {
   return pivot == TiltPivot::kLip ? "lip" : "center";
 }
 
+bool ParseTiltPivot(std::string_view text, TiltPivot* pivot) {
+  for (TiltPivot p : {TiltPivot::kLip, TiltPivot::kCenter}) {
+    if (text == ToString(p)) {
+      *pivot = p;
+      return true;
+    }
+  }
+  return false;
+}
+
 Eigen::Vector3d TiltPivotPoint(const geometry::Container& container, TiltPivot pivot) {
   return pivot == TiltPivot::kLip ? Eigen::Vector3d(container.lip_radius(), 0, container.height())
                                   : Eigen::Vector3d(0, 0, 0.5 * container.height());

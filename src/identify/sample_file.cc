@@ -224,9 +224,8 @@ SampleSet LoadSampleSet(const std::filesystem::path& path) {
       if (!(p.spec.fill_fraction > 0 && p.spec.fill_fraction <= 1))
         bad(at + "fill_fraction", "a share of the container in (0, 1]", p.spec.fill_fraction);
       const std::string pivot = text(q, "pivot", at);
-      if (pivot != "lip" && pivot != "center")
+      if (!fluid::ParseTiltPivot(pivot, &p.spec.pivot))
         throw InputError(where + ": " + at + "pivot: expected lip or center, found '" + pivot + "'");
-      p.spec.pivot = pivot == "lip" ? fluid::TiltPivot::kLip : fluid::TiltPivot::kCenter;
       const Eigen::Vector3d turn = fluid::TiltPivotPoint(built, p.spec.pivot);
       auto numbers = [&](const char* key) {
         const Json& v = need(q, key, at);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <functional>
+#include <string_view>
 
 #include "pourplan/fluid/pose_trajectory.h"
 #include "pourplan/geometry/container.h"
@@ -14,6 +15,9 @@ namespace pourplan::fluid {
 enum class TiltPivot { kLip, kCenter };
 /// "lip" or "center", as files and options spell it.
 const char* ToString(TiltPivot pivot);
+/// The inverse of ToString: "lip" or "center" into *pivot; false (and *pivot untouched) for
+/// anything else.
+bool ParseTiltPivot(std::string_view text, TiltPivot* pivot);
 
 /// theta(t) [rad]: 0 at t = 0, `final_theta` from t = `seconds` on, zero rate at both ends.
 double TiltAngleAt(double t, double final_theta, double seconds);
