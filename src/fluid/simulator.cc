@@ -58,6 +58,34 @@ double SquareInside(double p0, double p1, double p2, double p3) {
                  TriangleInside(p3, p0, m));
 }
 
+// Share of a cube outside the solid, from the solid distance at its eight corners (corner q
+// at offsets (q & 1, q >> 1 & 1, q >> 2 & 1)): the trilinear field sampled at the centres of
+// 4 x 4 x 4 sub-cubes, each counted outside where the field is >= 0. 1 when no corner is
+// inside.
+double CubeOutside(const double (&corner)[8]) {
+  if (*std::min_element(corner, corner + 8) >= 0.0) return 1.0;
+  constexpr int kN = 4;
+  double along_x[4][kN];  // the four x edges (by y and z corner), at the sub-cubes' x
+  for (int e = 0; e < 4; ++e)
+    for (int s = 0; s < kN; ++s) {
+      const double u = (s + 0.5) / kN;
+      along_x[e][s] = (1 - u) * corner[2 * e] + u * corner[2 * e + 1];
+    }
+  int outside = 0;
+  for (int sy = 0; sy < kN; ++sy) {
+    const double w = (sy + 0.5) / kN;
+    for (int sx = 0; sx < kN; ++sx) {
+      const double bottom = (1 - w) * along_x[0][sx] + w * along_x[1][sx];  // z = 0
+      const double top = (1 - w) * along_x[2][sx] + w * along_x[3][sx];     // z = 1
+      for (int sz = 0; sz < kN; ++sz) {
+        const double z = (sz + 0.5) / kN;
+        if ((1 - z) * bottom + z * top >= 0.0) ++outside;
+      }
+    }
+  }
+  return static_cast<double>(outside) / (kN * kN * kN);
+}
+
 // How far along from a (inside, phi < 0) to b the surface lies, for the ghost-fluid boundary.
 double FractionInside(double a, double b) {
   if (a < 0 && b < 0) return 1.0;
@@ -1442,13 +1470,25 @@ struct Simulator::Impl {
     if (!(k > 0) || project_sys.size() == 0) return 0;
     PoissonSystem& sys = project_sys;
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
-    for (std::size_t c : project_wet) {
+    // Each row's right-hand side is its own: the rows in parallel.
+    tbb::parallel_for(std::size_t{0}, project_wet.size(), [&](std::size_t w) {
+      const std::size_t c = project_wet[w];
       const int row = project_row[c];
-      if (row < 0) continue;
-      const double rho = static_cast<double>(cell_count[c]) / seeded_per_cell;
+      if (row < 0) return;
       const int i = static_cast<int>(c % sy),
                 j = static_cast<int>((c / sy) % static_cast<std::size_t>(grid.ny)),
                 kk = static_cast<int>(c / sz);
+      // The count this cell would hold at the seeded density: in a cell a wall cuts, only
+      // its share outside the solids (at least a quarter, so that a sliver's few particles
+      // do not read as a crowd).
+      double expected = seeded_per_cell;
+      if (options.cut_cell_density) {
+        double corner[8];
+        for (int q = 0; q < 8; ++q)
+          corner[q] = grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), kk + ((q >> 2) & 1))];
+        expected *= std::max(0.25, CubeOutside(corner));
+      }
+      const double rho = static_cast<double>(cell_count[c]) / expected;
       bool surface = i == 0 || j == 0 || kk == 0 || i + 1 == grid.nx || j + 1 == grid.ny || kk + 1 == grid.nz;
       if (!surface) {
         surface = grid.liquid_phi[c - 1] >= 0 || grid.liquid_phi[c + 1] >= 0 ||
@@ -1457,7 +1497,7 @@ struct Simulator::Impl {
       }
       const double excess = std::min(0.5, rho - 1.0);
       sys.rhs[static_cast<std::size_t>(row)] = k * (surface ? std::max(0.0, excess) : std::max(-0.5, excess));
-    }
+    });
     const PcgResult result = SolvePcg(sys, 1e-3, 200, &correction_solution);
     for (int a = 0; a < 3; ++a) {
       correction[a].resize(grid.FaceCount(a), 0.0);

@@ -91,6 +91,14 @@ struct SimulatorOptions {
   /// they stand for shrinks; each step moves them apart (positions only) by a displacement
   /// with divergence density_correction (rho - 1) per cell, solved with the pressure's system.
   double density_correction = 0.3;
+  /// The density correction's reference in a cell that a wall cuts: the seeded count times the
+  /// share of the cell outside the solids (from the node distances), so that liquid at its
+  /// seeded density reads 1 there as in the interior. false: the whole cell's seeded count
+  /// (the behaviour before session 25), where a cut cell at the seeded density reads below 1
+  /// and the correction pulls particles into it: they packed against the walls, and a cup
+  /// tilted to 50 deg and held kept 372 ml where its tables say 364 (docs/fluid.md, the
+  /// density correction). For measurement only.
+  bool cut_cell_density = true;
   bool viscosity_implicit =
       true;  ///< false: one explicit step (only for tests; unstable when dt nu / dx^2 > 1/6)
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)

@@ -94,7 +94,10 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
   // lose more than a real cup (APIC and FLIP about half in 1 s): mostly the splitting of a
   // step into advection and projection, omega^2 dt / 2 per second (measured 45 dt), the rest
   // the round wall on the grid (docs/fluid.md, a known gap). What is asserted is the
-  // transfers' part: APIC keeps what FLIP keeps, and far more than PIC.
+  // transfers' part: APIC keeps at least what FLIP keeps, and far more than PIC. (Since the
+  // density correction reads cut cells against their open share, APIC keeps 0.561 and FLIP
+  // 0.504, against 0.533 and 0.530 before: the correction's moves shift either by about
+  // 0.03, and in opposite directions; without the correction 0.501 and 0.550.)
   auto spun = [](SimulatorOptions::Transfer transfer, double flip_ratio, bool reflection,
                  bool predictor = false) {
     SimulatorOptions o;
@@ -118,7 +121,7 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
       "with the pressure predictor %.3f\n",
       apic, pic, flip, reflected, predicted);
   EXPECT_GT(predicted, flip + 0.08);
-  EXPECT_NEAR(apic, flip, 0.05);
+  EXPECT_GT(apic, flip - 0.05);
   EXPECT_GT(apic, 3 * pic);
   EXPECT_GT(apic, 0.45);  // against the wall losses growing
   EXPECT_GT(reflected, apic + 0.1);
@@ -127,9 +130,11 @@ TEST(SimulatorTest, ApicKeepsTheSpinOfALiquidTurningInAStaticCup) {
 TEST(SimulatorTest, FlipDampsASpinPerSecondWhateverTheStep) {
   // The spin above with FLIP 0.95 at the default longest step (1/120 s) and at 1/240 s. The
   // PIC share is per unit of the blend (a cell's travel, at most 1/120 s; docs/fluid.md, the
-  // step), so the shorter steps damp the spin no more per second: they keep as much (measured
-  // 0.530 and 0.534). With the old blend, the share per step whatever its length, the
-  // doubled steps damp it twice as much per second (measured 0.489).
+  // step), so the shorter steps damp the spin no more per second: they keep as much or more
+  // (measured 0.504 and 0.534). With the old blend, the share per step whatever its length,
+  // the same doubled steps damp it twice as much per second (measured 0.490). The blends are
+  // compared on the same steps: the step's length moves the spin by itself (the density
+  // correction runs once a step).
   auto spun = [](double max_dt, bool per_step) {
     SimulatorOptions o;
     o.dx = 0.005;
@@ -144,7 +149,7 @@ TEST(SimulatorTest, FlipDampsASpinPerSecondWhateverTheStep) {
       "%.3f\n",
       coarse, fine, fine_per_step);
   EXPECT_GT(fine, coarse - 0.01);
-  EXPECT_LT(fine_per_step, coarse - 0.03);
+  EXPECT_LT(fine_per_step, fine - 0.03);
 }
 
 TEST(SimulatorTest, ApicEmptiesATiltedCupAtCoarseCellsWithoutBlowingUp) {
@@ -221,20 +226,20 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
   return PoseTrajectory(times, poses);
 }
 
-// The default step, and three times its CFL number with advection-reflection or with the
-// longest step halved (1/240 s): the plain step at CFL 3 with 1/120 s steps drains the weir
-// too slowly (380.9 ml, over the bound; the predictor's 378.7 ml too), the reflected one keeps
-// 372.6 ml and the capped one 372.2 ml, as the default step does (docs/fluid.md).
-enum class CapacityStep { kDefault, kCfl3Reflected, kCfl3Capped };
+// The default step, and three times its CFL number: plain, with advection-reflection, or with
+// the longest step halved (1/240 s). Measured (session 25): 363.8, 372.0, 364.7 and 363.1 ml.
+// Before the density correction read cut cells against their open share, the particles packed
+// against the walls: the default step kept 372.4 ml and the plain CFL 3 step 380.9, over the
+// bound (docs/fluid.md).
+enum class CapacityStep { kDefault, kCfl3, kCfl3Reflected, kCfl3Capped };
 class CapacityTest : public ::testing::TestWithParam<CapacityStep> {};
 
 TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   // Two modules, one answer: tilted slowly to 50 deg and held until nearly still, the
   // simulated cup keeps what the watershed tables say it holds at 50 deg, within a few
   // percent. The last of the excess runs off over the lip as a thin weir for seconds, so the
-  // hold is 7 s: the cup then holds 372 ml against the tables' 364 ml (+2.4 %, still falling;
-  // 367 ml with separating walls, docs/fluid.md). It never keeps less (the liquid does not
-  // drain below the lip).
+  // hold is 7 s: the cup then holds 363.8 ml against the tables' 363.6 ml (docs/fluid.md). It
+  // never keeps less (the liquid does not drain below the lip).
   // The built-in cylinder: 4 cm radius, 12 cm high, 3 mm walls, a 4 mm base.
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double theta = DegToRad(50.0);
@@ -263,10 +268,11 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   EXPECT_EQ(r.counts.in_solid, 0);
 }
 INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
-                         ::testing::Values(CapacityStep::kDefault, CapacityStep::kCfl3Reflected,
-                                           CapacityStep::kCfl3Capped),
+                         ::testing::Values(CapacityStep::kDefault, CapacityStep::kCfl3,
+                                           CapacityStep::kCfl3Reflected, CapacityStep::kCfl3Capped),
                          [](const auto& param_info) {
                            switch (param_info.param) {
+                             case CapacityStep::kCfl3: return "Cfl3";
                              case CapacityStep::kCfl3Reflected: return "Cfl3Reflected";
                              case CapacityStep::kCfl3Capped: return "Cfl3Capped";
                              default: return "Default";
