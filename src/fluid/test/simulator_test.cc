@@ -285,7 +285,8 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
 // 66 deg about its lip in 1 s and held 2 s, at dx 6 mm: where the walls held the liquid by
 // suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at 0.1 m/s
 // downwards 225.9 ml against 199.5 ml at rest; with separating walls 197.8-202.9 ml and
-// 210.4 ml (docs/fluid.md, Known gaps).
+// 210.4 ml; since the density correction reads cut cells against their open share (session
+// 25), 194.1-199.5 ml and 206.8 ml (docs/fluid.md, Known gaps).
 double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& velocity) {
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double hold = 2.0;
