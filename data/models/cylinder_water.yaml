@@ -8,73 +8,73 @@ runs_requested: 127
 held_out_runs: 25
 seed: 1
 samples: 31437
-outflow_samples: 12767
+outflow_samples: 12707
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 0.5681939192, b: 0.6665388938, c: -0.5278554398, d: 1.358831258, e: -3.994472773, f: 4.058676957}
+    coefficients: {a: 0.6313791121, b: 0.5734806385, c: -0.5041616725, d: 1.382904768, e: -3.854422693, f: 3.822426597}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10147
-      r2: 0.7388275524
-      v_out_rmse_m_s: 0.08416594403
-      v_out_relative_rmse: 0.1331910923
+      samples: 10144
+      r2: 0.7625994328
+      v_out_rmse_m_s: 0.08113975984
+      v_out_relative_rmse: 0.1281402256
     held_out:
-      samples: 2620
-      r2: 0.802102299
-      v_out_rmse_m_s: 0.08588141242
-      v_out_relative_rmse: 0.1313414566
-      max_volume_error: 0.8314904484
-      mean_volume_error: 0.2935556871
-    cross_validation: {folds: 4, max_volume_error: 0.9137545654, mean_volume_error: 0.3094018671}
-    stop_test: {pours: 20, max_volume_error: 0.7579891688, max_final_volume_error: 0.04641127854, mean_final_volume_error: 0.02072076067}
+      samples: 2563
+      r2: 0.8202555068
+      v_out_rmse_m_s: 0.08231711014
+      v_out_relative_rmse: 0.1255961502
+      max_volume_error: 0.8264452024
+      mean_volume_error: 0.2873128456
+    cross_validation: {folds: 4, max_volume_error: 0.913479178, mean_volume_error: 0.3032864532}
+    stop_test: {pours: 20, max_volume_error: 0.7557601814, max_final_volume_error: 0.03772043839, mean_final_volume_error: 0.01360051572}
   discharge:
-    coefficients: {a: 0.5681939192, b: 0.6665388938, c: -0.5278554398, d: 1.358831258, e: -3.994472773, f: 4.058676957}
-    discharge: 0.4892661352
-    discharge_tilt: -0.4909806969
+    coefficients: {a: 0.6313791121, b: 0.5734806385, c: -0.5041616725, d: 1.382904768, e: -3.854422693, f: 3.822426597}
+    discharge: 0.5057376828
+    discharge_tilt: -0.5269797363
     lag_seconds: 0
     training:
-      samples: 10147
-      r2: 0.7388275524
-      v_out_rmse_m_s: 0.08416594403
-      v_out_relative_rmse: 0.1331910923
+      samples: 10144
+      r2: 0.7625994328
+      v_out_rmse_m_s: 0.08113975984
+      v_out_relative_rmse: 0.1281402256
     held_out:
-      samples: 2620
-      r2: 0.802102299
-      v_out_rmse_m_s: 0.08588141242
-      v_out_relative_rmse: 0.1313414566
-      max_volume_error: 0.3826823024
-      mean_volume_error: 0.09279738447
-    cross_validation: {folds: 4, max_volume_error: 0.5383849729, mean_volume_error: 0.09851822293}
-    stop_test: {pours: 20, max_volume_error: 0.3752039151, max_final_volume_error: 0.07308501803, mean_final_volume_error: 0.02993686483}
+      samples: 2563
+      r2: 0.8202555068
+      v_out_rmse_m_s: 0.08231711014
+      v_out_relative_rmse: 0.1255961502
+      max_volume_error: 0.3865480035
+      mean_volume_error: 0.09432270866
+    cross_validation: {folds: 4, max_volume_error: 0.5507937746, mean_volume_error: 0.09842025855}
+    stop_test: {pours: 20, max_volume_error: 0.379215457, max_final_volume_error: 0.0789119127, mean_final_volume_error: 0.03199263551}
   lagged:
-    coefficients: {a: 0.6502245716, b: 0.7896794794, c: -0.6685949785, d: -0.2582753147, e: -5.872576223, f: 8.412287849, sw: 2.399898655, sw2: -0.7736861436, s2w: 0.1858938804}
-    discharge: 0.5656985862
-    discharge_tilt: -4.847601088
-    discharge_lead: -0.6750968052
-    discharge_head: 0.1691867316
-    discharge_head_tilt: 3.79844676
-    discharge_tilt2: 3.549170709
+    coefficients: {a: 0.7456549225, b: 0.5849679725, c: -0.5582026539, d: 0.03548508123, e: -6.11859367, f: 8.200526298, sw: 2.141854476, sw2: -0.4205299823, s2w: 0.1365820626}
+    discharge: 0.6973755869
+    discharge_tilt: -5.193475297
+    discharge_lead: -0.5414186523
+    discharge_head: -0.01236359049
+    discharge_head_tilt: 4.106199862
+    discharge_tilt2: 3.844311352
     spin_head: 1
     slosh_frequency: 0
     slosh_damping: 0
-    lag_seconds: 0.07996010555
+    lag_seconds: 0.07797519542
     training:
-      samples: 10147
-      r2: 0.8280876758
-      v_out_rmse_m_s: 0.06828514333
-      v_out_relative_rmse: 0.1080600109
+      samples: 10144
+      r2: 0.8492379082
+      v_out_rmse_m_s: 0.06466047923
+      v_out_relative_rmse: 0.1021152689
     held_out:
-      samples: 2620
-      r2: 0.8800511992
-      v_out_rmse_m_s: 0.06686159905
-      v_out_relative_rmse: 0.1022537889
-      max_volume_error: 0.08827376217
-      mean_volume_error: 0.03768174356
-    cross_validation: {folds: 4, max_volume_error: 0.3366310394, mean_volume_error: 0.04592302098}
-    stop_test: {pours: 20, max_volume_error: 0.1057165992, max_final_volume_error: 0.02227621615, mean_final_volume_error: 0.01125259919}
-command: "pourplan identify cylinder --liquid water --runs 127 --jobs 2 --samples /work/s17/cw/samples.json --json -o /work/s17/cw/model.yaml (shards merged by: pourplan identify merge samples.json -o model_ho.yaml --json)"
-wall_seconds: 1146.532657
-note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 8.8 %, second-order 12.9 %); pours 79 rerun with another particle jitter after their simulation blew up"
+      samples: 2563
+      r2: 0.8931700634
+      v_out_rmse_m_s: 0.06346127657
+      v_out_relative_rmse: 0.09682667444
+      max_volume_error: 0.1007334322
+      mean_volume_error: 0.03867283593
+    cross_validation: {folds: 4, max_volume_error: 0.3393419794, mean_volume_error: 0.04493547948}
+    stop_test: {pours: 20, max_volume_error: 0.1181307542, max_final_volume_error: 0.02398587544, mean_final_volume_error: 0.01076033544}
+command: "pourplan identify cylinder --liquid water --runs 127 --jobs 2 --samples /work/s25/cw/samples.json --json -o /work/s25/cw/model.yaml"
+wall_seconds: 1117.976202
+note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 10.1 %, second-order 12.3 %)"
