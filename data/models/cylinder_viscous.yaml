@@ -8,73 +8,73 @@ runs_requested: 127
 held_out_runs: 25
 seed: 1
 samples: 31437
-outflow_samples: 12777
+outflow_samples: 12693
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 0.5422898041, b: 0.7133292156, c: -0.5497993161, d: 1.335845957, e: -3.910011297, f: 3.95439206}
+    coefficients: {a: 0.5929223484, b: 0.6497309924, c: -0.5423086872, d: 1.362047592, e: -3.79344951, f: 3.744433232}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10160
-      r2: 0.7369475469
-      v_out_rmse_m_s: 0.08387130452
-      v_out_relative_rmse: 0.1328893772
+      samples: 10099
+      r2: 0.759992079
+      v_out_rmse_m_s: 0.0810960229
+      v_out_relative_rmse: 0.1282934905
     held_out:
-      samples: 2617
-      r2: 0.7985212099
-      v_out_rmse_m_s: 0.08605015102
-      v_out_relative_rmse: 0.1317836079
-      max_volume_error: 0.8311749424
-      mean_volume_error: 0.2982102265
-    cross_validation: {folds: 4, max_volume_error: 0.9177296688, mean_volume_error: 0.3127091546}
-    stop_test: {pours: 20, max_volume_error: 0.757296429, max_final_volume_error: 0.05603916745, mean_final_volume_error: 0.0228846267}
+      samples: 2594
+      r2: 0.8188761195
+      v_out_rmse_m_s: 0.08208123405
+      v_out_relative_rmse: 0.1255177689
+      max_volume_error: 0.8274205961
+      mean_volume_error: 0.2903270309
+    cross_validation: {folds: 4, max_volume_error: 0.913671178, mean_volume_error: 0.3058730837}
+    stop_test: {pours: 20, max_volume_error: 0.7546569803, max_final_volume_error: 0.04622556348, mean_final_volume_error: 0.01604737416}
   discharge:
-    coefficients: {a: 0.5422898041, b: 0.7133292156, c: -0.5497993161, d: 1.335845957, e: -3.910011297, f: 3.95439206}
-    discharge: 0.4829252957
-    discharge_tilt: -0.4768497385
+    coefficients: {a: 0.5929223484, b: 0.6497309924, c: -0.5423086872, d: 1.362047592, e: -3.79344951, f: 3.744433232}
+    discharge: 0.4997255929
+    discharge_tilt: -0.5138836128
     lag_seconds: 0
     training:
-      samples: 10160
-      r2: 0.7369475469
-      v_out_rmse_m_s: 0.08387130452
-      v_out_relative_rmse: 0.1328893772
+      samples: 10099
+      r2: 0.759992079
+      v_out_rmse_m_s: 0.0810960229
+      v_out_relative_rmse: 0.1282934905
     held_out:
-      samples: 2617
-      r2: 0.7985212099
-      v_out_rmse_m_s: 0.08605015102
-      v_out_relative_rmse: 0.1317836079
-      max_volume_error: 0.3792955482
-      mean_volume_error: 0.09268629834
-    cross_validation: {folds: 4, max_volume_error: 0.5386298604, mean_volume_error: 0.09893202307}
-    stop_test: {pours: 20, max_volume_error: 0.3718088599, max_final_volume_error: 0.06937231896, mean_final_volume_error: 0.02891995328}
+      samples: 2594
+      r2: 0.8188761195
+      v_out_rmse_m_s: 0.08208123405
+      v_out_relative_rmse: 0.1255177689
+      max_volume_error: 0.3835401275
+      mean_volume_error: 0.09448638452
+    cross_validation: {folds: 4, max_volume_error: 0.5517883999, mean_volume_error: 0.09828063047}
+    stop_test: {pours: 20, max_volume_error: 0.3756635067, max_final_volume_error: 0.07176361967, mean_final_volume_error: 0.02992352275}
   lagged:
-    coefficients: {a: 0.6305239537, b: 0.8185479231, c: -0.6775512099, d: -0.3029569823, e: -5.686527325, f: 8.159074037, sw: 2.443226719, sw2: -0.7885081085, s2w: 0.1367656172}
-    discharge: 0.5258244293
-    discharge_tilt: -4.785559851
-    discharge_lead: -0.7338336762
-    discharge_head: 0.2230309548
-    discharge_head_tilt: 3.759278528
-    discharge_tilt2: 3.508432906
+    coefficients: {a: 0.6981292788, b: 0.6971224158, c: -0.6259297125, d: 0.04803113868, e: -5.92259595, f: 7.953053356, sw: 1.956771335, sw2: -0.4504365559, s2w: 0.2813356412}
+    discharge: 0.6597976952
+    discharge_tilt: -4.999477773
+    discharge_lead: -0.5600239216
+    discharge_head: 0.03501931458
+    discharge_head_tilt: 3.918866126
+    discharge_tilt2: 3.703439687
     spin_head: 1
     slosh_frequency: 0
     slosh_damping: 0
-    lag_seconds: 0.08063032332
+    lag_seconds: 0.07890049853
     training:
-      samples: 10160
-      r2: 0.8275540438
-      v_out_rmse_m_s: 0.06790765401
-      v_out_relative_rmse: 0.1075958685
+      samples: 10099
+      r2: 0.847163514
+      v_out_rmse_m_s: 0.06471430488
+      v_out_relative_rmse: 0.102377697
     held_out:
-      samples: 2617
-      r2: 0.8767325197
-      v_out_rmse_m_s: 0.06730715429
-      v_out_relative_rmse: 0.1030791873
-      max_volume_error: 0.08381660281
-      mean_volume_error: 0.03863009632
-    cross_validation: {folds: 4, max_volume_error: 0.3330074587, mean_volume_error: 0.04685956932}
-    stop_test: {pours: 20, max_volume_error: 0.1051639439, max_final_volume_error: 0.02299063518, mean_final_volume_error: 0.01171184907}
-command: "pourplan identify cylinder --liquid viscous --runs 127 --jobs 2 --samples /work/s17/cylinder_viscous/samples.json --json -o /work/s17/cylinder_viscous/model.yaml (shards merged by: pourplan identify merge samples.json -o model_ho.yaml --json)"
-wall_seconds: 1578.254664
-note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 8.4 %, second-order 13.2 %)"
+      samples: 2594
+      r2: 0.893874807
+      v_out_rmse_m_s: 0.06282974059
+      v_out_relative_rmse: 0.09607858545
+      max_volume_error: 0.09584730075
+      mean_volume_error: 0.03875700675
+    cross_validation: {folds: 4, max_volume_error: 0.3341374778, mean_volume_error: 0.04497703427}
+    stop_test: {pours: 20, max_volume_error: 0.1142320996, max_final_volume_error: 0.02239483296, mean_final_volume_error: 0.01011372431}
+command: "pourplan identify cylinder --liquid viscous --runs 127 --jobs 2 --samples /work/s25/cv/samples.json --json -o /work/s25/cv/model.yaml"
+wall_seconds: 937.3313675
+note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 9.6 %, second-order 12.4 %)"
