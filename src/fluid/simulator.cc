@@ -1462,9 +1462,10 @@ struct Simulator::Impl {
   // FLIP particles drift together where the interpolated velocity is not exactly divergence-
   // free, so the liquid they stand for would slowly shrink. Moves them apart (positions only,
   // velocities untouched): a displacement d = -grad q with div d = k (rho - 1) in each liquid
-  // cell of density rho (particles over the seeded count), through the pressure's own system
-  // (the same walls and free surface). Cells at the surface are only spread, never pulled in.
-  // Returns the CG iterations.
+  // cell of density rho (particles over the count the cell holds at the seeded density: in a
+  // cell a wall cuts, its open share of it; SimulatorOptions::cut_cell_density), through the
+  // pressure's own system (the same walls and free surface). Cells at the surface are only
+  // spread, never pulled in. Returns the CG iterations.
   int CorrectDensity() {
     const double k = options.density_correction;
     if (!(k > 0) || project_sys.size() == 0) return 0;
@@ -1485,7 +1486,8 @@ struct Simulator::Impl {
       if (options.cut_cell_density) {
         double corner[8];
         for (int q = 0; q < 8; ++q)
-          corner[q] = grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), kk + ((q >> 2) & 1))];
+          corner[q] =
+              grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), kk + ((q >> 2) & 1))];
         expected *= std::max(0.25, CubeOutside(corner));
       }
       const double rho = static_cast<double>(cell_count[c]) / expected;
