@@ -90,7 +90,18 @@ void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_
 
 }  // namespace
 
+void BuildMicPreconditioner(const PoissonSystem& a, std::vector<double>* inv_e) {
+  BuildPreconditioner(a, inv_e);
+}
+
 PcgResult SolvePcg(const PoissonSystem& a, double tolerance, int max_iterations, std::vector<double>* p) {
+  std::vector<double> inv_e;
+  if (a.size() > 0) BuildPreconditioner(a, &inv_e);
+  return SolvePcg(a, a.rhs, inv_e, tolerance, max_iterations, p);
+}
+
+PcgResult SolvePcg(const PoissonSystem& a, const std::vector<double>& rhs, const std::vector<double>& inv_e,
+                   double tolerance, int max_iterations, std::vector<double>* p) {
   const std::size_t n = static_cast<std::size_t>(a.size());
   p->assign(n, 0.0);
   PcgResult result;
@@ -98,13 +109,12 @@ PcgResult SolvePcg(const PoissonSystem& a, double tolerance, int max_iterations,
     result.converged = true;
     return result;
   }
-  std::vector<double> r = a.rhs, z(n), q(n), s(n), as(n), inv_e;
+  std::vector<double> r = rhs, z(n), q(n), s(n), as(n);
   const double norm_b = MaxAbs(r);
   if (norm_b == 0.0) {
     result.converged = true;
     return result;
   }
-  BuildPreconditioner(a, &inv_e);
   ApplyPreconditioner(a, inv_e, r, &z, &q);
   s = z;
   double rho = Dot(z, r);

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
@@ -219,6 +220,13 @@ struct Simulator::Impl {
   PoissonSystem project_sys;    // the last pressure system (CorrectDensity reuses it)
   double project_factor = 0.0;  // its gradient factor
   std::vector<double> project_solution, correction_solution;
+  // The density correction's solve (CorrectDensity), done beside the pressure's when Project
+  // could (correction_ready), and the preconditioner they share.
+  std::vector<double> correction_rhs, project_preconditioner;
+  PcgResult correction_result;
+  bool correction_ready = false;
+  static constexpr double kCorrectionTolerance = 1e-3;
+  static constexpr int kCorrectionMaxIterations = 200;
   std::vector<char> project_state;  // scratch of Project
   std::vector<std::size_t> project_unknown, project_unknown_wet;
   std::vector<double> correction[3];  // scratch of CorrectDensity: displacement on the faces
@@ -1229,7 +1237,9 @@ struct Simulator::Impl {
   // solves, so the last solve is near that problem's solution rather than exactly it.
   // Pressure is what holds a liquid to a wall here (there is no surface tension), so a film
   // over a lip or under a wall now falls away as it should.
-  PcgResult Project(double dt, int* liquid_cells, ProjectStats* stats) {
+  // with_correction: the density correction follows this projection (CorrectDensity); where
+  // the system is solved once (no separating walls), its solve runs beside the pressure's.
+  PcgResult Project(double dt, int* liquid_cells, ProjectStats* stats, bool with_correction = false) {
     const double dx = grid.dx;
     const double scale = dt / (options.density * dx * dx);
     for (std::size_t c : released_list) released_mark[c] = 0;
@@ -1332,7 +1342,25 @@ struct Simulator::Impl {
         sys.diag[r] = diag;
         sys.rhs[r] = rhs;
       });
-      result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+      if (passes == 1 && with_correction && options.density_correction > 0 && n > 0) {
+        // The density correction solves the same matrix for its own right-hand side, which
+        // reads only the cell counts and the liquid cells; one preconditioner, both solves at
+        // once (each serial, the same arithmetic as one after the other).
+        std::vector<double>& inv_e = project_preconditioner;
+        BuildMicPreconditioner(sys, &inv_e);
+        tbb::parallel_invoke(
+            [&] {
+              result = SolvePcg(sys, sys.rhs, inv_e, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+            },
+            [&] {
+              CorrectionRhs(n, &correction_rhs);
+              correction_result = SolvePcg(sys, correction_rhs, inv_e, kCorrectionTolerance,
+                                           kCorrectionMaxIterations, &correction_solution);
+              correction_ready = true;
+            });
+      } else {
+        result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+      }
       if (stats != nullptr) {
         stats->iterations += result.iterations;
         ++stats->solves;
@@ -1459,17 +1487,12 @@ struct Simulator::Impl {
     }
   }
 
-  // FLIP particles drift together where the interpolated velocity is not exactly divergence-
-  // free, so the liquid they stand for would slowly shrink. Moves them apart (positions only,
-  // velocities untouched): a displacement d = -grad q with div d = k (rho - 1) in each liquid
-  // cell of density rho (particles over the count the cell holds at the seeded density: in a
-  // cell a wall cuts, its open share of it; SimulatorOptions::cut_cell_density), through the
-  // pressure's own system (the same walls and free surface). Cells at the surface are only
-  // spread, never pulled in. Returns the CG iterations.
-  int CorrectDensity() {
+  // The density correction's right-hand side on Project's n unknowns: k (rho - 1) per liquid
+  // cell, rho its particle count over the count it holds at the seeded density (CorrectDensity).
+  void CorrectionRhs(std::size_t n, std::vector<double>* rhs_out) {
     const double k = options.density_correction;
-    if (!(k > 0) || project_sys.size() == 0) return 0;
-    PoissonSystem& sys = project_sys;
+    std::vector<double>& rhs = *rhs_out;
+    rhs.assign(n, 0.0);
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     // Each row's right-hand side is its own: the rows in parallel.
     tbb::parallel_for(std::size_t{0}, project_wet.size(), [&](std::size_t w) {
@@ -1498,9 +1521,32 @@ struct Simulator::Impl {
                   grid.liquid_phi[c - sz] >= 0 || grid.liquid_phi[c + sz] >= 0;
       }
       const double excess = std::min(0.5, rho - 1.0);
-      sys.rhs[static_cast<std::size_t>(row)] = k * (surface ? std::max(0.0, excess) : std::max(-0.5, excess));
+      rhs[static_cast<std::size_t>(row)] = k * (surface ? std::max(0.0, excess) : std::max(-0.5, excess));
     });
-    const PcgResult result = SolvePcg(sys, 1e-3, 200, &correction_solution);
+  }
+
+  // FLIP particles drift together where the interpolated velocity is not exactly divergence-
+  // free, so the liquid they stand for would slowly shrink. Moves them apart (positions only,
+  // velocities untouched): a displacement d = -grad q with div d = k (rho - 1) in each liquid
+  // cell of density rho (particles over the count the cell holds at the seeded density: in a
+  // cell a wall cuts, its open share of it; SimulatorOptions::cut_cell_density), through the
+  // pressure's own system (the same walls and free surface). Cells at the surface are only
+  // spread, never pulled in. Returns the CG iterations.
+  int CorrectDensity() {
+    const double k = options.density_correction;
+    if (!(k > 0) || project_sys.size() == 0) {
+      correction_ready = false;
+      return 0;
+    }
+    if (!correction_ready) {
+      CorrectionRhs(static_cast<std::size_t>(project_sys.size()), &correction_rhs);
+      std::vector<double>& inv_e = project_preconditioner;
+      BuildMicPreconditioner(project_sys, &inv_e);
+      correction_result = SolvePcg(project_sys, correction_rhs, inv_e, kCorrectionTolerance,
+                                   kCorrectionMaxIterations, &correction_solution);
+    }
+    correction_ready = false;
+    const PcgResult result = correction_result;
     for (int a = 0; a < 3; ++a) {
       correction[a].resize(grid.FaceCount(a), 0.0);
       ParallelForEach(FaceRange(a),
@@ -1973,7 +2019,7 @@ StepReport Simulator::Step(double max_dt) {
   report.density_ratio = m.DensityRatio();
   report.viscosity_iterations += m.ApplyViscosity(dt);
   if (m.options.pressure_predictor) m.BeginAccelRecord(dt);
-  const PcgResult pcg = m.Project(dt, &report.liquid_cells, &stats);
+  const PcgResult pcg = m.Project(dt, &report.liquid_cells, &stats, true);
   if (m.record_accel) {
     m.record_accel = false;
     m.ExtendAccel(2);
