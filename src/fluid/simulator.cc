@@ -223,6 +223,8 @@ struct Simulator::Impl {
   // The density correction's solve (CorrectDensity), done beside the pressure's when Project
   // could (correction_ready), and the preconditioner they share.
   std::vector<double> correction_rhs, project_preconditioner;
+  // Extrapolate's valid faces by z layer, per component.
+  std::vector<std::vector<std::size_t>> extrapolate_layers[3];
   PcgResult correction_result;
   bool correction_ready = false;
   static constexpr double kCorrectionTolerance = 1e-3;
@@ -1606,17 +1608,21 @@ struct Simulator::Impl {
         });
       }
       values.resize(candidates.size());
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
-        double sum = 0;
-        int count = 0;
-        neighbours(candidates[c], [&](std::size_t g) {
-          if (valid[g]) {
-            sum += face[g];
-            ++count;
-          }
-        });
-        values[c] = sum / count;
-      }
+      // Each value reads only the valid set as it was: in parallel, then written.
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidates.size(), 512),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t c = range.begin(); c != range.end(); ++c) {
+                            double sum = 0;
+                            int count = 0;
+                            neighbours(candidates[c], [&](std::size_t g) {
+                              if (valid[g]) {
+                                sum += face[g];
+                                ++count;
+                              }
+                            });
+                            values[c] = sum / count;
+                          }
+                        });
       for (std::size_t c = 0; c < candidates.size(); ++c) {
         face[candidates[c]] = values[c];
         valid[candidates[c]] = 1;
@@ -1632,12 +1638,26 @@ struct Simulator::Impl {
   void Extrapolate(int layers, bool constrain = true) {
     tbb::parallel_for(0, 3, [&](int a) {
       std::vector<char>& valid = grid.face_valid[a];
-      std::vector<std::size_t> frontier;
       const Range3 box = FaceRange(a);
-      ForEach(box, [&](int i, int j, int k) {
-        const std::size_t f = grid.FaceIndex(a, i, j, k);
-        if (valid[f]) frontier.push_back(f);
-      });
+      // The valid faces in index order, gathered by z layer in parallel.
+      std::vector<std::vector<std::size_t>>& layer = extrapolate_layers[a];
+      layer.resize(static_cast<std::size_t>(std::max(0, box.hi[2] - box.lo[2])));
+      std::vector<std::size_t> frontier;
+      if (!box.Empty()) {
+        tbb::parallel_for(box.lo[2], box.hi[2], [&](int k) {
+          std::vector<std::size_t>& mine = layer[static_cast<std::size_t>(k - box.lo[2])];
+          mine.clear();
+          for (int j = box.lo[1]; j < box.hi[1]; ++j)
+            for (int i = box.lo[0]; i < box.hi[0]; ++i) {
+              const std::size_t f = grid.FaceIndex(a, i, j, k);
+              if (valid[f]) mine.push_back(f);
+            }
+        });
+        std::size_t total = 0;
+        for (const auto& l : layer) total += l.size();
+        frontier.reserve(total);
+        for (const auto& l : layer) frontier.insert(frontier.end(), l.begin(), l.end());
+      }
       ExtrapolateField(a, layers, box, &grid.face[a], &valid, std::move(frontier), nullptr);
     });
     if (constrain) ConstrainClosedFaces();
