@@ -1475,7 +1475,7 @@ struct Simulator::Impl {
         press_accel[a][fi] = change / record_dt;
       }
     };
-    for (std::size_t c : project_wet) {
+    auto visit = [&](std::size_t c) {
       const int i = static_cast<int>(c % sy),
                 j = static_cast<int>((c / sy) % static_cast<std::size_t>(grid.ny)),
                 k = static_cast<int>(c / sz);
@@ -1486,6 +1486,16 @@ struct Simulator::Impl {
         std::size_t unused = 0;
         if (phi_at(up[0], up[1], up[2], &unused) >= 0) update(a, up[0], up[1], up[2]);
       }
+    };
+    if (record) {
+      // The recorded faces are listed in the cells' order.
+      for (std::size_t c : project_wet) visit(c);
+    } else {
+      // Every face is one cell's alone: the cells in parallel.
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, project_wet.size(), 1024),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t w = range.begin(); w != range.end(); ++w) visit(project_wet[w]);
+                        });
     }
   }
 
