@@ -59,18 +59,41 @@ void BuildPreconditioner(const PoissonSystem& a, std::vector<double>* inv_e) {
   }
 }
 
-void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_e,
-                         const std::vector<double>& r, std::vector<double>* z, std::vector<double>* q) {
+// The factor's couplings, each premultiplied by its pivot as the sweeps use them: a row's
+// lower neighbours l (-x, -y, -z) enter the forward sweep as off[l][to row] inv_e[l], its upper
+// ones (+x, +y, +z) the backward sweep as off[row][to u] inv_e[row]. The same products as the
+// sweeps took them, so the same results, with each row's numbers side by side.
+void BuildSweepCoefficients(const PoissonSystem& a, MicPreconditioner* m) {
   const int n = a.size();
+  m->lower.resize(static_cast<std::size_t>(n));
+  m->upper.resize(static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r) {
+    const auto& nb = a.nbr[static_cast<std::size_t>(r)];
+    for (int h = 0; h < 3; ++h) {
+      const int l = nb[static_cast<std::size_t>(2 * h)];
+      m->lower[static_cast<std::size_t>(r)][static_cast<std::size_t>(h)] =
+          l >= 0 ? a.off[static_cast<std::size_t>(l)][static_cast<std::size_t>(2 * h + 1)] *
+                       m->inv_e[static_cast<std::size_t>(l)]
+                 : 0.0;
+      m->upper[static_cast<std::size_t>(r)][static_cast<std::size_t>(h)] =
+          a.off[static_cast<std::size_t>(r)][static_cast<std::size_t>(2 * h + 1)] *
+          m->inv_e[static_cast<std::size_t>(r)];
+    }
+  }
+}
+
+void ApplyPreconditioner(const PoissonSystem& a, const MicPreconditioner& m, const std::vector<double>& r,
+                         std::vector<double>* z, std::vector<double>* q) {
+  const int n = a.size();
+  const std::vector<double>& inv_e = m.inv_e;
   // Solve L q = r (forward).
   for (int i = 0; i < n; ++i) {
     double t = r[static_cast<std::size_t>(i)];
     const auto& nb = a.nbr[static_cast<std::size_t>(i)];
-    for (int d = 0; d < 6; d += 2) {
-      const int l = nb[static_cast<std::size_t>(d)];
-      if (l >= 0)
-        t -= a.off[static_cast<std::size_t>(l)][static_cast<std::size_t>(d + 1)] *
-             inv_e[static_cast<std::size_t>(l)] * (*q)[static_cast<std::size_t>(l)];
+    const auto& lower = m.lower[static_cast<std::size_t>(i)];
+    for (int h = 0; h < 3; ++h) {
+      const int l = nb[static_cast<std::size_t>(2 * h)];
+      if (l >= 0) t -= lower[static_cast<std::size_t>(h)] * (*q)[static_cast<std::size_t>(l)];
     }
     (*q)[static_cast<std::size_t>(i)] = t * inv_e[static_cast<std::size_t>(i)];
   }
@@ -78,11 +101,10 @@ void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_
   for (int i = n - 1; i >= 0; --i) {
     double t = (*q)[static_cast<std::size_t>(i)];
     const auto& nb = a.nbr[static_cast<std::size_t>(i)];
-    for (int d = 1; d < 6; d += 2) {
-      const int u = nb[static_cast<std::size_t>(d)];
-      if (u >= 0)
-        t -= a.off[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)] *
-             inv_e[static_cast<std::size_t>(i)] * (*z)[static_cast<std::size_t>(u)];
+    const auto& upper = m.upper[static_cast<std::size_t>(i)];
+    for (int h = 0; h < 3; ++h) {
+      const int u = nb[static_cast<std::size_t>(2 * h + 1)];
+      if (u >= 0) t -= upper[static_cast<std::size_t>(h)] * (*z)[static_cast<std::size_t>(u)];
     }
     (*z)[static_cast<std::size_t>(i)] = t * inv_e[static_cast<std::size_t>(i)];
   }
@@ -90,17 +112,18 @@ void ApplyPreconditioner(const PoissonSystem& a, const std::vector<double>& inv_
 
 }  // namespace
 
-void BuildMicPreconditioner(const PoissonSystem& a, std::vector<double>* inv_e) {
-  BuildPreconditioner(a, inv_e);
+void BuildMicPreconditioner(const PoissonSystem& a, MicPreconditioner* m) {
+  BuildPreconditioner(a, &m->inv_e);
+  BuildSweepCoefficients(a, m);
 }
 
 PcgResult SolvePcg(const PoissonSystem& a, double tolerance, int max_iterations, std::vector<double>* p) {
-  std::vector<double> inv_e;
-  if (a.size() > 0) BuildPreconditioner(a, &inv_e);
-  return SolvePcg(a, a.rhs, inv_e, tolerance, max_iterations, p);
+  MicPreconditioner m;
+  if (a.size() > 0) BuildMicPreconditioner(a, &m);
+  return SolvePcg(a, a.rhs, m, tolerance, max_iterations, p);
 }
 
-PcgResult SolvePcg(const PoissonSystem& a, const std::vector<double>& rhs, const std::vector<double>& inv_e,
+PcgResult SolvePcg(const PoissonSystem& a, const std::vector<double>& rhs, const MicPreconditioner& pre,
                    double tolerance, int max_iterations, std::vector<double>* p) {
   const std::size_t n = static_cast<std::size_t>(a.size());
   p->assign(n, 0.0);
@@ -115,7 +138,7 @@ PcgResult SolvePcg(const PoissonSystem& a, const std::vector<double>& rhs, const
     result.converged = true;
     return result;
   }
-  ApplyPreconditioner(a, inv_e, r, &z, &q);
+  ApplyPreconditioner(a, pre, r, &z, &q);
   s = z;
   double rho = Dot(z, r);
   for (int it = 1; it <= max_iterations; ++it) {
@@ -131,7 +154,7 @@ PcgResult SolvePcg(const PoissonSystem& a, const std::vector<double>& rhs, const
       result.converged = true;
       return result;
     }
-    ApplyPreconditioner(a, inv_e, r, &z, &q);
+    ApplyPreconditioner(a, pre, r, &z, &q);
     const double rho_new = Dot(z, r);
     const double beta = rho_new / rho;
     rho = rho_new;

@@ -34,12 +34,17 @@ struct PcgResult {
 /// Solves into `p` (resized, zero start). The system must be symmetric positive (semi)definite.
 PcgResult SolvePcg(const PoissonSystem& a, double tolerance, int max_iterations, std::vector<double>* p);
 
-/// The MIC(0) preconditioner of `a` (the inverse of its factor's diagonal), for solves of the
-/// same matrix with several right-hand sides.
-void BuildMicPreconditioner(const PoissonSystem& a, std::vector<double>* inv_e);
-/// SolvePcg with the right-hand side `rhs` in place of a.rhs and the preconditioner `inv_e`
-/// of `a` (BuildMicPreconditioner): the same arithmetic, so the same result.
-PcgResult SolvePcg(const PoissonSystem& a, const std::vector<double>& rhs, const std::vector<double>& inv_e,
+/// The MIC(0) preconditioner of a system: the inverse of its factor's diagonal, and each row's
+/// couplings as the two sweeps take them.
+struct MicPreconditioner {
+  std::vector<double> inv_e;
+  std::vector<std::array<double, 3>> lower, upper;
+};
+/// The preconditioner of `a`, for solves of the same matrix with several right-hand sides.
+void BuildMicPreconditioner(const PoissonSystem& a, MicPreconditioner* m);
+/// SolvePcg with the right-hand side `rhs` in place of a.rhs and the preconditioner `m` of
+/// `a` (BuildMicPreconditioner): the same arithmetic, so the same result.
+PcgResult SolvePcg(const PoissonSystem& a, const std::vector<double>& rhs, const MicPreconditioner& m,
                    double tolerance, int max_iterations, std::vector<double>* p);
 
 }  // namespace pourplan::fluid

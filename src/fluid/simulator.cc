@@ -222,7 +222,8 @@ struct Simulator::Impl {
   std::vector<double> project_solution, correction_solution;
   // The density correction's solve (CorrectDensity), done beside the pressure's when Project
   // could (correction_ready), and the preconditioner they share.
-  std::vector<double> correction_rhs, project_preconditioner;
+  std::vector<double> correction_rhs;
+  MicPreconditioner project_preconditioner;
   // Extrapolate's valid faces by z layer, per component.
   std::vector<std::vector<std::size_t>> extrapolate_layers[3];
   PcgResult correction_result;
@@ -1348,15 +1349,15 @@ struct Simulator::Impl {
         // The density correction solves the same matrix for its own right-hand side, which
         // reads only the cell counts and the liquid cells; one preconditioner, both solves at
         // once (each serial, the same arithmetic as one after the other).
-        std::vector<double>& inv_e = project_preconditioner;
-        BuildMicPreconditioner(sys, &inv_e);
+        MicPreconditioner& pre = project_preconditioner;
+        BuildMicPreconditioner(sys, &pre);
         tbb::parallel_invoke(
             [&] {
-              result = SolvePcg(sys, sys.rhs, inv_e, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+              result = SolvePcg(sys, sys.rhs, pre, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
             },
             [&] {
               CorrectionRhs(n, &correction_rhs);
-              correction_result = SolvePcg(sys, correction_rhs, inv_e, kCorrectionTolerance,
+              correction_result = SolvePcg(sys, correction_rhs, pre, kCorrectionTolerance,
                                            kCorrectionMaxIterations, &correction_solution);
               correction_ready = true;
             });
@@ -1552,9 +1553,9 @@ struct Simulator::Impl {
     }
     if (!correction_ready) {
       CorrectionRhs(static_cast<std::size_t>(project_sys.size()), &correction_rhs);
-      std::vector<double>& inv_e = project_preconditioner;
-      BuildMicPreconditioner(project_sys, &inv_e);
-      correction_result = SolvePcg(project_sys, correction_rhs, inv_e, kCorrectionTolerance,
+      MicPreconditioner& pre = project_preconditioner;
+      BuildMicPreconditioner(project_sys, &pre);
+      correction_result = SolvePcg(project_sys, correction_rhs, pre, kCorrectionTolerance,
                                    kCorrectionMaxIterations, &correction_solution);
     }
     correction_ready = false;
