@@ -1353,7 +1353,8 @@ struct Simulator::Impl {
         BuildMicPreconditioner(sys, &pre);
         tbb::parallel_invoke(
             [&] {
-              result = SolvePcg(sys, sys.rhs, pre, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+              result =
+                  SolvePcg(sys, sys.rhs, pre, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
             },
             [&] {
               CorrectionRhs(n, &correction_rhs);
