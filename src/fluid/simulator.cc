@@ -224,12 +224,12 @@ struct Simulator::Impl {
   // could (correction_ready), and the preconditioner they share.
   std::vector<double> correction_rhs;
   MicPreconditioner project_preconditioner;
-  // Extrapolate's valid faces by z layer, per component.
-  std::vector<std::vector<std::size_t>> extrapolate_layers[3];
   PcgResult correction_result;
   bool correction_ready = false;
   static constexpr double kCorrectionTolerance = 1e-3;
   static constexpr int kCorrectionMaxIterations = 200;
+  // Extrapolate's valid faces by z layer, per component.
+  std::vector<std::vector<std::size_t>> extrapolate_layers[3];
   std::vector<char> project_state;  // scratch of Project
   std::vector<std::size_t> project_unknown, project_unknown_wet;
   std::vector<double> correction[3];  // scratch of CorrectDensity: displacement on the faces
