@@ -221,7 +221,7 @@ struct Simulator::Impl {
   double project_factor = 0.0;  // its gradient factor
   std::vector<double> project_solution, correction_solution;
   // The density correction's solve (CorrectDensity), done beside the pressure's when Project
-  // could (correction_ready), and the preconditioner they share.
+  // could (correction_ready), and the last system's preconditioner, which both use.
   std::vector<double> correction_rhs;
   MicPreconditioner project_preconditioner;
   PcgResult correction_result;
@@ -1345,25 +1345,24 @@ struct Simulator::Impl {
         sys.diag[r] = diag;
         sys.rhs[r] = rhs;
       });
+      // One preconditioner per system, kept with it: the density correction solves the last
+      // system again for its own right-hand side (CorrectDensity).
+      MicPreconditioner& pre = project_preconditioner;
+      BuildMicPreconditioner(sys, &pre);
       if (passes == 1 && with_correction && options.density_correction > 0 && n > 0) {
-        // The density correction solves the same matrix for its own right-hand side, which
-        // reads only the cell counts and the liquid cells; one preconditioner, both solves at
-        // once (each serial, the same arithmetic as one after the other).
-        MicPreconditioner& pre = project_preconditioner;
-        BuildMicPreconditioner(sys, &pre);
+        // The correction's right-hand side reads only the cell counts and the liquid cells:
+        // both solves at once (each serial, the same arithmetic as one after the other).
         tbb::parallel_invoke(
             [&] {
               result =
                   SolvePcg(sys, sys.rhs, pre, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
             },
             [&] {
-              CorrectionRhs(n, &correction_rhs);
-              correction_result = SolvePcg(sys, correction_rhs, pre, kCorrectionTolerance,
-                                           kCorrectionMaxIterations, &correction_solution);
+              SolveCorrection(sys, pre);
               correction_ready = true;
             });
       } else {
-        result = SolvePcg(sys, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
+        result = SolvePcg(sys, sys.rhs, pre, options.pcg_tolerance, options.pcg_max_iterations, &pressure);
       }
       if (stats != nullptr) {
         stats->iterations += result.iterations;
@@ -1539,6 +1538,13 @@ struct Simulator::Impl {
     });
   }
 
+  // The density correction's solve on Project's system `sys` and its preconditioner `pre`.
+  void SolveCorrection(const PoissonSystem& sys, const MicPreconditioner& pre) {
+    CorrectionRhs(static_cast<std::size_t>(sys.size()), &correction_rhs);
+    correction_result = SolvePcg(sys, correction_rhs, pre, kCorrectionTolerance, kCorrectionMaxIterations,
+                                 &correction_solution);
+  }
+
   // FLIP particles drift together where the interpolated velocity is not exactly divergence-
   // free, so the liquid they stand for would slowly shrink. Moves them apart (positions only,
   // velocities untouched): a displacement d = -grad q with div d = k (rho - 1) in each liquid
@@ -1552,13 +1558,7 @@ struct Simulator::Impl {
       correction_ready = false;
       return 0;
     }
-    if (!correction_ready) {
-      CorrectionRhs(static_cast<std::size_t>(project_sys.size()), &correction_rhs);
-      MicPreconditioner& pre = project_preconditioner;
-      BuildMicPreconditioner(project_sys, &pre);
-      correction_result = SolvePcg(project_sys, correction_rhs, pre, kCorrectionTolerance,
-                                   kCorrectionMaxIterations, &correction_solution);
-    }
+    if (!correction_ready) SolveCorrection(project_sys, project_preconditioner);
     correction_ready = false;
     const PcgResult result = correction_result;
     for (int a = 0; a < 3; ++a) {
