@@ -598,8 +598,12 @@ struct Simulator::Impl {
       bool any_hit = false;
       for (std::size_t s = 0; s < solids.size(); ++s) {
         const Solid& solid = *solids[s];
+        // The path, in the solid's frame from where its motion carries the start to the end,
+        // keeps within its length and the wall's travel of the end: an end beyond the solid's
+        // bounding sphere by more than that needs no march. (Against the end alone, a path
+        // longer than two cells could cross a wall unseen.)
         const double reach = (end - centres[s]).norm() - radii[s];
-        if (reach > 2 * grid.dx) continue;
+        if (reach > travel + 2 * max_wall_speed * dt + 2 * grid.dx) continue;
         if (far_from_fixed && solid.IsStatic()) continue;
         // Where the particle's start point is carried by the solid's motion: in the solid's
         // frame the particle moves from there to `end`.
@@ -611,11 +615,29 @@ struct Simulator::Impl {
         if (hit) {
           any_hit = true;
           const Eigen::Vector3d intended = end;
-          // Slide: keep the part of the rest of the path along the wall, if that stays out.
-          const Eigen::Vector3d n = SurfaceNormal(solid, last, t1);
-          Eigen::Vector3d rest = end - last;
-          rest -= rest.dot(n) * n;
-          end = solid.Distance(last + rest, t1) >= 0.0 ? Eigen::Vector3d(last + rest) : last;
+          // Slide: keep the part of the rest of the path along the wall, if that stays out. On
+          // the inside of a concave wall the slid point lies in the wall: the particle stays
+          // where it hit. Where the slid point is out but the slide's own path meets the solid
+          // (a floor sliding into a wall thinner than the path, the edge of a rim), the slide
+          // goes on from there along that surface, at most kSlides times: an end tested alone
+          // let particles slide along a cup's floor and out through its wall.
+          constexpr int kSlides = 3;
+          Eigen::Vector3d at = last, rest = end - last;
+          end = last;
+          for (int slide = 0; slide < kSlides; ++slide) {
+            const Eigen::Vector3d n = SurfaceNormal(solid, at, t1);
+            rest -= rest.dot(n) * n;
+            const Eigen::Vector3d slid = at + rest;
+            if (solid.Distance(slid, t1) < 0.0) break;
+            Eigen::Vector3d reached;
+            if (!MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, at, slid, step,
+                           &reached)) {
+              end = slid;
+              break;
+            }
+            end = at = reached;
+            rest = slid - reached;
+          }
           // The particle's own (FLIP) velocity could keep gathering what the wall stops;
           // restart it from the grid velocity that moved it, without its part into the wall.
           // One that barely moved is caught (in a corner, where sliding along one wall runs

@@ -531,6 +531,47 @@ TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsO
   }
 }
 
+// A particle that hits a cup's floor slides along it; a wall thinner than what is left of its
+// path must stop the slide, not let it out on the far side, and a path longer than two cells
+// must be tested against the wall whatever its end. The benchmark's tilt (0 -> 120 deg about
+// the lip in 3 s, 300 ml) of a cylinder with walls 0.3 cells thick, its first 2 s at dx 5 mm:
+// before, 3 particles left through the wall at CFL 1 and 20 at CFL 5 (and at dx 2.5 mm, CFL 3,
+// 19 through the bench cup's 3 mm wall: docs/fluid.md, step 1).
+TEST(SimulatorTest, ParticlesSlidingAlongTheFloorOfATiltedCupStayInsideItsThinWall) {
+  const geometry::Container c(geometry::ContainerSpec{"thin", {{0.04, 0.0}, {0.04, 0.12}}, 0.0015, 0.004});
+  for (double cfl : {1.0, 5.0}) {
+    const double dx = 0.005;
+    const TiltMotion motion = MakeTiltMotion(c, DegToRad(120.0), 3.0, TiltPivot::kLip, dx);
+    auto cup = std::make_shared<ContainerSolid>("cup", c, motion.trajectory);
+    SimulatorOptions o;
+    o.dx = dx;
+    o.cfl = cfl;
+    Simulator sim(o, motion.domain, cup, nullptr, {});
+    sim.FillSource(300e-6);
+    std::vector<char> inside(sim.positions().size());
+    for (std::size_t p = 0; p < inside.size(); ++p)
+      inside[p] = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
+    int through_wall = 0, left = 0;
+    while (sim.time() < 2.0 - 1e-9) {
+      const StepReport r = sim.Step(2.0 - sim.time());
+      ASSERT_TRUE(r.failure.empty()) << r.failure;
+      EXPECT_EQ(r.counts.in_solid, 0) << "CFL " << cfl << " at " << sim.time() << " s";
+      const Eigen::Isometry3d to_local = motion.trajectory.Pose(sim.time()).inverse();
+      for (std::size_t p = 0; p < inside.size(); ++p) {
+        const bool now = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
+        if (inside[p] && !now) {
+          ++left;
+          if ((to_local * sim.positions()[p]).z() < c.height() - 2 * dx) ++through_wall;
+        }
+        inside[p] = now;
+      }
+    }
+    std::printf("CFL %.0f: %d particles left the cup, %d of them through its wall\n", cfl, left, through_wall);
+    EXPECT_EQ(through_wall, 0) << "CFL " << cfl << ", of " << left << " that left";
+    EXPECT_GT(left, 100) << "CFL " << cfl << ": the tilt should have started the pour";
+  }
+}
+
 // A column of liquid standing in the middle of a wide dish, released at t = 0.
 struct Slump {
   double spread = 0.0;             // farthest particle from the axis after `seconds`
