@@ -566,7 +566,8 @@ TEST(SimulatorTest, ParticlesSlidingAlongTheFloorOfATiltedCupStayInsideItsThinWa
         inside[p] = now;
       }
     }
-    std::printf("CFL %.0f: %d particles left the cup, %d of them through its wall\n", cfl, left, through_wall);
+    std::printf("CFL %.0f: %d particles left the cup, %d of them through its wall\n", cfl, left,
+                through_wall);
     EXPECT_EQ(through_wall, 0) << "CFL " << cfl << ", of " << left << " that left";
     EXPECT_GT(left, 100) << "CFL " << cfl << ": the tilt should have started the pour";
   }
