@@ -479,6 +479,36 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
   }
 }
 
+// Counts, step by step, the particles that leave the cup's interior B, and those of them that
+// leave it more than two cells below its opening: through a wall.
+class CupExits {
+ public:
+  CupExits(const Simulator& sim, const ContainerSolid& cup, double dx) : cup_(cup), dx_(dx) {
+    inside_.resize(sim.positions().size());
+    for (std::size_t p = 0; p < inside_.size(); ++p)
+      inside_[p] = cup_.InsideBoundingVolume(sim.positions()[p], sim.time());
+  }
+  void Update(const Simulator& sim) {
+    const Eigen::Isometry3d to_local = cup_.motion().Pose(sim.time()).inverse();
+    for (std::size_t p = 0; p < inside_.size(); ++p) {
+      const bool now = cup_.InsideBoundingVolume(sim.positions()[p], sim.time());
+      if (inside_[p] && !now) {
+        ++left_;
+        if ((to_local * sim.positions()[p]).z() < cup_.container().height() - 2 * dx_) ++through_wall_;
+      }
+      inside_[p] = now;
+    }
+  }
+  int left() const { return left_; }
+  int through_wall() const { return through_wall_; }
+
+ private:
+  const ContainerSolid& cup_;
+  double dx_;
+  std::vector<char> inside_;
+  int left_ = 0, through_wall_ = 0;
+};
+
 TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsOpening) {
   // A 90 % full cup turned upside down in half a second about its centre, for walls from
   // 0.8 to 3 cells thick: every particle is accounted for at every step, none is
@@ -505,29 +535,18 @@ TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsO
     Simulator sim(o, BoxAround(0.09, -0.05, 0.18), cup, nullptr, {});
     sim.FillSource(0.9 * cup->container().bounding_volume());
     const int total = sim.Count().total;
-    std::vector<char> inside(sim.positions().size());
-    for (std::size_t p = 0; p < inside.size(); ++p)
-      inside[p] = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
-    int worst_in_solid = 0, through_wall = 0, left = 0;
+    CupExits exits(sim, *cup, o.dx);
+    int worst_in_solid = 0;
     while (sim.time() < 0.5) {
       const StepReport r = sim.Step(1.0 / 60);
       const auto& c = r.counts;
       ASSERT_EQ(c.in_source + c.in_target + c.spilled + c.in_flight, total);
       worst_in_solid = std::max(worst_in_solid, c.in_solid);
-      const Eigen::Isometry3d to_local = cup->motion().Pose(sim.time()).inverse();
-      for (std::size_t p = 0; p < inside.size(); ++p) {
-        const bool now = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
-        if (inside[p] && !now) {
-          ++left;
-          const Eigen::Vector3d q = to_local * sim.positions()[p];
-          if (q.z() < 0.12 - 2 * o.dx) ++through_wall;
-        }
-        inside[p] = now;
-      }
+      exits.Update(sim);
     }
     EXPECT_EQ(worst_in_solid, 0) << "wall " << wall;
-    EXPECT_EQ(through_wall, 0) << "wall " << wall << ", of " << left << " that left";
-    EXPECT_GT(left, total / 4) << "wall " << wall;
+    EXPECT_EQ(exits.through_wall(), 0) << "wall " << wall << ", of " << exits.left() << " that left";
+    EXPECT_GT(exits.left(), total / 4) << "wall " << wall;
   }
 }
 
@@ -548,28 +567,17 @@ TEST(SimulatorTest, ParticlesSlidingAlongTheFloorOfATiltedCupStayInsideItsThinWa
     o.cfl = cfl;
     Simulator sim(o, motion.domain, cup, nullptr, {});
     sim.FillSource(300e-6);
-    std::vector<char> inside(sim.positions().size());
-    for (std::size_t p = 0; p < inside.size(); ++p)
-      inside[p] = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
-    int through_wall = 0, left = 0;
+    CupExits exits(sim, *cup, dx);
     while (sim.time() < 2.0 - 1e-9) {
       const StepReport r = sim.Step(2.0 - sim.time());
       ASSERT_TRUE(r.failure.empty()) << r.failure;
       EXPECT_EQ(r.counts.in_solid, 0) << "CFL " << cfl << " at " << sim.time() << " s";
-      const Eigen::Isometry3d to_local = motion.trajectory.Pose(sim.time()).inverse();
-      for (std::size_t p = 0; p < inside.size(); ++p) {
-        const bool now = cup->InsideBoundingVolume(sim.positions()[p], sim.time());
-        if (inside[p] && !now) {
-          ++left;
-          if ((to_local * sim.positions()[p]).z() < c.height() - 2 * dx) ++through_wall;
-        }
-        inside[p] = now;
-      }
+      exits.Update(sim);
     }
-    std::printf("CFL %.0f: %d particles left the cup, %d of them through its wall\n", cfl, left,
-                through_wall);
-    EXPECT_EQ(through_wall, 0) << "CFL " << cfl << ", of " << left << " that left";
-    EXPECT_GT(left, 100) << "CFL " << cfl << ": the tilt should have started the pour";
+    std::printf("CFL %.0f: %d particles left the cup, %d of them through its wall\n", cfl, exits.left(),
+                exits.through_wall());
+    EXPECT_EQ(exits.through_wall(), 0) << "CFL " << cfl << ", of " << exits.left() << " that left";
+    EXPECT_GT(exits.left(), 100) << "CFL " << cfl << ": the tilt should have started the pour";
   }
 }
 
