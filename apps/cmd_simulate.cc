@@ -204,6 +204,7 @@ struct TiltArgs {
   std::string walls = "hold";
   double wall_friction = 0.0;
   double cfl = 1.0;
+  double cfl_outliers = 0.0;
   Outputs out;
 };
 
@@ -231,6 +232,7 @@ int RunTilt(const TiltArgs& a) {
   options.separating_walls = ParseWalls(a.walls);
   options.wall_friction = CheckWallFriction(a.wall_friction);
   options.cfl = CheckCfl(a.cfl);
+  options.cfl_outliers = CheckCflOutliers(a.cfl_outliers);
   NamingDx("--dx", a.dx, [&] { options.Validate(); });
 
   const fluid::TiltMotion motion =
@@ -267,6 +269,7 @@ struct SceneArgs {
   std::string walls = "hold";
   double wall_friction = 0.0;
   double cfl = 1.0;
+  double cfl_outliers = 0.0;
   Outputs out;
 };
 
@@ -295,6 +298,7 @@ int RunScene(const SceneArgs& a) {
   options.separating_walls = ParseWalls(a.walls);
   options.wall_friction = CheckWallFriction(a.wall_friction);
   options.cfl = CheckCfl(a.cfl);
+  options.cfl_outliers = CheckCflOutliers(a.cfl_outliers);
   const std::string dx_origin = a.dx_option != nullptr && a.dx_option->count() > 0
                                     ? std::string("--dx")
                                     : a.scene + ": validation.dx_m";
@@ -355,6 +359,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   tilt->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
   tilt->add_option("--wall-friction", args->wall_friction, kWallFrictionHelp)->capture_default_str();
   tilt->add_option("--cfl", args->cfl, kCflHelp)->capture_default_str();
+  tilt->add_option("--cfl-outliers", args->cfl_outliers, kCflOutliersHelp)->capture_default_str();
   AddOutputs(tilt, &args->out);
   tilt->callback([action, args] { *action = [args] { return RunTilt(*args); }; });
 
@@ -373,6 +378,7 @@ void RegisterSimulate(CLI::App& app, Action* action) {
   scene->add_option("--walls", sargs->walls, kWallsHelp)->capture_default_str();
   scene->add_option("--wall-friction", sargs->wall_friction, kWallFrictionHelp)->capture_default_str();
   scene->add_option("--cfl", sargs->cfl, kCflHelp)->capture_default_str();
+  scene->add_option("--cfl-outliers", sargs->cfl_outliers, kCflOutliersHelp)->capture_default_str();
   AddOutputs(scene, &sargs->out);
   scene->callback([action, sargs] { *action = [sargs] { return RunScene(*sargs); }; });
 }

@@ -33,6 +33,7 @@ struct ValidateArgs {
   double min_quality = 0.0;
   double wall_friction = 0.0;
   double cfl = 1.0;
+  double cfl_outliers = 0.0;
   bool json = false;
   // Whether the user gave the option (NaN given on the command line is refused, not a default).
   bool dx_given = false, settle_given = false, max_settle_given = false;
@@ -51,6 +52,7 @@ int RunValidate(const ValidateArgs& a) {
     throw InputError("--min-quality: expected a share in [0, 1], found " + FormatNumber(a.min_quality));
   CheckWallFriction(a.wall_friction);
   CheckCfl(a.cfl);
+  CheckCflOutliers(a.cfl_outliers);
   const scene::Scene sc = scene::LoadSceneFile(a.scene);
   const scene::LoadedPlan plan = scene::LoadPlanFile(a.plan);
   scene::CheckPlanMatchesScene(sc, plan, a.plan);
@@ -70,6 +72,7 @@ int RunValidate(const ValidateArgs& a) {
   o.separating_walls = ParseWalls(a.walls);
   o.wall_friction = a.wall_friction;
   o.cfl = a.cfl;
+  o.cfl_outliers = a.cfl_outliers;
   o.frames_dir = a.frames_dir;
   if (!a.frames_dir.empty()) o.view_frames_file = fs::path(a.frames_dir) / scene::kParticleFramesFileName;
   o.fps = a.fps;
@@ -158,6 +161,7 @@ void RegisterValidate(CLI::App& app, Action* action) {
   cmd->add_option("--walls", args->walls, kWallsHelp)->capture_default_str();
   cmd->add_option("--wall-friction", args->wall_friction, kWallFrictionHelp)->capture_default_str();
   cmd->add_option("--cfl", args->cfl, kCflHelp)->capture_default_str();
+  cmd->add_option("--cfl-outliers", args->cfl_outliers, kCflOutliersHelp)->capture_default_str();
   cmd->add_option("--min-quality", args->min_quality,
                   "Exit with 1 when the share landed in the target is below this [0, 1]")
       ->capture_default_str();

@@ -33,6 +33,13 @@ double CheckCfl(double value) {
   return value;
 }
 
+double CheckCflOutliers(double value) {
+  if (!(value >= 0 && value <= fluid::kMaxCflOutliers))
+    throw InputError("--cfl-outliers: expected a share in [0, " + FormatNumber(fluid::kMaxCflOutliers) +
+                     "], found " + FormatNumber(value));
+  return value;
+}
+
 void ValidateValidationOptions(const scene::ValidationOptions& options) {
   try {
     options.Validate();
@@ -45,6 +52,7 @@ void ValidateValidationOptions(const scene::ValidationOptions& options) {
                                         {"validation: view_fps", "--view-fps"},
                                         {"validation: view_particles", "--view-particles"},
                                         {"validation: wall_friction", "--wall-friction"},
+                                        {"validation: cfl_outliers", "--cfl-outliers"},
                                         {"validation: cfl", "--cfl"}})
       if (m.rfind(field, 0) == 0) m = option + m.substr(field.size());
     throw InputError(m);

@@ -31,6 +31,13 @@ inline constexpr const char* kCflHelp =
     "Step: the most cells a particle or wall moves in one, in (0, 5]; 3 takes about a third of the steps "
     "(docs/fluid.md, the step)";
 
+/// --cfl-outliers: the share of the fastest particles the step does not follow, in [0, 0.01]
+/// (SimulatorOptions::cfl_outliers); InputError naming the option otherwise.
+double CheckCflOutliers(double value);
+inline constexpr const char* kCflOutliersHelp =
+    "Step: the share of the fastest particles it does not follow, in [0, 0.01]; they move in sub-steps "
+    "(0.001 sets a few flung drops aside: docs/fluid.md, the step)";
+
 /// options.Validate(), with errors naming the command-line option (--dx, --settle-seconds,
 /// --max-settle-seconds, --fps) instead of the library's field.
 void ValidateValidationOptions(const scene::ValidationOptions& options);

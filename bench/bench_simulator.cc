@@ -24,6 +24,7 @@ void BM_CylinderPour(benchmark::State& state) {
   const bool reflection = state.range(2) == 1, predictor = state.range(2) == 2,
              legacy_blend = state.range(2) == 3;
   const unsigned seed = static_cast<unsigned>(state.range(3));
+  const double outliers = static_cast<double>(state.range(4)) * 1e-4;
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
   const geometry::Container bowl = scene::LoadContainerArgument("bowl");
   for (auto _ : state) {
@@ -43,6 +44,7 @@ void BM_CylinderPour(benchmark::State& state) {
     o.pressure_predictor = predictor;
     o.flip_blend_per_step = legacy_blend;
     o.seed = seed;
+    o.cfl_outliers = outliers;
     fluid::Simulator sim(o, domain, std::make_shared<fluid::ContainerSolid>("cup", c, motion.trajectory),
                          target, {});
     const double seeded = sim.FillSource(300e-6);
@@ -67,6 +69,7 @@ void BM_CylinderPour(benchmark::State& state) {
     state.counters["pressure_predictor"] = predictor;
     state.counters["legacy_blend"] = legacy_blend;
     state.counters["seed"] = seed;
+    state.counters["cfl_outliers"] = outliers;
     state.counters["steps"] = steps;
     state.counters["particles"] = r.counts.total;
     state.counters["seeded_ml"] = seeded * 1e6;
@@ -87,25 +90,31 @@ void BM_CylinderPour(benchmark::State& state) {
 }
 // dx in units of 0.1 mm (5, 4 and 2.5 mm; the last takes minutes), the CFL number in
 // tenths, the step (0 plain, 1 advection-reflection, 2 the pressure predictor, 3 plain with
-// the legacy FLIP blend, the same share per step whatever its length) and the particles'
-// jitter seed: the default (CFL 1, plain steps), then CFL 3 with plain, reflected, predicted
-// and legacy-blend steps at 5 and 2.5 mm (levers measured, not the default: docs/fluid.md),
-// and the plain CFL 3 row at 2.5 mm with two more seeds (one seed moves a 2.5 mm run by
-// about a point).
+// the legacy FLIP blend, the same share per step whatever its length), the particles'
+// jitter seed and the share of the fastest particles the step does not follow in units of
+// 1e-4 (SimulatorOptions::cfl_outliers): the default (CFL 1, plain steps), the plain steps
+// with the fastest 0.1 % set aside at CFL 1 and 3, then CFL 3 with plain, reflected,
+// predicted and legacy-blend steps at 5 and 2.5 mm (levers measured, not the default:
+// docs/fluid.md), and the plain CFL 3 row at 2.5 mm with two more seeds (one seed moves a
+// 2.5 mm run by about a point).
 BENCHMARK(BM_CylinderPour)
-    ->Args({50, 10, 0, 1})
-    ->Args({40, 10, 0, 1})
-    ->Args({25, 10, 0, 1})
-    ->Args({50, 30, 0, 1})
-    ->Args({25, 30, 0, 1})
-    ->Args({25, 30, 0, 2})
-    ->Args({25, 30, 0, 3})
-    ->Args({50, 30, 3, 1})
-    ->Args({25, 30, 3, 1})
-    ->Args({50, 30, 1, 1})
-    ->Args({25, 30, 1, 1})
-    ->Args({50, 30, 2, 1})
-    ->Args({25, 30, 2, 1})
+    ->Args({50, 10, 0, 1, 0})
+    ->Args({40, 10, 0, 1, 0})
+    ->Args({25, 10, 0, 1, 0})
+    ->Args({50, 10, 0, 1, 10})
+    ->Args({50, 30, 0, 1, 10})
+    ->Args({25, 10, 0, 1, 10})
+    ->Args({25, 30, 0, 1, 10})
+    ->Args({50, 30, 0, 1, 0})
+    ->Args({25, 30, 0, 1, 0})
+    ->Args({25, 30, 0, 2, 0})
+    ->Args({25, 30, 0, 3, 0})
+    ->Args({50, 30, 3, 1, 0})
+    ->Args({25, 30, 3, 1, 0})
+    ->Args({50, 30, 1, 1, 0})
+    ->Args({25, 30, 1, 1, 0})
+    ->Args({50, 30, 2, 1, 0})
+    ->Args({25, 30, 2, 1, 0})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -149,6 +149,22 @@ struct MacGrid {
   Eigen::Vector3d Velocity(const Eigen::Vector3d& x) const {
     return {Interpolate(face[0], 0, x), Interpolate(face[1], 1, x), Interpolate(face[2], 2, x)};
   }
+  // Whether Velocity(x) reads only valid faces (liquid or extrapolated ones; face_valid).
+  bool VelocityValid(const Eigen::Vector3d& x) const {
+    for (int a = 0; a < 3; ++a) {
+      int i0[3];
+      double fr[3];
+      bool flat[3];
+      FaceStencil(a, x, i0, fr, flat);
+      for (int dk = 0; dk < 2; ++dk)
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const double w = (di ? fr[0] : 1 - fr[0]) * (dj ? fr[1] : 1 - fr[1]) * (dk ? fr[2] : 1 - fr[2]);
+            if (w != 0.0 && !face_valid[a][FaceIndex(a, i0[0] + di, i0[1] + dj, i0[2] + dk)]) return false;
+          }
+    }
+    return true;
+  }
 };
 
 }  // namespace pourplan::fluid

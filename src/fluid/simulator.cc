@@ -87,6 +87,16 @@ double CubeOutside(const double (&corner)[8]) {
   return static_cast<double>(outside) / (kN * kN * kN);
 }
 
+// A particle's path through a step: its points and their times, `chords` chords (one, or the
+// sub-steps of an outlier, SimulatorOptions::cfl_outliers), each chord's velocity.
+struct SubPath {
+  static constexpr int kMost = 8;
+  int chords = 1;
+  Eigen::Vector3d point[kMost + 1];
+  double time[kMost + 1];
+  Eigen::Vector3d velocity[kMost];
+};
+
 // How far along from a (inside, phi < 0) to b the surface lies, for the ghost-fluid boundary.
 double FractionInside(double a, double b) {
   if (a < 0 && b < 0) return 1.0;
@@ -137,6 +147,8 @@ void SimulatorOptions::Validate() const {
   if (!(dx > 0) || !std::isfinite(dx)) fail("dx", "a cell size > 0 m", dx);
   if (!(cfl > 0 && cfl <= 5)) fail("cfl", "a number in (0, 5]", cfl);
   if (!(max_dt > 0)) fail("max_dt", "a time > 0 s", max_dt);
+  if (!(cfl_outliers >= 0 && cfl_outliers <= kMaxCflOutliers))
+    fail("cfl_outliers", "a share in [0, " + FormatNumber(kMaxCflOutliers) + "]", cfl_outliers);
   if (!(flip_ratio >= 0 && flip_ratio <= 1)) fail("flip_ratio", "a number in [0, 1]", flip_ratio);
   if (particles_per_cell < 1 || particles_per_cell > 64)
     fail("particles_per_cell", "1 to 64", particles_per_cell);
@@ -233,6 +245,7 @@ struct Simulator::Impl {
   std::vector<char> project_state;  // scratch of Project
   std::vector<std::size_t> project_unknown, project_unknown_wet;
   std::vector<double> correction[3];  // scratch of CorrectDensity: displacement on the faces
+  std::vector<double> speed_scratch;  // StepSpeed's squared speeds
   int seeded_per_cell = 8;
   // Pressure predictor (SimulatorOptions::pressure_predictor): the acceleration the last
   // projection gave each face between two liquid cells [m/s^2], and the faces it was given on.
@@ -570,17 +583,46 @@ struct Simulator::Impl {
     std::vector<Eigen::Vector3d> centres(solids.size());
     std::vector<double> radii(solids.size());
     for (std::size_t s = 0; s < solids.size(); ++s) solids[s]->Bounds(t1, &centres[s], &radii[s]);
+    const bool sub_step = options.cfl_outliers > 0;
+    const double sub_length = options.cfl * grid.dx;
     tbb::parallel_for(std::size_t{0}, x.size(), [&](std::size_t p) {
       if (!alive[p]) return;
       const Eigen::Vector3d start = x[p];
       const Eigen::Vector3d mid = start + 0.5 * dt * (grid_v_ready ? grid_v[p] : grid.Velocity(start));
       Eigen::Vector3d end = start + dt * grid.Velocity(mid);
+      // The path: one chord, or for a particle faster than the step follows (an outlier,
+      // SimulatorOptions::cfl_outliers) sub-steps of at most cfl cells, each a midpoint step
+      // through the field, or a straight line on from the last velocity where the field is
+      // not valid (beyond the extrapolated band around the liquid).
+      SubPath path;
+      path.point[0] = start;
+      path.point[1] = end;
+      path.time[0] = t0;
+      path.time[1] = t1;
+      double travel = (end - start).norm();
+      if (sub_step && travel > sub_length) {
+        const int n = std::min(SubPath::kMost, static_cast<int>(std::ceil(travel / sub_length)));
+        const double h = dt / n;
+        Eigen::Vector3d y = start, last_v = grid_v_ready ? grid_v[p] : v[p];
+        travel = 0.0;
+        for (int k = 0; k < n; ++k) {
+          const Eigen::Vector3d v1 = k == 0 ? last_v : grid.VelocityValid(y) ? grid.Velocity(y) : last_v;
+          const Eigen::Vector3d ym = y + 0.5 * h * v1;
+          last_v = path.velocity[k] = grid.VelocityValid(ym) ? grid.Velocity(ym) : v1;
+          const Eigen::Vector3d next = y + h * last_v;
+          travel += (next - y).norm();
+          y = next;
+          path.point[k + 1] = y;
+          path.time[k + 1] = k + 1 == n ? t1 : t0 + (k + 1) * h;
+        }
+        path.chords = n;
+        end = y;
+      }
       // The node distances bound how near the path comes to a solid (the trilinear value is
       // within 0.87 dx of a lower bound): the fixed solids', and all of them while those are
       // for this step's start. Seen from a moving solid the particle starts where Carry puts
       // it, at most the fastest wall's travel from `start` (twice the sampled fastest, for
-      // what the samples miss).
-      const double travel = (end - start).norm();
+      // what the samples miss). `travel` is the path's length.
       const bool nodes_now = static_done && solids_time == t0;
       if (nodes_now && InterpolateNodes(grid.node_solid_phi, start) - grid.dx >
                            travel + 2 * max_wall_speed * dt + grid.dx) {
@@ -606,12 +648,21 @@ struct Simulator::Impl {
         if (reach > travel + 2 * max_wall_speed * dt + 2 * grid.dx) continue;
         if (far_from_fixed && solid.IsStatic()) continue;
         // Where the particle's start point is carried by the solid's motion: in the solid's
-        // frame the particle moves from there to `end`.
+        // frame the particle moves from there to `end` (through the sub-steps' points, each
+        // carried from its own time).
         const Eigen::Vector3d from = solid.Carry(start, t0, t1);
         const double step = std::max(1e-6, std::min(0.25 * solid.Thinnest(), 0.25 * grid.dx));
-        Eigen::Vector3d last;
-        const bool hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, from, end,
-                                   step, &last);
+        Eigen::Vector3d last, chord_end = end;
+        bool hit = false;
+        int hit_chord = 0;
+        Eigen::Vector3d chord_from = from;
+        for (int k = 0; k < path.chords && !hit; ++k) {
+          chord_end = k + 1 == path.chords ? end : solid.Carry(path.point[k + 1], path.time[k + 1], t1);
+          hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, chord_from, chord_end,
+                          step, &last);
+          hit_chord = k;
+          chord_from = chord_end;
+        }
         if (hit) {
           any_hit = true;
           const Eigen::Vector3d intended = end;
@@ -622,7 +673,7 @@ struct Simulator::Impl {
           // goes on from there along that surface, at most kSlides times: an end tested alone
           // let particles slide along a cup's floor and out through its wall.
           constexpr int kSlides = 3;
-          Eigen::Vector3d at = last, rest = end - last;
+          Eigen::Vector3d at = last, rest = chord_end - last;
           end = last;
           for (int slide = 0; slide < kSlides; ++slide) {
             const Eigen::Vector3d n = SurfaceNormal(solid, at, t1);
@@ -647,9 +698,13 @@ struct Simulator::Impl {
           if ((end - from).norm() < 0.1 * meant) {
             v[p] = solid.Velocity(end, t1);
           } else {
-            v[p] = grid.Velocity(mid);
+            v[p] = path.chords == 1 ? grid.Velocity(mid) : path.velocity[hit_chord];
             RemoveInflow(solid, end, t1, &v[p]);
           }
+          // The path ends on the chord that met the solid, where the slide ended.
+          path.chords = hit_chord + 1;
+          path.point[path.chords] = end;
+          path.time[path.chords] = t1;
           // APIC's affine part described the field the particle left; a wall has just changed
           // its velocity, so it starts again from none (kept, it fed back through the walls'
           // faces and flung the last particles of an emptying cup out at 10 m/s).
@@ -1870,6 +1925,22 @@ struct Simulator::Impl {
         [](double a, double b) { return std::max(a, b); }));
   }
 
+  // The speed the step follows: the fastest live particle's once the fastest
+  // options.cfl_outliers share of them is set aside (all of them for a share of 0).
+  double StepSpeed(double max_speed) {
+    if (!(options.cfl_outliers > 0)) return max_speed;
+    speed_scratch.clear();
+    for (std::size_t p = 0; p < v.size(); ++p)
+      if (alive[p]) speed_scratch.push_back(v[p].squaredNorm());
+    const std::size_t skip =
+        static_cast<std::size_t>(options.cfl_outliers * static_cast<double>(speed_scratch.size()));
+    if (skip == 0) return max_speed;
+    // The (skip + 1)-th fastest: nth_element is deterministic for the same input.
+    const auto at = speed_scratch.begin() + static_cast<std::ptrdiff_t>(skip);
+    std::nth_element(speed_scratch.begin(), at, speed_scratch.end(), std::greater<double>());
+    return std::sqrt(*at);
+  }
+
   double MaxWallSpeed(double t) const {
     double m = 0.0;
     for (const auto& s : solids) {
@@ -2020,12 +2091,15 @@ StepReport Simulator::Step(double max_dt) {
     report.counts = Count();
     return report;
   }
-  const double speed = particle_speed + m.MaxWallSpeed(m.time);
+  const double wall_speed = m.MaxWallSpeed(m.time);
+  const double speed = m.StepSpeed(particle_speed) + wall_speed;
   // The step as the options make it, then cut by the caller's max_dt; the first in the FLIP
   // blend's units (SimulatorOptions::flip_ratio), exactly 1 with the defaults (CFL 1,
-  // kDefaultMaxDt), so that a frame end does not change the damping.
-  const double uncut =
-      speed > 0 ? std::min(m.options.max_dt, m.options.cfl * m.grid.dx / speed) : m.options.max_dt;
+  // kDefaultMaxDt), so that a frame end does not change the damping. The outliers the step
+  // does not follow move at most twice cfl cells.
+  double uncut = speed > 0 ? std::min(m.options.max_dt, m.options.cfl * m.grid.dx / speed) : m.options.max_dt;
+  if (m.options.cfl_outliers > 0 && particle_speed + wall_speed > 0)
+    uncut = std::min(uncut, 2 * m.options.cfl * m.grid.dx / (particle_speed + wall_speed));
   const double dt = std::max(std::min(max_dt, uncut), 1e-6);
   m.blend_steps = uncut / (speed > 0 ? std::min(kDefaultMaxDt, m.grid.dx / speed) : kDefaultMaxDt);
   using Clock = std::chrono::steady_clock;

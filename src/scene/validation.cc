@@ -119,6 +119,8 @@ void ValidationOptions::Validate() const {
   if (!(wall_friction >= 0 && wall_friction <= 1))
     BadOption("wall_friction", "a skin-friction coefficient in [0, 1]", wall_friction);
   if (!(cfl > 0 && cfl <= 5)) BadOption("cfl", "a number of cells in (0, 5]", cfl);
+  if (!(cfl_outliers >= 0 && cfl_outliers <= fluid::kMaxCflOutliers))
+    BadOption("cfl_outliers", "a share in [0, " + FormatNumber(fluid::kMaxCflOutliers) + "]", cfl_outliers);
 }
 
 void CheckPlanMatchesScene(const Scene& scene, const LoadedPlan& plan, const std::string& plan_file) {
@@ -193,6 +195,7 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   sim_options.separating_walls = options.separating_walls;
   sim_options.wall_friction = options.wall_friction;
   sim_options.cfl = options.cfl;
+  sim_options.cfl_outliers = options.cfl_outliers;
   sim_options.Validate();
   const FluidWorld world = BuildFluidWorld(scene, motion, options.dx_m);
   // A dx too fine for the scene's box is found only here: the error names where dx came from.
@@ -212,6 +215,7 @@ ValidationReport ValidatePlan(const Scene& scene, const LoadedPlan& plan, const 
   r.walls = options.separating_walls ? "separate" : "hold";
   r.wall_friction = options.wall_friction;
   r.cfl = options.cfl;
+  r.cfl_outliers = options.cfl_outliers;
   r.fill_m3 = scene.source.fill_volume_m3;
   r.seeded_volume_m3 = sim.FillSource(scene.source.fill_volume_m3);
   r.motion_seconds = motion.end_time();
@@ -424,6 +428,7 @@ Json ValidationToJson(const ValidationReport& r, const std::string& scene_file,
   j["walls"] = r.walls;
   j["wall_friction"] = r.wall_friction;
   j["cfl"] = r.cfl;
+  j["cfl_outliers"] = r.cfl_outliers;
   j["particles_total"] = r.particles_total;
   j["fill_m3"] = r.fill_m3;
   j["seeded_volume_m3"] = r.seeded_volume_m3;

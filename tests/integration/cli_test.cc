@@ -318,6 +318,14 @@ TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
   const auto jp = nlohmann::json::parse(plain.out), jl = nlohmann::json::parse(longer.out);
   EXPECT_LT(jl["steps"].get<int>(), jp["steps"].get<int>());
   EXPECT_EQ(jl["particles_in_solid"].get<int>(), 0);
+  // The fastest 1 % set aside: no more steps, nothing inside a wall.
+  const CliRun outliers = Pourplan(
+      "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
+      "0.01 --cfl-outliers 0.01 --json");
+  ASSERT_EQ(outliers.code, 0) << outliers.err;
+  const auto jo = nlohmann::json::parse(outliers.out);
+  EXPECT_LE(jo["steps"].get<int>(), jp["steps"].get<int>());
+  EXPECT_EQ(jo["particles_in_solid"].get<int>(), 0);
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "steps.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "sim" / "particles_00000.vtk"));
   const std::string vtk = Slurp(dir_ / "sim" / "particles_00000.vtk");
@@ -335,6 +343,8 @@ TEST_F(CliTest, SimulateBadInput) {
       {"--wall-friction -0.5", "--wall-friction: expected a skin-friction coefficient in [0, 1], found -0.5"},
       {"--cfl 0", "--cfl: expected a number of cells in (0, 5], found 0"},
       {"--cfl 6", "--cfl: expected a number of cells in (0, 5], found 6"},
+      {"--cfl-outliers 0.5", "--cfl-outliers: expected a share in [0, 0.01], found 0.5"},
+      {"--cfl-outliers nan", "--cfl-outliers: expected a share in [0, 0.01], found nan"},
       {"--hold-seconds inf", "--hold-seconds: expected a time in [0, 600] s, found inf"},
   };
   for (const auto& [args, message] : refused) {
@@ -636,6 +646,7 @@ TEST_F(CliTest, ValidateBadInput) {
   refused("'" + scene + "' plan.json --wall-friction 2",
           "--wall-friction: expected a skin-friction coefficient in [0, 1], found 2");
   refused("'" + scene + "' plan.json --cfl nan", "--cfl: expected a number of cells in (0, 5], found nan");
+  refused("'" + scene + "' plan.json --cfl-outliers -1", "--cfl-outliers: expected a share in [0, 0.01], found -1");
   // The report may not overwrite the plan.
   const CliRun same = Pourplan("validate '" + scene + "' plan.json -o plan.json");
   EXPECT_EQ(same.code, 2);

@@ -36,11 +36,21 @@ namespace pourplan::fluid {
 /// The longest step by default [s], and the FLIP blend's unit of time where nothing moves a
 /// cell faster (SimulatorOptions::flip_ratio).
 inline constexpr double kDefaultMaxDt = 1.0 / 120.0;
+/// The largest SimulatorOptions::cfl_outliers.
+inline constexpr double kMaxCflOutliers = 0.01;
 
 struct SimulatorOptions {
   double dx = 0.005;            ///< cell size [m], > 0
   double cfl = 1.0;             ///< the most cells a particle or wall moves in a step, (0, 5]
   double max_dt = kDefaultMaxDt;  ///< longest step [s]
+  /// The share of the live particles, the fastest, that the step's CFL number does not
+  /// follow, [0, kMaxCflOutliers]: the step is set by the fastest of the rest (a few drops
+  /// flung from a lip or a splash no longer shorten every step of the whole liquid), and
+  /// those few move in sub-steps of at most `cfl` cells through the step's velocity field,
+  /// each sub-step's path tested against the solids, and in a straight line where they leave
+  /// the field's extrapolated band. None moves more than twice `cfl` cells in a step. 0: the
+  /// fastest particle sets the step.
+  double cfl_outliers = 0.0;
   /// Advection-reflection (Zehnder, Narain & Thomaszewski 2018): each step is two half
   /// steps; the first advects and projects, and the particles take the reflected velocity
   /// 2 u - u~ (u~ the transferred field, u its projection) into the second, which adds the

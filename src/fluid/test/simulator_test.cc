@@ -556,15 +556,18 @@ TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsO
 // the lip in 3 s, 300 ml) of a cylinder with walls 0.3 cells thick, its first 2 s at dx 5 mm:
 // before, 3 particles left through the wall at CFL 1 and 20 at CFL 5 (and at dx 2.5 mm, CFL 3,
 // 19 through the bench cup's 3 mm wall: docs/fluid.md, step 1).
+// Also with the fastest 1 % of the particles sub-stepped (SimulatorOptions::cfl_outliers):
+// each sub-step's path is tested against the wall.
 TEST(SimulatorTest, ParticlesSlidingAlongTheFloorOfATiltedCupStayInsideItsThinWall) {
   const geometry::Container c(geometry::ContainerSpec{"thin", {{0.04, 0.0}, {0.04, 0.12}}, 0.0015, 0.004});
-  for (double cfl : {1.0, 5.0}) {
+  for (const auto& [cfl, outliers] : {std::pair{1.0, 0.0}, {5.0, 0.0}, {1.0, kMaxCflOutliers}, {5.0, kMaxCflOutliers}}) {
     const double dx = 0.005;
     const TiltMotion motion = MakeTiltMotion(c, DegToRad(120.0), 3.0, TiltPivot::kLip, dx);
     auto cup = std::make_shared<ContainerSolid>("cup", c, motion.trajectory);
     SimulatorOptions o;
     o.dx = dx;
     o.cfl = cfl;
+    o.cfl_outliers = outliers;
     Simulator sim(o, motion.domain, cup, nullptr, {});
     sim.FillSource(300e-6);
     CupExits exits(sim, *cup, dx);
@@ -574,11 +577,81 @@ TEST(SimulatorTest, ParticlesSlidingAlongTheFloorOfATiltedCupStayInsideItsThinWa
       EXPECT_EQ(r.counts.in_solid, 0) << "CFL " << cfl << " at " << sim.time() << " s";
       exits.Update(sim);
     }
-    std::printf("CFL %.0f: %d particles left the cup, %d of them through its wall\n", cfl, exits.left(),
-                exits.through_wall());
+    std::printf("CFL %.0f, outliers %g: %d particles left the cup, %d of them through its wall\n", cfl,
+                outliers, exits.left(), exits.through_wall());
     EXPECT_EQ(exits.through_wall(), 0) << "CFL " << cfl << ", of " << exits.left() << " that left";
     EXPECT_GT(exits.left(), 100) << "CFL " << cfl << ": the tilt should have started the pour";
   }
+}
+
+// A drop flung far faster than the rest of the liquid: with the step set by the liquid at rest
+// (SimulatorOptions::cfl_outliers), the drop moves twice the CFL number's cells a step in
+// sub-steps and still flies as a thrown body does, as it does when it sets the step itself;
+// at CFL 3 its sub-steps reach past the velocity field's extrapolated band around it.
+TEST(SimulatorTest, ADropFasterThanTheStepFollowsIsThrownAsABody) {
+  auto dish = std::make_shared<ContainerSolid>(
+      "dish", geometry::Container(geometry::ContainerSpec{"dish", {{0.08, 0.0}, {0.08, 0.04}}, 0.005, 0.005}),
+      PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+  const Eigen::Vector3d launch(3.0, 0.0, 0.0);
+  const double t1 = 0.02, t2 = 0.08;
+  int steps[3] = {0, 0, 0};
+  for (int run = 0; run < 3; ++run) {
+    SimulatorOptions o;
+    o.dx = 0.005;
+    o.cfl = run == 2 ? 3.0 : 1.0;
+    o.cfl_outliers = run == 0 ? 0.0 : kMaxCflOutliers;
+    Simulator sim(o, Eigen::AlignedBox3d(Eigen::Vector3d(-0.2, -0.1, -0.01), Eigen::Vector3d(0.2, 0.1, 0.2)), dish,
+                  nullptr, {});
+    sim.FillBox(Eigen::AlignedBox3d(Eigen::Vector3d(-0.075, -0.075, 0.0), Eigen::Vector3d(0.075, 0.075, 0.02)));
+    const std::size_t pool = sim.positions().size();
+    sim.FillBox(Eigen::AlignedBox3d(Eigen::Vector3d(-0.18, -0.005, 0.145), Eigen::Vector3d(-0.17, 0.005, 0.155)));
+    const std::size_t all = sim.positions().size();
+    ASSERT_GT(all, pool);
+    ASSERT_LT(static_cast<double>(all - pool), 0.5 * kMaxCflOutliers * static_cast<double>(all));
+    sim.SetVelocityField([&](const Eigen::Vector3d& q) { return q.z() > 0.1 ? launch : Eigen::Vector3d::Zero(); });
+    // The drop's mean position and velocity.
+    auto drop = [&] {
+      double sum[6] = {0, 0, 0, 0, 0, 0};
+      for (std::size_t p = pool; p < all; ++p)
+        for (int d = 0; d < 3; ++d) {
+          sum[d] += sim.positions()[p][d];
+          sum[3 + d] += sim.velocities()[p][d];
+        }
+      const double n = static_cast<double>(all - pool);
+      const Eigen::Vector3d position = Eigen::Vector3d(sum[0], sum[1], sum[2]) / n,
+                            velocity = Eigen::Vector3d(sum[3], sum[4], sum[5]) / n;
+      return std::pair{position, velocity};
+    };
+    Eigen::Vector3d at_t1 = Eigen::Vector3d::Zero();
+    for (double until : {t1, t2}) {
+      while (sim.time() < until - 1e-9) {
+        const StepReport r = sim.Step(until - sim.time());
+        ASSERT_TRUE(r.failure.empty()) << r.failure;
+        ++steps[run];
+      }
+      if (until == t1) at_t1 = drop().first;
+    }
+    const auto [at_t2, speed] = drop();
+    // Thrown: no force but gravity, which has acted since the first step.
+    const Eigen::Vector3d moved = at_t2 - at_t1;
+    const Eigen::Vector3d expected(launch.x() * (t2 - t1), 0.0, -0.5 * kGravity * (t2 * t2 - t1 * t1));
+    std::printf("CFL %.0f, outliers %g: %d steps; the drop moved (%.4f, %.4f, %.4f) m, thrown (%.4f, %.4f, %.4f) m\n",
+                o.cfl, o.cfl_outliers, steps[run], moved.x(), moved.y(), moved.z(), expected.x(), expected.y(),
+                expected.z());
+    // Along x exactly; along z within the lag of a first-order step, where a particle moves
+    // at the velocity gravity gave it a step before: g dt / 2 times the time flown.
+    const double dt = t2 / steps[run];
+    EXPECT_NEAR(moved.x(), expected.x(), 0.1 * o.dx) << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
+    EXPECT_NEAR(moved.y(), 0.0, 0.1 * o.dx) << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
+    EXPECT_NEAR(moved.z(), expected.z(), 0.6 * kGravity * dt * (t2 - t1) + 0.1 * o.dx)
+        << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
+    EXPECT_NEAR(speed.x(), launch.x(), 0.03 * launch.x()) << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
+    EXPECT_NEAR(speed.z(), -kGravity * t2, 0.03 * kGravity * t2) << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
+    EXPECT_EQ(sim.Count().in_solid, 0);
+  }
+  // The pool at rest sets the step, not the drop: the drop moves twice the CFL number's cells.
+  EXPECT_LT(steps[1], 0.7 * steps[0]);
+  EXPECT_LT(steps[2], 0.7 * steps[1]);  // the longest step, 1/120 s: five cells a step
 }
 
 // A column of liquid standing in the middle of a wide dish, released at t = 0.
