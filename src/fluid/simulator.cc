@@ -658,8 +658,8 @@ struct Simulator::Impl {
         Eigen::Vector3d chord_from = from;
         for (int k = 0; k < path.chords && !hit; ++k) {
           chord_end = k + 1 == path.chords ? end : solid.Carry(path.point[k + 1], path.time[k + 1], t1);
-          hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, chord_from, chord_end,
-                          step, &last);
+          hit = MarchHits([&](const Eigen::Vector3d& q) { return solid.Distance(q, t1); }, chord_from,
+                          chord_end, step, &last);
           hit_chord = k;
           chord_from = chord_end;
         }

@@ -646,7 +646,8 @@ TEST_F(CliTest, ValidateBadInput) {
   refused("'" + scene + "' plan.json --wall-friction 2",
           "--wall-friction: expected a skin-friction coefficient in [0, 1], found 2");
   refused("'" + scene + "' plan.json --cfl nan", "--cfl: expected a number of cells in (0, 5], found nan");
-  refused("'" + scene + "' plan.json --cfl-outliers -1", "--cfl-outliers: expected a share in [0, 0.01], found -1");
+  refused("'" + scene + "' plan.json --cfl-outliers -1",
+          "--cfl-outliers: expected a share in [0, 0.01], found -1");
   // The report may not overwrite the plan.
   const CliRun same = Pourplan("validate '" + scene + "' plan.json -o plan.json");
   EXPECT_EQ(same.code, 2);

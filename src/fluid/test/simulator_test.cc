@@ -560,7 +560,8 @@ TEST(SimulatorTest, ParticlesAreConservedAndLeaveAFastSpinningCupOnlyThroughItsO
 // each sub-step's path is tested against the wall.
 TEST(SimulatorTest, ParticlesSlidingAlongTheFloorOfATiltedCupStayInsideItsThinWall) {
   const geometry::Container c(geometry::ContainerSpec{"thin", {{0.04, 0.0}, {0.04, 0.12}}, 0.0015, 0.004});
-  for (const auto& [cfl, outliers] : {std::pair{1.0, 0.0}, {5.0, 0.0}, {1.0, kMaxCflOutliers}, {5.0, kMaxCflOutliers}}) {
+  for (const auto& [cfl, outliers] :
+       {std::pair{1.0, 0.0}, {5.0, 0.0}, {1.0, kMaxCflOutliers}, {5.0, kMaxCflOutliers}}) {
     const double dx = 0.005;
     const TiltMotion motion = MakeTiltMotion(c, DegToRad(120.0), 3.0, TiltPivot::kLip, dx);
     auto cup = std::make_shared<ContainerSolid>("cup", c, motion.trajectory);
@@ -600,15 +601,18 @@ TEST(SimulatorTest, ADropFasterThanTheStepFollowsIsThrownAsABody) {
     o.dx = 0.005;
     o.cfl = run == 2 ? 3.0 : 1.0;
     o.cfl_outliers = run == 0 ? 0.0 : kMaxCflOutliers;
-    Simulator sim(o, Eigen::AlignedBox3d(Eigen::Vector3d(-0.2, -0.1, -0.01), Eigen::Vector3d(0.2, 0.1, 0.2)), dish,
-                  nullptr, {});
-    sim.FillBox(Eigen::AlignedBox3d(Eigen::Vector3d(-0.075, -0.075, 0.0), Eigen::Vector3d(0.075, 0.075, 0.02)));
+    Simulator sim(o, Eigen::AlignedBox3d(Eigen::Vector3d(-0.2, -0.1, -0.01), Eigen::Vector3d(0.2, 0.1, 0.2)),
+                  dish, nullptr, {});
+    sim.FillBox(
+        Eigen::AlignedBox3d(Eigen::Vector3d(-0.075, -0.075, 0.0), Eigen::Vector3d(0.075, 0.075, 0.02)));
     const std::size_t pool = sim.positions().size();
-    sim.FillBox(Eigen::AlignedBox3d(Eigen::Vector3d(-0.18, -0.005, 0.145), Eigen::Vector3d(-0.17, 0.005, 0.155)));
+    sim.FillBox(
+        Eigen::AlignedBox3d(Eigen::Vector3d(-0.18, -0.005, 0.145), Eigen::Vector3d(-0.17, 0.005, 0.155)));
     const std::size_t all = sim.positions().size();
     ASSERT_GT(all, pool);
     ASSERT_LT(static_cast<double>(all - pool), 0.5 * kMaxCflOutliers * static_cast<double>(all));
-    sim.SetVelocityField([&](const Eigen::Vector3d& q) { return q.z() > 0.1 ? launch : Eigen::Vector3d::Zero(); });
+    sim.SetVelocityField(
+        [&](const Eigen::Vector3d& q) { return q.z() > 0.1 ? launch : Eigen::Vector3d::Zero(); });
     // The drop's mean position and velocity.
     auto drop = [&] {
       double sum[6] = {0, 0, 0, 0, 0, 0};
@@ -635,9 +639,10 @@ TEST(SimulatorTest, ADropFasterThanTheStepFollowsIsThrownAsABody) {
     // Thrown: no force but gravity, which has acted since the first step.
     const Eigen::Vector3d moved = at_t2 - at_t1;
     const Eigen::Vector3d expected(launch.x() * (t2 - t1), 0.0, -0.5 * kGravity * (t2 * t2 - t1 * t1));
-    std::printf("CFL %.0f, outliers %g: %d steps; the drop moved (%.4f, %.4f, %.4f) m, thrown (%.4f, %.4f, %.4f) m\n",
-                o.cfl, o.cfl_outliers, steps[run], moved.x(), moved.y(), moved.z(), expected.x(), expected.y(),
-                expected.z());
+    std::printf(
+        "CFL %.0f, outliers %g: %d steps; the drop moved (%.4f, %.4f, %.4f) m, thrown (%.4f, %.4f, %.4f) m\n",
+        o.cfl, o.cfl_outliers, steps[run], moved.x(), moved.y(), moved.z(), expected.x(), expected.y(),
+        expected.z());
     // Along x exactly; along z within the lag of a first-order step, where a particle moves
     // at the velocity gravity gave it a step before: g dt / 2 times the time flown.
     const double dt = t2 / steps[run];
@@ -645,8 +650,10 @@ TEST(SimulatorTest, ADropFasterThanTheStepFollowsIsThrownAsABody) {
     EXPECT_NEAR(moved.y(), 0.0, 0.1 * o.dx) << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
     EXPECT_NEAR(moved.z(), expected.z(), 0.6 * kGravity * dt * (t2 - t1) + 0.1 * o.dx)
         << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
-    EXPECT_NEAR(speed.x(), launch.x(), 0.03 * launch.x()) << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
-    EXPECT_NEAR(speed.z(), -kGravity * t2, 0.03 * kGravity * t2) << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
+    EXPECT_NEAR(speed.x(), launch.x(), 0.03 * launch.x())
+        << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
+    EXPECT_NEAR(speed.z(), -kGravity * t2, 0.03 * kGravity * t2)
+        << "CFL " << o.cfl << ", outliers " << o.cfl_outliers;
     EXPECT_EQ(sim.Count().in_solid, 0);
   }
   // The pool at rest sets the step, not the drop: the drop moves twice the CFL number's cells.
