@@ -215,6 +215,7 @@ struct Simulator::Impl {
   std::vector<int> particle_cell_k;                    // each live particle's cell along z, after advection
   std::vector<int> slab_cut;                           // ForSlabs' cell layers, cut by UpdateActiveBox
   std::vector<double> nearest_sq;  // scratch of ComputeLiquidPhi: squared distance per cell
+  std::vector<int> nearest_p;      // scratch of ComputeLiquidPhi: the nearest particle per cell
   double max_wall_speed = 0.0;     // over the motion [m/s]
   double speed_limit = 0.0;        // a particle faster than this is a blow-up [m/s]
   std::string failure;             // why the run stopped (a blow-up); empty while it runs
@@ -1195,12 +1196,18 @@ struct Simulator::Impl {
 
   // Liquid signed distance at cell centres from the particles (each a ball of radius ~0.87 dx).
   // It is not extended into the solids: with walls about a cell thick that would join the
-  // liquid to the air outside the container through the wall cells.
+  // liquid to the air outside the container through the wall cells. With own_side_liquid a
+  // cell without particles of its own whose nearest particle lies across a solid (the segment
+  // between them marched against the solids) is air: a ball reaches through a thin wall.
   void ComputeLiquidPhi() {
     const double r = 1.01 * grid.dx * std::sqrt(3.0) / 2.0;
     const double far = 3 * grid.dx;
     cell_count.resize(grid.liquid_phi.size(), 0);
     nearest_sq.resize(grid.liquid_phi.size(), 0.0);
+    const bool own_side = options.own_side_liquid;
+    if (own_side) nearest_p.resize(grid.liquid_phi.size(), -1);
+    double thinnest_solid = grid.dx;
+    for (const auto& solid : solids) thinnest_solid = std::min(thinnest_solid, solid->Thinnest());
     const Range3 cells = CellRange();
     // min over particles of (|x - c| - r) is sqrt(min |x - c|^2) - r: one root per cell, and
     // a min, so the same in any order.
@@ -1239,12 +1246,40 @@ struct Simulator::Impl {
           for (int j = std::max(0, cj - 1); j <= std::min(grid.ny - 1, cj + 2); ++j) {
             double* row = &nearest_sq[grid.CellIndex(0, j, k)];
             const double ey = e[1][j - c0[1]], ez = e[2][k - c0[2]];
-            for (int i = i_lo; i <= i_hi; ++i) row[i] = std::min(row[i], (e[0][i - c0[0]] + ey) + ez);
+            if (!own_side) {
+              for (int i = i_lo; i <= i_hi; ++i) row[i] = std::min(row[i], (e[0][i - c0[0]] + ey) + ez);
+              continue;
+            }
+            int* who = &nearest_p[grid.CellIndex(0, j, k)];
+            for (int i = i_lo; i <= i_hi; ++i) {
+              const double d2 = (e[0][i - c0[0]] + ey) + ez;
+              if (d2 < row[i]) {
+                row[i] = d2;
+                who[i] = static_cast<int>(p);
+              }
+            }
           }
       }
       ForEach(slab, [&](int i, int j, int k) {
         const std::size_t c = grid.CellIndex(i, j, k);
         grid.liquid_phi[c] = nearest_sq[c] < kFar ? std::min(far, std::sqrt(nearest_sq[c]) - r) : far;
+        if (!own_side || grid.liquid_phi[c] >= 0 || cell_count[c] > 0) return;
+        // A cell with no particle of its own is liquid only on its nearest particle's side of
+        // every solid: a particle's ball reaches through a wall thinner than itself.
+        const std::size_t n0 = grid.NodeIndex(i, j, k), sy = static_cast<std::size_t>(grid.nx) + 1,
+                          sz = sy * (static_cast<std::size_t>(grid.ny) + 1);
+        double corner = kFar;
+        for (std::size_t o : {std::size_t{0}, std::size_t{1}, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1})
+          corner = std::min(corner, grid.node_solid_phi[n0 + o]);
+        if (corner >= 2 * grid.dx) return;  // the centre is more than the ball's reach from all
+        const Eigen::Vector3d centre = grid.CellCentre(i, j, k);
+        const double d_centre = SolidDistance(centre, time);
+        if (d_centre < 0) return;  // a cell centred in a solid has no open face
+        Eigen::Vector3d last;
+        const Eigen::Vector3d& q = x[static_cast<std::size_t>(nearest_p[c])];
+        if (MarchHits([&](const Eigen::Vector3d& y) { return SolidDistance(y, time); }, centre, q,
+                      0.25 * thinnest_solid, &last))
+          grid.liquid_phi[c] = 1e-3 * grid.dx;
       });
     });
   }

@@ -109,6 +109,16 @@ struct SimulatorOptions {
   /// tilted to 50 deg and held kept 372 ml where its tables say 364 (docs/fluid.md, the
   /// density correction). For measurement only.
   bool cut_cell_density = true;
+  /// The liquid's distance on its particles' side of the solids: a cell with no particle of
+  /// its own, within reach of a particle's ball (0.87 dx) only through a solid, is air. A ball
+  /// reaches through a wall thinner than itself (the cups' 3 mm walls at dx 5 mm), and such
+  /// cells outside a cup were liquid that nothing held up: they fell, and the particles by
+  /// the wall inside took part of their velocity from them, so a still cup's wall film slid
+  /// down at up to 0.5 m/s. With it a still cup stays still. Not the default yet: the
+  /// falling film had drained the slow weir of a held cup, and without it the cup tilted to
+  /// 50 deg and held keeps 374 ml at CFL 1 (tables 364), 379 at CFL 3 (docs/fluid.md, Known
+  /// gaps); the shipped models were identified without it.
+  bool own_side_liquid = false;
   bool viscosity_implicit =
       true;  ///< false: one explicit step (only for tests; unstable when dt nu / dx^2 > 1/6)
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)

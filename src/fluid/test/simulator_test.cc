@@ -58,6 +58,49 @@ TEST_P(HydrostaticRestTest, HydrostaticRestInAStaticCup) {
 INSTANTIATE_TEST_SUITE_P(SimulatorTest, HydrostaticRestTest, ::testing::Values(false, true),
                          [](const auto& param_info) { return param_info.param ? "Reflected" : "Plain"; });
 
+// A still cup with a 3 mm wall, thinner than a particle's ball at dx 5 mm (0.87 dx): with the
+// liquid's distance kept to the particles' side of the wall (own_side_liquid) nothing moves,
+// and the layer by the wall keeps its particles. Without it (the default) the cells outside the
+// wall within a ball's reach are liquid that nothing holds up: a film of about 2 % of the
+// particles slides down the inside of the wall at up to 0.5 m/s, and the layer thins.
+TEST(SimulatorTest, AStillCupStaysStillWhenTheLiquidKeepsToItsSideOfAThinWall) {
+  const geometry::Container thin(
+      geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
+  auto run = [&](bool own_side, double* fastest, double* wall_layer) {
+    auto cup = std::make_shared<ContainerSolid>("cup", thin,
+                                                PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+    SimulatorOptions o;
+    o.dx = 0.005;
+    o.own_side_liquid = own_side;
+    Simulator sim(o, BoxAround(0.06, -0.02, 0.15), cup, nullptr, {});
+    sim.FillSource(0.95 * thin.bounding_volume());
+    // Particles within 2 mm of the side wall, away from the floor and the surface.
+    auto layer = [&] {
+      int n = 0;
+      for (const auto& x : sim.positions())
+        if (std::hypot(x.x(), x.y()) > 0.038 && x.z() > 0.01 && x.z() < 0.1) ++n;
+      return n;
+    };
+    const int start = layer();
+    while (sim.time() < 0.5 - 1e-9) {
+      const StepReport r = sim.Step(0.5 - sim.time());
+      ASSERT_TRUE(r.pressure_converged) << "t " << r.time;
+    }
+    *fastest = 0.0;
+    for (const auto& v : sim.velocities()) *fastest = std::max(*fastest, v.norm());
+    *wall_layer = static_cast<double>(layer()) / start;
+  };
+  double fastest_own = 0, layer_own = 0, fastest_default = 0, layer_default = 0;
+  run(true, &fastest_own, &layer_own);
+  run(false, &fastest_default, &layer_default);
+  std::printf(
+      "after 0.5 s at rest: fastest particle %.3f m/s, the wall layer keeps %.3f of its particles "
+      "(the default: %.3f m/s, %.3f)\n",
+      fastest_own, layer_own, fastest_default, layer_default);
+  EXPECT_LT(fastest_own, 0.03);
+  EXPECT_GT(layer_own, 0.97);
+}
+
 // 300 ml turning as a rigid body at 10 rad/s about the axis of a static round cup, for 1 s:
 // the share of its angular momentum about the axis kept. Every particle must stay in the cup
 // and out of the wall.
