@@ -212,10 +212,14 @@ struct Simulator::Impl {
   std::vector<std::size_t> project_wet;                // scratch of Project: cells with liquid_phi < 0
   std::vector<std::vector<std::size_t>> wet_by_layer;  // scratch of Project: those per z layer
   std::vector<int> cell_count;                         // particles per cell after advection
+  std::vector<int> cell_particle;                      // one particle of each cell with any
   std::vector<int> particle_cell_k;                    // each live particle's cell along z, after advection
   std::vector<int> slab_cut;                           // ForSlabs' cell layers, cut by UpdateActiveBox
   std::vector<double> nearest_sq;  // scratch of ComputeLiquidPhi: squared distance per cell
   std::vector<int> nearest_p;      // scratch of ComputeLiquidPhi: the nearest particle per cell
+  std::vector<char> across;        // scratch of ComputeLiquidPhi: the nearest lies across a solid
+  std::vector<std::size_t> cell_start;  // scratch of ComputeLiquidPhi: particles listed by cell
+  std::vector<int> cell_members;
   double max_wall_speed = 0.0;     // over the motion [m/s]
   double speed_limit = 0.0;        // a particle faster than this is a blow-up [m/s]
   std::string failure;             // why the run stopped (a blow-up); empty while it runs
@@ -904,6 +908,7 @@ struct Simulator::Impl {
     double thinnest = grid.dx;
     for (const Solid* solid : list) thinnest = std::min(thinnest, solid->Thinnest());
     const double thin_step = 0.25 * thinnest;
+    const bool edge_segments = options.edge_faces;
     std::vector<Eigen::Vector3d> centres(list.size());
     std::vector<double> radii(list.size());
     for (std::size_t s = 0; s < list.size(); ++s) list[s]->Bounds(t, &centres[s], &radii[s]);
@@ -966,9 +971,34 @@ struct Simulator::Impl {
               Eigen::Vector3d axis = Eigen::Vector3d::Zero();
               axis[a] = 0.5 * grid.dx;
               Eigen::Vector3d last;
-              if (MarchHits([&](const Eigen::Vector3d& q) { return distance(q, nullptr); }, centre - axis,
-                            centre + axis, thin_step, &last)) {
+              auto crosses = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+                return MarchHits([&](const Eigen::Vector3d& q) { return distance(q, nullptr); }, from, to,
+                                 thin_step, &last);
+              };
+              if (crosses(centre - axis, centre + axis)) {
                 open = 0.0;
+                // A wall that ends within the face (a rim's edge) does not part the cells where
+                // a segment parallel to the centres' one, through a quarter of the face, passes it.
+                if (edge_segments && distance(centre - axis, nullptr) >= 0 &&
+                    distance(centre + axis, nullptr) >= 0) {
+                  auto free_at = [&](double ob, double oc) {
+                    Eigen::Vector3d o = Eigen::Vector3d::Zero();
+                    o[b] = ob * grid.dx;
+                    o[c] = oc * grid.dx;
+                    return !crosses(centre + o - axis, centre + o + axis);
+                  };
+                  bool any = false;
+                  for (int q = 0; q < 4 && !any; ++q)
+                    any = free_at(q & 1 ? 0.25 : -0.25, q & 2 ? 0.25 : -0.25);
+                  if (any) {
+                    // The face is open by the share of 4 x 4 parallel segments that pass.
+                    int passing = 0;
+                    for (int u = 0; u < 4; ++u)
+                      for (int w = 0; w < 4; ++w)
+                        passing += free_at((u + 0.5) / 4 - 0.5, (w + 0.5) / 4 - 0.5);
+                    open = std::min(1.0 - SquareInside(c0, c1, c2, c3), passing / 16.0);
+                  }
+                }
               }
             }
           }
@@ -1203,9 +1233,13 @@ struct Simulator::Impl {
     const double r = 1.01 * grid.dx * std::sqrt(3.0) / 2.0;
     const double far = 3 * grid.dx;
     cell_count.resize(grid.liquid_phi.size(), 0);
+    cell_particle.resize(grid.liquid_phi.size(), -1);
     nearest_sq.resize(grid.liquid_phi.size(), 0.0);
     const bool own_side = options.own_side_liquid;
-    if (own_side) nearest_p.resize(grid.liquid_phi.size(), -1);
+    if (own_side) {
+      nearest_p.resize(grid.liquid_phi.size(), -1);
+      across.resize(grid.liquid_phi.size(), 0);
+    }
     double thinnest_solid = grid.dx;
     for (const auto& solid : solids) thinnest_solid = std::min(thinnest_solid, solid->Thinnest());
     const Range3 cells = CellRange();
@@ -1230,8 +1264,11 @@ struct Simulator::Impl {
         const int hi = static_cast<int>(std::floor(g.x() + 0.5)),
                   hj = static_cast<int>(std::floor(g.y() + 0.5)),
                   hk = static_cast<int>(std::floor(g.z() + 0.5));
-        if (hi >= 0 && hj >= 0 && hk >= kb && hi < grid.nx && hj < grid.ny && hk < ke)
-          ++cell_count[grid.CellIndex(hi, hj, hk)];
+        if (hi >= 0 && hj >= 0 && hk >= kb && hi < grid.nx && hj < grid.ny && hk < ke) {
+          const std::size_t own = grid.CellIndex(hi, hj, hk);
+          ++cell_count[own];
+          cell_particle[own] = static_cast<int>(p);
+        }
         // Squared offsets to the centres of cells c - 1 .. c + 2 along each axis, summed per
         // cell in the order (x + y) + z that |x - centre|^2 takes.
         double e[3][4];
@@ -1278,9 +1315,71 @@ struct Simulator::Impl {
         Eigen::Vector3d last;
         const Eigen::Vector3d& q = x[static_cast<std::size_t>(nearest_p[c])];
         if (MarchHits([&](const Eigen::Vector3d& y) { return SolidDistance(y, time); }, centre, q,
-                      0.25 * thinnest_solid, &last))
+                      0.25 * thinnest_solid, &last)) {
           grid.liquid_phi[c] = 1e-3 * grid.dx;
+          across[c] = 1;
+        }
       });
+    });
+    if (!own_side) return;
+    // The cells whose nearest particle lies across a solid take the distance to the nearest on
+    // their own side, if one is within the ball's reach (a sheet over a rim lies beside the
+    // liquid just inside it): the particles listed by cell, those of the 3 x 3 x 3 cells around.
+    std::vector<std::size_t> marked;
+    ForEach(cells, [&](int i, int j, int k) {
+      const std::size_t c = grid.CellIndex(i, j, k);
+      if (across[c]) marked.push_back(c);
+    });
+    if (marked.empty()) return;
+    const std::size_t ncell = grid.liquid_phi.size();
+    cell_start.assign(ncell + 1, 0);
+    std::vector<std::size_t> own_cell(x.size(), ncell);
+    for (std::size_t p = 0; p < x.size(); ++p) {
+      if (!alive[p]) continue;
+      const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx;
+      const int ci = static_cast<int>(std::floor(g.x())), cj = static_cast<int>(std::floor(g.y())),
+                ck = static_cast<int>(std::floor(g.z()));
+      if (ci < 0 || cj < 0 || ck < 0 || ci >= grid.nx || cj >= grid.ny || ck >= grid.nz) continue;
+      own_cell[p] = grid.CellIndex(ci, cj, ck);
+      ++cell_start[own_cell[p] + 1];
+    }
+    for (std::size_t c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
+    cell_members.resize(cell_start[ncell]);
+    {
+      std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
+      for (std::size_t p = 0; p < x.size(); ++p)
+        if (own_cell[p] < ncell) cell_members[fill[own_cell[p]]++] = static_cast<int>(p);
+    }
+    const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
+    tbb::parallel_for(std::size_t{0}, marked.size(), [&](std::size_t m) {
+      const std::size_t c = marked[m];
+      across[c] = 0;
+      const int i = static_cast<int>(c % sy),
+                j = static_cast<int>((c / sy) % static_cast<std::size_t>(grid.ny)),
+                k = static_cast<int>(c / sz);
+      const Eigen::Vector3d centre = grid.CellCentre(i, j, k);
+      std::vector<std::pair<double, int>> near;
+      for (int dk = -1; dk <= 1; ++dk)
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            const int a = i + di, b = j + dj, e = k + dk;
+            if (a < 0 || b < 0 || e < 0 || a >= grid.nx || b >= grid.ny || e >= grid.nz) continue;
+            const std::size_t n = grid.CellIndex(a, b, e);
+            for (std::size_t t = cell_start[n]; t < cell_start[n + 1]; ++t) {
+              const int p = cell_members[t];
+              const double d2 = (x[static_cast<std::size_t>(p)] - centre).squaredNorm();
+              if (d2 < r * r) near.push_back({d2, p});
+            }
+          }
+      std::sort(near.begin(), near.end());
+      Eigen::Vector3d last;
+      for (const auto& [d2, p] : near) {
+        if (MarchHits([&](const Eigen::Vector3d& y) { return SolidDistance(y, time); }, centre,
+                      x[static_cast<std::size_t>(p)], 0.25 * thinnest_solid, &last))
+          continue;
+        grid.liquid_phi[c] = std::sqrt(d2) - r;
+        break;
+      }
     });
   }
 
@@ -1612,10 +1711,62 @@ struct Simulator::Impl {
     }
   }
 
+  // The share of cell (i, j, k) (index c) that its liquid can fill: of 4 x 4 x 4 sub-cells,
+  // those whose centres lie outside every solid (the exact distance) and that join the sub-cell
+  // of one of its particles through faces of such sub-cells, so that the far side of a wall
+  // thinner than the cell does not count. All that lie outside when it has no particle there.
+  double LiquidSideShare(int i, int j, int k, std::size_t c) const {
+    const double half_diagonal = 0.5 * std::sqrt(3.0) * grid.dx;
+    const Eigen::Vector3d lo = grid.origin + grid.dx * Eigen::Vector3d(i, j, k);
+    const double d_centre = SolidDistance(lo + Eigen::Vector3d::Constant(0.5 * grid.dx), time);
+    if (d_centre >= half_diagonal) return 1.0;
+    if (d_centre <= -half_diagonal) return 0.0;
+    constexpr int kN = 4, kAll = kN * kN * kN;
+    char open[kAll];
+    int open_count = 0;
+    for (int s = 0; s < kAll; ++s) {
+      const Eigen::Vector3d q =
+          lo + grid.dx * Eigen::Vector3d((s % kN + 0.5) / kN, ((s / kN) % kN + 0.5) / kN,
+                                         (s / (kN * kN) + 0.5) / kN);
+      open[s] = SolidDistance(q, time) >= 0.0;
+      open_count += open[s];
+    }
+    const int p = cell_particle[c];
+    if (cell_count[c] == 0 || p < 0) return static_cast<double>(open_count) / kAll;
+    int seed_at[3];
+    for (int d = 0; d < 3; ++d)
+      seed_at[d] =
+          std::clamp(static_cast<int>(std::floor((x[static_cast<std::size_t>(p)][d] - lo[d]) / grid.dx * kN)),
+                     0, kN - 1);
+    const int seed = seed_at[0] + kN * (seed_at[1] + kN * seed_at[2]);
+    if (!open[seed]) return static_cast<double>(open_count) / kAll;
+    char seen[kAll] = {};
+    int stack[kAll], top = 0, reached = 0;
+    stack[top++] = seed;
+    seen[seed] = 1;
+    while (top > 0) {
+      const int s = stack[--top];
+      ++reached;
+      const int at[3] = {s % kN, (s / kN) % kN, s / (kN * kN)};
+      for (int d = 0; d < 3; ++d)
+        for (int side = -1; side <= 1; side += 2) {
+          int n[3] = {at[0], at[1], at[2]};
+          n[d] += side;
+          if (n[d] < 0 || n[d] >= kN) continue;
+          const int m = n[0] + kN * (n[1] + kN * n[2]);
+          if (!open[m] || seen[m]) continue;
+          seen[m] = 1;
+          stack[top++] = m;
+        }
+    }
+    return static_cast<double>(reached) / kAll;
+  }
+
   // The density correction's right-hand side on Project's n unknowns: k (rho - 1) per liquid
   // cell, rho its particle count over the count it holds at the seeded density (CorrectDensity).
   void CorrectionRhs(std::size_t n, std::vector<double>* rhs_out) {
     const double k = options.density_correction;
+    const bool exact_share = options.own_side_liquid;
     std::vector<double>& rhs = *rhs_out;
     rhs.assign(n, 0.0);
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
@@ -1636,11 +1787,25 @@ struct Simulator::Impl {
         for (int q = 0; q < 8; ++q)
           corner[q] =
               grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), kk + ((q >> 2) & 1))];
-        expected *= std::max(0.25, CubeOutside(corner));
+        const double nearest = *std::min_element(corner, corner + 8);
+        expected *= std::max(
+            0.25, exact_share && nearest < 2 * grid.dx ? LiquidSideShare(i, j, kk, c) : CubeOutside(corner));
       }
       const double rho = static_cast<double>(cell_count[c]) / expected;
       bool surface = i == 0 || j == 0 || kk == 0 || i + 1 == grid.nx || j + 1 == grid.ny || kk + 1 == grid.nz;
-      if (!surface) {
+      if (!surface && options.own_side_liquid) {
+        // Air beyond a closed face (the far side of a wall) is not a free surface.
+        const int at[3] = {i, j, kk};
+        const std::size_t stride[3] = {1, sy, sz};
+        for (int a = 0; a < 3 && !surface; ++a)
+          for (int side = 0; side < 2 && !surface; ++side) {
+            const std::size_t beside = side ? c + stride[a] : c - stride[a];
+            if (grid.liquid_phi[beside] < 0) continue;
+            int f[3] = {at[0], at[1], at[2]};
+            if (side) f[a] += 1;
+            surface = grid.face_weight[a][grid.FaceIndex(a, f[0], f[1], f[2])] > 0;
+          }
+      } else if (!surface) {
         surface = grid.liquid_phi[c - 1] >= 0 || grid.liquid_phi[c + 1] >= 0 ||
                   grid.liquid_phi[c - sy] >= 0 || grid.liquid_phi[c + sy] >= 0 ||
                   grid.liquid_phi[c - sz] >= 0 || grid.liquid_phi[c + sz] >= 0;

@@ -109,16 +109,32 @@ struct SimulatorOptions {
   /// tilted to 50 deg and held kept 372 ml where its tables say 364 (docs/fluid.md, the
   /// density correction). For measurement only.
   bool cut_cell_density = true;
-  /// The liquid's distance on its particles' side of the solids: a cell with no particle of
-  /// its own, within reach of a particle's ball (0.87 dx) only through a solid, is air. A ball
-  /// reaches through a wall thinner than itself (the cups' 3 mm walls at dx 5 mm), and such
-  /// cells outside a cup were liquid that nothing held up: they fell, and the particles by
-  /// the wall inside took part of their velocity from them, so a still cup's wall film slid
-  /// down at up to 0.5 m/s. With it a still cup stays still. Not the default yet: the
-  /// falling film had drained the slow weir of a held cup, and without it the cup tilted to
-  /// 50 deg and held keeps 374 ml at CFL 1 (tables 364), 379 at CFL 3 (docs/fluid.md, Known
-  /// gaps); the shipped models were identified without it.
+  /// The liquid kept to its particles' side of the walls, in two places:
+  /// - its distance: a cell with no particle of its own, within reach of a particle's ball
+  ///   (0.87 dx) only through a solid, takes the distance to the nearest particle on its own
+  ///   side, or is air. A ball reaches through a wall thinner than itself (the cups' 3 mm
+  ///   walls at dx 5 mm): such cells outside a cup were liquid that nothing held up. They fell,
+  ///   and the particles by the wall inside took part of their velocity from them, so a still
+  ///   cup's wall film slid down at up to 0.5 m/s;
+  /// - the density correction's reference in a cell a wall cuts: the share of the cell its
+  ///   liquid can fill (4 x 4 x 4 sub-cells outside every solid by the exact distance, joined
+  ///   to a particle's sub-cell), not the node distances' estimate, which misses a wall that
+  ///   slips between the nodes and counts the far side of a thin wall; and a cell beside air
+  ///   only across a closed face is not at a free surface.
+  /// With it a still cup stays still and uniform to its walls, and the cup tilted to 50 deg
+  /// and held keeps its wall layer. Not the default yet: the falling film had drained the
+  /// weir over a held cup's lip, and with this alone the weir stalls over the first face a
+  /// rim's edge closes (edge_faces; docs/fluid.md, Known gaps). The shipped models were
+  /// identified without it.
   bool own_side_liquid = false;
+  /// Faces by a rim's edge: a face whose cell-centre segment passes through a solid is closed
+  /// (a wall thinner than a cell must not leak), but where the wall ends within the face (a
+  /// cup's lip) liquid passes over its edge. With this such a face, both of whose centres lie
+  /// outside the solids, is open by the share of 4 x 4 parallel segments through the face that
+  /// miss the solids (at most its open area). Without it a layer up to about a third of a cell
+  /// deep over a lip cannot flow off (the held cup's weir stalls 1.7 mm over the lip at
+  /// dx 5 mm). Not the default yet, like own_side_liquid.
+  bool edge_faces = false;
   bool viscosity_implicit =
       true;  ///< false: one explicit step (only for tests; unstable when dt nu / dx^2 > 1/6)
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)

@@ -99,6 +99,7 @@ TEST(SimulatorTest, AStillCupStaysStillWhenTheLiquidKeepsToItsSideOfAThinWall) {
       fastest_own, layer_own, fastest_default, layer_default);
   EXPECT_LT(fastest_own, 0.03);
   EXPECT_GT(layer_own, 0.97);
+  EXPECT_LT(layer_own, 1.05);  // nor packed against it
 }
 
 // 300 ml turning as a rigid body at 10 rad/s about the axis of a static round cup, for 1 s:
@@ -274,7 +275,10 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
 // Before the density correction read cut cells against their open share, the particles packed
 // against the walls: the default step kept 372.4 ml and the plain CFL 3 step 380.9, over the
 // bound (docs/fluid.md).
-enum class CapacityStep { kDefault, kCfl3, kCfl3Reflected, kCfl3Capped };
+// With the liquid kept to its side of the walls and faces open over a rim's edge
+// (own_side_liquid, edge_faces; not the default), measured (session 30): 367.6 ml at CFL 1
+// and 363.4 ml at CFL 3.
+enum class CapacityStep { kDefault, kCfl3, kCfl3Reflected, kCfl3Capped, kOwnSide, kOwnSideCfl3 };
 class CapacityTest : public ::testing::TestWithParam<CapacityStep> {};
 
 TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
@@ -289,7 +293,9 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   auto cup = std::make_shared<ContainerSolid>("cup", c, TiltAndHold(theta, Eigen::Vector3d(0.0, 0.0, 0.06), 1.5));
   SimulatorOptions o;
   o.dx = 0.005;
-  if (GetParam() != CapacityStep::kDefault) {
+  o.own_side_liquid = o.edge_faces =
+      GetParam() == CapacityStep::kOwnSide || GetParam() == CapacityStep::kOwnSideCfl3;
+  if (GetParam() != CapacityStep::kDefault && GetParam() != CapacityStep::kOwnSide) {
     o.cfl = 3.0;
     o.reflection = GetParam() == CapacityStep::kCfl3Reflected;
     if (GetParam() == CapacityStep::kCfl3Capped) o.max_dt = kDefaultMaxDt / 2;
@@ -312,12 +318,15 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
 }
 INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
                          ::testing::Values(CapacityStep::kDefault, CapacityStep::kCfl3,
-                                           CapacityStep::kCfl3Reflected, CapacityStep::kCfl3Capped),
+                                           CapacityStep::kCfl3Reflected, CapacityStep::kCfl3Capped,
+                                           CapacityStep::kOwnSide, CapacityStep::kOwnSideCfl3),
                          [](const auto& param_info) {
                            switch (param_info.param) {
                              case CapacityStep::kCfl3: return "Cfl3";
                              case CapacityStep::kCfl3Reflected: return "Cfl3Reflected";
                              case CapacityStep::kCfl3Capped: return "Cfl3Capped";
+                             case CapacityStep::kOwnSide: return "OwnSide";
+                             case CapacityStep::kOwnSideCfl3: return "OwnSideCfl3";
                              default: return "Default";
                            }
                          });
