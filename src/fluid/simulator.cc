@@ -1711,6 +1711,14 @@ struct Simulator::Impl {
     }
   }
 
+  // The node distances' estimate of the share of cell (i, j, k) outside the solids.
+  double CubeOutsideOfCell(int i, int j, int k) const {
+    double corner[8];
+    for (int q = 0; q < 8; ++q)
+      corner[q] = grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1))];
+    return CubeOutside(corner);
+  }
+
   // The share of cell (i, j, k) (index c) that its liquid can fill: of 4 x 4 x 4 sub-cells,
   // those whose centres lie outside every solid (the exact distance) and that join the sub-cell
   // of one of its particles through faces of such sub-cells, so that the far side of a wall
@@ -1718,18 +1726,44 @@ struct Simulator::Impl {
   double LiquidSideShare(int i, int j, int k, std::size_t c) const {
     const double half_diagonal = 0.5 * std::sqrt(3.0) * grid.dx;
     const Eigen::Vector3d lo = grid.origin + grid.dx * Eigen::Vector3d(i, j, k);
-    const double d_centre = SolidDistance(lo + Eigen::Vector3d::Constant(0.5 * grid.dx), time);
-    if (d_centre >= half_diagonal) return 1.0;
-    if (d_centre <= -half_diagonal) return 0.0;
+    const Eigen::Vector3d centre = lo + Eigen::Vector3d::Constant(0.5 * grid.dx);
+    // Only the solids that reach into the cell can close a sub-cell.
+    constexpr int kMostReaching = 4;
+    const Solid* reaching[kMostReaching];
+    int n_reaching = 0;
+    for (const auto& solid : solids) {
+      const double d = solid->Distance(centre, time);
+      if (d <= -half_diagonal) return 0.0;
+      if (d >= half_diagonal) continue;
+      if (n_reaching == kMostReaching) return CubeOutsideOfCell(i, j, k);
+      reaching[n_reaching++] = solid.get();
+    }
+    if (n_reaching == 0) return 1.0;
     constexpr int kN = 4, kAll = kN * kN * kN;
     char open[kAll];
     int open_count = 0;
-    for (int s = 0; s < kAll; ++s) {
-      const Eigen::Vector3d q =
-          lo + grid.dx * Eigen::Vector3d((s % kN + 0.5) / kN, ((s / kN) % kN + 0.5) / kN,
-                                         (s / (kN * kN) + 0.5) / kN);
-      open[s] = SolidDistance(q, time) >= 0.0;
-      open_count += open[s];
+    // By octants: one whose centre lies farther than its half-diagonal from every reaching
+    // solid is all open (or all closed inside one), else its 8 sub-cells are tested.
+    for (int oct = 0; oct < 8; ++oct) {
+      const int o[3] = {2 * (oct & 1), 2 * ((oct >> 1) & 1), 2 * ((oct >> 2) & 1)};
+      const Eigen::Vector3d oc =
+          lo + grid.dx * Eigen::Vector3d((o[0] + 1.0) / kN, (o[1] + 1.0) / kN, (o[2] + 1.0) / kN);
+      double nearest = kFar;
+      for (int r = 0; r < n_reaching; ++r) nearest = std::min(nearest, reaching[r]->Distance(oc, time));
+      const int whole = nearest >= 0.5 * half_diagonal ? 1 : nearest <= -0.5 * half_diagonal ? 0 : -1;
+      for (int t = 0; t < 8; ++t) {
+        const int a = o[0] + (t & 1), b = o[1] + ((t >> 1) & 1), e = o[2] + ((t >> 2) & 1);
+        const int sub = a + kN * (b + kN * e);
+        bool outside = whole == 1;
+        if (whole < 0) {
+          const Eigen::Vector3d q =
+              lo + grid.dx * Eigen::Vector3d((a + 0.5) / kN, (b + 0.5) / kN, (e + 0.5) / kN);
+          outside = true;
+          for (int r = 0; r < n_reaching && outside; ++r) outside = reaching[r]->Distance(q, time) >= 0.0;
+        }
+        open[sub] = outside;
+        open_count += outside;
+      }
     }
     const int p = cell_particle[c];
     if (cell_count[c] == 0 || p < 0) return static_cast<double>(open_count) / kAll;
@@ -1788,8 +1822,10 @@ struct Simulator::Impl {
           corner[q] =
               grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), kk + ((q >> 2) & 1))];
         const double nearest = *std::min_element(corner, corner + 8);
-        expected *= std::max(
-            0.25, exact_share && nearest < 2 * grid.dx ? LiquidSideShare(i, j, kk, c) : CubeOutside(corner));
+        // An empty cell reads 0 whatever its share.
+        expected *= std::max(0.25, exact_share && nearest < 2 * grid.dx && cell_count[c] > 0
+                                       ? LiquidSideShare(i, j, kk, c)
+                                       : CubeOutside(corner));
       }
       const double rho = static_cast<double>(cell_count[c]) / expected;
       bool surface = i == 0 || j == 0 || kk == 0 || i + 1 == grid.nx || j + 1 == grid.ny || kk + 1 == grid.nz;
