@@ -1228,7 +1228,8 @@ struct Simulator::Impl {
   // It is not extended into the solids: with walls about a cell thick that would join the
   // liquid to the air outside the container through the wall cells. With own_side_liquid a
   // cell without particles of its own whose nearest particle lies across a solid (the segment
-  // between them marched against the solids) is air: a ball reaches through a thin wall.
+  // between them marched against the solids) takes the distance to the nearest particle on its
+  // own side, or is air when none is within reach: a ball reaches through a thin wall.
   void ComputeLiquidPhi() {
     const double r = 1.01 * grid.dx * std::sqrt(3.0) / 2.0;
     const double far = 3 * grid.dx;
