@@ -1234,10 +1234,10 @@ struct Simulator::Impl {
     const double r = 1.01 * grid.dx * std::sqrt(3.0) / 2.0;
     const double far = 3 * grid.dx;
     cell_count.resize(grid.liquid_phi.size(), 0);
-    cell_particle.resize(grid.liquid_phi.size(), -1);
     nearest_sq.resize(grid.liquid_phi.size(), 0.0);
     const bool own_side = options.own_side_liquid;
     if (own_side) {
+      cell_particle.resize(grid.liquid_phi.size(), -1);
       nearest_p.resize(grid.liquid_phi.size(), -1);
       across.resize(grid.liquid_phi.size(), 0);
     }
@@ -1268,7 +1268,7 @@ struct Simulator::Impl {
         if (hi >= 0 && hj >= 0 && hk >= kb && hi < grid.nx && hj < grid.ny && hk < ke) {
           const std::size_t own = grid.CellIndex(hi, hj, hk);
           ++cell_count[own];
-          cell_particle[own] = static_cast<int>(p);
+          if (own_side) cell_particle[own] = static_cast<int>(p);
         }
         // Squared offsets to the centres of cells c - 1 .. c + 2 along each axis, summed per
         // cell in the order (x + y) + z that |x - centre|^2 takes.
@@ -1368,6 +1368,7 @@ struct Simulator::Impl {
             const std::size_t n = grid.CellIndex(a, b, e);
             for (std::size_t t = cell_start[n]; t < cell_start[n + 1]; ++t) {
               const int p = cell_members[t];
+              if (p == nearest_p[c]) continue;  // across a solid, as found above
               const double d2 = (x[static_cast<std::size_t>(p)] - centre).squaredNorm();
               if (d2 < r * r) near.push_back({d2, p});
             }
@@ -1712,19 +1713,12 @@ struct Simulator::Impl {
     }
   }
 
-  // The node distances' estimate of the share of cell (i, j, k) outside the solids.
-  double CubeOutsideOfCell(int i, int j, int k) const {
-    double corner[8];
-    for (int q = 0; q < 8; ++q)
-      corner[q] = grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1))];
-    return CubeOutside(corner);
-  }
-
   // The share of cell (i, j, k) (index c) that its liquid can fill: of 4 x 4 x 4 sub-cells,
   // those whose centres lie outside every solid (the exact distance) and that join the sub-cell
   // of one of its particles through faces of such sub-cells, so that the far side of a wall
   // thinner than the cell does not count. All that lie outside when it has no particle there.
-  double LiquidSideShare(int i, int j, int k, std::size_t c) const {
+  // `corner`: the node distances at its corners, for the estimate where more solids reach it.
+  double LiquidSideShare(int i, int j, int k, std::size_t c, const double (&corner)[8]) const {
     const double half_diagonal = 0.5 * std::sqrt(3.0) * grid.dx;
     const Eigen::Vector3d lo = grid.origin + grid.dx * Eigen::Vector3d(i, j, k);
     const Eigen::Vector3d centre = lo + Eigen::Vector3d::Constant(0.5 * grid.dx);
@@ -1736,7 +1730,7 @@ struct Simulator::Impl {
       const double d = solid->Distance(centre, time);
       if (d <= -half_diagonal) return 0.0;
       if (d >= half_diagonal) continue;
-      if (n_reaching == kMostReaching) return CubeOutsideOfCell(i, j, k);
+      if (n_reaching == kMostReaching) return CubeOutside(corner);
       reaching[n_reaching++] = solid.get();
     }
     if (n_reaching == 0) return 1.0;
@@ -1801,7 +1795,7 @@ struct Simulator::Impl {
   // cell, rho its particle count over the count it holds at the seeded density (CorrectDensity).
   void CorrectionRhs(std::size_t n, std::vector<double>* rhs_out) {
     const double k = options.density_correction;
-    const bool exact_share = options.own_side_liquid;
+    const bool own_side = options.own_side_liquid;
     std::vector<double>& rhs = *rhs_out;
     rhs.assign(n, 0.0);
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
@@ -1824,13 +1818,13 @@ struct Simulator::Impl {
               grid.node_solid_phi[grid.NodeIndex(i + (q & 1), j + ((q >> 1) & 1), kk + ((q >> 2) & 1))];
         const double nearest = *std::min_element(corner, corner + 8);
         // An empty cell reads 0 whatever its share.
-        expected *= std::max(0.25, exact_share && nearest < 2 * grid.dx && cell_count[c] > 0
-                                       ? LiquidSideShare(i, j, kk, c)
+        expected *= std::max(0.25, own_side && nearest < 2 * grid.dx && cell_count[c] > 0
+                                       ? LiquidSideShare(i, j, kk, c, corner)
                                        : CubeOutside(corner));
       }
       const double rho = static_cast<double>(cell_count[c]) / expected;
       bool surface = i == 0 || j == 0 || kk == 0 || i + 1 == grid.nx || j + 1 == grid.ny || kk + 1 == grid.nz;
-      if (!surface && options.own_side_liquid) {
+      if (!surface && own_side) {
         // Air beyond a closed face (the far side of a wall) is not a free surface.
         const int at[3] = {i, j, kk};
         const std::size_t stride[3] = {1, sy, sz};
