@@ -122,19 +122,18 @@ struct SimulatorOptions {
   ///   slips between the nodes and counts the far side of a thin wall; and a cell beside air
   ///   only across a closed face is not at a free surface.
   /// With it a still cup stays still and uniform to its walls, and the cup tilted to 50 deg
-  /// and held keeps its wall layer. Not the default yet: the falling film had drained the
-  /// weir over a held cup's lip, and with this alone the weir stalls over the first face a
-  /// rim's edge closes (edge_faces; docs/fluid.md, Known gaps). The shipped models were
-  /// identified without it.
-  bool own_side_liquid = false;
+  /// and held keeps its wall layer. The default since session 31, with edge_faces (alone it
+  /// stalls the weir over the first face a rim's edge closes); false: the liquid's distance
+  /// and the cut cells' reference as before, for measurement only (docs/fluid.md).
+  bool own_side_liquid = true;
   /// Faces by a rim's edge: a face whose cell-centre segment passes through a solid is closed
   /// (a wall thinner than a cell must not leak), but where the wall ends within the face (a
   /// cup's lip) liquid passes over its edge. With this such a face, both of whose centres lie
   /// outside the solids, is open by the share of 4 x 4 parallel segments through the face that
   /// miss the solids (at most its open area). Without it a layer up to about a third of a cell
   /// deep over a lip cannot flow off (the held cup's weir stalls 1.7 mm over the lip at
-  /// dx 5 mm). Not the default yet, like own_side_liquid.
-  bool edge_faces = false;
+  /// dx 5 mm). The default since session 31, like own_side_liquid; false for measurement only.
+  bool edge_faces = true;
   bool viscosity_implicit =
       true;  ///< false: one explicit step (only for tests; unstable when dt nu / dx^2 > 1/6)
   double pcg_tolerance = 1e-6;  ///< pressure solve: residual relative to the right-hand side (max norm)

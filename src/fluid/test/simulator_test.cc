@@ -59,47 +59,40 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, HydrostaticRestTest, ::testing::Values(f
                          [](const auto& param_info) { return param_info.param ? "Reflected" : "Plain"; });
 
 // A still cup with a 3 mm wall, thinner than a particle's ball at dx 5 mm (0.87 dx): with the
-// liquid's distance kept to the particles' side of the wall (own_side_liquid) nothing moves,
-// and the layer by the wall keeps its particles. Without it (the default) the cells outside the
-// wall within a ball's reach are liquid that nothing holds up: a film of about 2 % of the
-// particles slides down the inside of the wall at up to 0.5 m/s, and the layer thins.
+// liquid's distance kept to the particles' side of the wall (own_side_liquid, the default since
+// session 31) nothing moves, and the layer by the wall keeps its particles. Without it the cells
+// outside the wall within a ball's reach are liquid that nothing holds up: a film of about 2 %
+// of the particles slides down the inside of the wall at up to 0.5 m/s, and the layer thins
+// (measured: 0.380 m/s, 0.936 of the layer kept).
 TEST(SimulatorTest, AStillCupStaysStillWhenTheLiquidKeepsToItsSideOfAThinWall) {
   const geometry::Container thin(
       geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
-  auto run = [&](bool own_side, double* fastest, double* wall_layer) {
-    auto cup = std::make_shared<ContainerSolid>("cup", thin,
-                                                PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
-    SimulatorOptions o;
-    o.dx = 0.005;
-    o.own_side_liquid = own_side;
-    Simulator sim(o, BoxAround(0.06, -0.02, 0.15), cup, nullptr, {});
-    sim.FillSource(0.95 * thin.bounding_volume());
-    // Particles within 2 mm of the side wall, away from the floor and the surface.
-    auto layer = [&] {
-      int n = 0;
-      for (const auto& x : sim.positions())
-        if (std::hypot(x.x(), x.y()) > 0.038 && x.z() > 0.01 && x.z() < 0.1) ++n;
-      return n;
-    };
-    const int start = layer();
-    while (sim.time() < 0.5 - 1e-9) {
-      const StepReport r = sim.Step(0.5 - sim.time());
-      ASSERT_TRUE(r.pressure_converged) << "t " << r.time;
-    }
-    *fastest = 0.0;
-    for (const auto& v : sim.velocities()) *fastest = std::max(*fastest, v.norm());
-    *wall_layer = static_cast<double>(layer()) / start;
+  auto cup = std::make_shared<ContainerSolid>("cup", thin,
+                                              PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+  SimulatorOptions o;
+  o.dx = 0.005;
+  Simulator sim(o, BoxAround(0.06, -0.02, 0.15), cup, nullptr, {});
+  sim.FillSource(0.95 * thin.bounding_volume());
+  // Particles within 2 mm of the side wall, away from the floor and the surface.
+  auto layer = [&] {
+    int n = 0;
+    for (const auto& x : sim.positions())
+      if (std::hypot(x.x(), x.y()) > 0.038 && x.z() > 0.01 && x.z() < 0.1) ++n;
+    return n;
   };
-  double fastest_own = 0, layer_own = 0, fastest_default = 0, layer_default = 0;
-  run(true, &fastest_own, &layer_own);
-  run(false, &fastest_default, &layer_default);
-  std::printf(
-      "after 0.5 s at rest: fastest particle %.3f m/s, the wall layer keeps %.3f of its particles "
-      "(the default: %.3f m/s, %.3f)\n",
-      fastest_own, layer_own, fastest_default, layer_default);
-  EXPECT_LT(fastest_own, 0.03);
-  EXPECT_GT(layer_own, 0.97);
-  EXPECT_LT(layer_own, 1.05);  // nor packed against it
+  const int start = layer();
+  while (sim.time() < 0.5 - 1e-9) {
+    const StepReport r = sim.Step(0.5 - sim.time());
+    ASSERT_TRUE(r.pressure_converged) << "t " << r.time;
+  }
+  double fastest = 0.0;
+  for (const auto& v : sim.velocities()) fastest = std::max(fastest, v.norm());
+  const double wall_layer = static_cast<double>(layer()) / start;
+  std::printf("after 0.5 s at rest: fastest particle %.3f m/s, the wall layer keeps %.3f of its particles\n",
+              fastest, wall_layer);
+  EXPECT_LT(fastest, 0.03);
+  EXPECT_GT(wall_layer, 0.97);
+  EXPECT_LT(wall_layer, 1.05);  // nor packed against it
 }
 
 // 300 ml turning as a rigid body at 10 rad/s about the axis of a static round cup, for 1 s:
@@ -275,10 +268,10 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
 // Before the density correction read cut cells against their open share, the particles packed
 // against the walls: the default step kept 372.4 ml and the plain CFL 3 step 380.9, over the
 // bound (docs/fluid.md).
-// With the liquid kept to its side of the walls and faces open over a rim's edge
-// (own_side_liquid, edge_faces; not the default), measured (session 30): 367.6 ml at CFL 1
-// and 363.4 ml at CFL 3.
-enum class CapacityStep { kDefault, kCfl3, kCfl3Reflected, kCfl3Capped, kOwnSide, kOwnSideCfl3 };
+// Since the liquid keeps to its side of the walls and faces open over a rim's edge
+// (own_side_liquid, edge_faces; the default since session 31), measured (session 30): 367.6,
+// 363.4, 366.7 and 368.3 ml.
+enum class CapacityStep { kDefault, kCfl3, kCfl3Reflected, kCfl3Capped };
 class CapacityTest : public ::testing::TestWithParam<CapacityStep> {};
 
 TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
@@ -293,9 +286,7 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   auto cup = std::make_shared<ContainerSolid>("cup", c, TiltAndHold(theta, Eigen::Vector3d(0.0, 0.0, 0.06), 1.5));
   SimulatorOptions o;
   o.dx = 0.005;
-  o.own_side_liquid = o.edge_faces =
-      GetParam() == CapacityStep::kOwnSide || GetParam() == CapacityStep::kOwnSideCfl3;
-  if (GetParam() != CapacityStep::kDefault && GetParam() != CapacityStep::kOwnSide) {
+  if (GetParam() != CapacityStep::kDefault) {
     o.cfl = 3.0;
     o.reflection = GetParam() == CapacityStep::kCfl3Reflected;
     if (GetParam() == CapacityStep::kCfl3Capped) o.max_dt = kDefaultMaxDt / 2;
@@ -318,15 +309,12 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
 }
 INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
                          ::testing::Values(CapacityStep::kDefault, CapacityStep::kCfl3,
-                                           CapacityStep::kCfl3Reflected, CapacityStep::kCfl3Capped,
-                                           CapacityStep::kOwnSide, CapacityStep::kOwnSideCfl3),
+                                           CapacityStep::kCfl3Reflected, CapacityStep::kCfl3Capped),
                          [](const auto& param_info) {
                            switch (param_info.param) {
                              case CapacityStep::kCfl3: return "Cfl3";
                              case CapacityStep::kCfl3Reflected: return "Cfl3Reflected";
                              case CapacityStep::kCfl3Capped: return "Cfl3Capped";
-                             case CapacityStep::kOwnSide: return "OwnSide";
-                             case CapacityStep::kOwnSideCfl3: return "OwnSideCfl3";
                              default: return "Default";
                            }
                          });
@@ -338,7 +326,8 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
 // suction, sub-cell shifts of the cup left 196.8-211.8 ml in it and carried at 0.1 m/s
 // downwards 225.9 ml against 199.5 ml at rest; with separating walls 197.8-202.9 ml and
 // 210.4 ml; since the density correction reads cut cells against their open share (session
-// 25), 194.1-199.5 ml and 206.8 ml (docs/fluid.md, Known gaps).
+// 25), 194.1-199.5 ml and 206.8 ml; since the liquid keeps to its side of the walls and faces
+// open over the rim's edge (session 31), 206.7-212.0 ml and 217.6 ml (docs/fluid.md, Known gaps).
 double HeldAfterAWeir(const Eigen::Vector3d& shift, const Eigen::Vector3d& velocity) {
   const geometry::Container c(geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
   const double hold = 2.0;
