@@ -22,7 +22,7 @@ void BM_CylinderPour(benchmark::State& state) {
   const double dx = static_cast<double>(state.range(0)) * 1e-4;
   const double cfl = static_cast<double>(state.range(1)) * 0.1;
   const bool reflection = state.range(2) == 1, predictor = state.range(2) == 2,
-             legacy_blend = state.range(2) == 3, own_side = state.range(2) == 4;
+             legacy_blend = state.range(2) == 3, own_side = state.range(2) != 4;
   const unsigned seed = static_cast<unsigned>(state.range(3));
   const double outliers = static_cast<double>(state.range(4)) * 1e-4;
   const geometry::Container c = scene::LoadContainerArgument("cylinder");
@@ -92,15 +92,15 @@ void BM_CylinderPour(benchmark::State& state) {
 }
 // dx in units of 0.1 mm (5, 4 and 2.5 mm; the last takes minutes), the CFL number in
 // tenths, the step (0 plain, 1 advection-reflection, 2 the pressure predictor, 3 plain with
-// the legacy FLIP blend, the same share per step whatever its length, 4 plain with the
-// liquid kept to its side of the walls and faces open over a rim's edge:
-// SimulatorOptions::own_side_liquid and edge_faces), the particles'
+// the legacy FLIP blend, the same share per step whatever its length, 4 plain with the walls
+// as before session 31: SimulatorOptions::own_side_liquid and edge_faces off; every other
+// row has them, the default since session 31), the particles'
 // jitter seed and the share of the fastest particles the step does not follow in units of
 // 1e-4 (SimulatorOptions::cfl_outliers): the default (CFL 1, plain steps), the plain steps
 // with the fastest 0.1 % set aside at CFL 1 and 3, then CFL 3 with plain, reflected,
 // predicted and legacy-blend steps at 5 and 2.5 mm (levers measured, not the default:
 // docs/fluid.md), and the plain CFL 3 row at 2.5 mm with two more seeds (one seed moves a
-// 2.5 mm run by about a point), and the walls' options at CFL 1 and 3.
+// 2.5 mm run by about a point), and the walls as before session 31 at CFL 1 and 3.
 BENCHMARK(BM_CylinderPour)
     ->Args({50, 10, 0, 1, 0})
     ->Args({40, 10, 0, 1, 0})

@@ -965,7 +965,7 @@ struct Simulator::Impl {
           // cell away, and no segment whose midpoint (the face's centre) is half a cell away.
           if (open > 0.0 && std::min(std::min(c0, c1), std::min(c2, c3)) < grid.dx) {
             const double d_centre = distance(centre, &which);
-            if (d_centre < 0.0) {
+            if (d_centre < 0.0 && !edge_segments) {
               open = 0.0;
             } else if (d_centre < 0.5 * grid.dx) {
               Eigen::Vector3d axis = Eigen::Vector3d::Zero();
@@ -975,17 +975,23 @@ struct Simulator::Impl {
                 return MarchHits([&](const Eigen::Vector3d& q) { return distance(q, nullptr); }, from, to,
                                  thin_step, &last);
               };
-              if (crosses(centre - axis, centre + axis)) {
+              // A face whose centre lies in a solid is crossed there.
+              if (d_centre < 0.0 || crosses(centre - axis, centre + axis)) {
                 open = 0.0;
                 // A wall that ends within the face (a rim's edge) does not part the cells where
-                // a segment parallel to the centres' one, through a quarter of the face, passes it.
+                // a segment parallel to the centres' one, through a quarter of the face, passes it:
+                // also where the edge lies over the face's centre (a lip's crest just above it).
                 if (edge_segments && distance(centre - axis, nullptr) >= 0 &&
                     distance(centre + axis, nullptr) >= 0) {
+                  // A segment that passes joins the cells only if each cell's centre reaches its
+                  // end freely too: at coarse cells a segment offset from a tilted wall thinner
+                  // than the offset can pass beside it, the wall still between the centres.
                   auto free_at = [&](double ob, double oc) {
                     Eigen::Vector3d o = Eigen::Vector3d::Zero();
                     o[b] = ob * grid.dx;
                     o[c] = oc * grid.dx;
-                    return !crosses(centre + o - axis, centre + o + axis);
+                    return !crosses(centre + o - axis, centre + o + axis) &&
+                           !crosses(centre - axis, centre + o - axis) && !crosses(centre + axis, centre + o + axis);
                   };
                   bool any = false;
                   for (int q = 0; q < 4 && !any; ++q)
@@ -1988,6 +1994,17 @@ struct Simulator::Impl {
   // (relative to the wall, along the distance gradient) removed, and component a kept; faces
   // it did not reach take the solid's velocity. Liquid may leave a wall but not enter it, and
   // slides along it instead of sticking to it.
+  // Which of the two cells face (i, j, k) of component a joins is liquid, when only one is:
+  // 0 the one below it along a, 1 the one above; -1 when both or neither are.
+  int LiquidSide(int a, int i, int j, int k) const {
+    const int n[3] = {grid.nx, grid.ny, grid.nz};
+    int cell[3] = {i, j, k};
+    const bool above = cell[a] < n[a] && grid.liquid_phi[grid.CellIndex(cell[0], cell[1], cell[2])] < 0;
+    cell[a] -= 1;
+    const bool below = cell[a] >= 0 && grid.liquid_phi[grid.CellIndex(cell[0], cell[1], cell[2])] < 0;
+    return above == below ? -1 : above ? 1 : 0;
+  }
+
   void ConstrainClosedFaces() {
     for (int a = 0; a < 3; ++a) {
       if (static_normal_ready[a].size() != grid.FaceCount(a)) {
@@ -2011,12 +2028,29 @@ struct Simulator::Impl {
         const int i = static_cast<int>(f % fx), j = static_cast<int>((f / fx) % fy),
                   k = static_cast<int>(f / (fx * fy));
         const Eigen::Vector3d p = grid.FacePosition(a, i, j, k);
+        // The wall's normal as the liquid beside the face meets it: where only one of the two
+        // cells the face joins is liquid, at that cell's centre (if it lies outside the
+        // solids). At the face itself, inside a wall thinner than a cell, the nearest surface
+        // can be the wall's far side, whose normal points into the liquid's side: the face
+        // then kept a velocity into the wall there, and particles beside it were driven in.
+        const int side = LiquidSide(a, i, j, k);
+        auto normal_at = [&](int s) -> Eigen::Vector3d {
+          if (s >= 0) {
+            int cell[3] = {i, j, k};
+            cell[a] -= 1 - s;
+            const Eigen::Vector3d centre = grid.CellCentre(cell[0], cell[1], cell[2]);
+            if (SolidDistance(centre, time) >= 0) return SolidGradient(centre, time);
+          }
+          return SolidGradient(p, time);  // out of the solid
+        };
         Eigen::Vector3d wall = Eigen::Vector3d::Zero(), normal;
         if (!NearMovingSolid(a, i, j, k)) {
-          // Only fixed solids here: their wall does not move and its normal is kept.
-          if (!static_normal_ready[a][f]) {
-            static_normal[a][f] = SolidGradient(p, time);
-            static_normal_ready[a][f] = 1;
+          // Only fixed solids here: their wall does not move and its normal is kept, for the
+          // side it was found from (1: the face; 2, 3: the cell below, above).
+          const char want = static_cast<char>(side < 0 ? 1 : 2 + side);
+          if (static_normal_ready[a][f] != want) {
+            static_normal[a][f] = normal_at(side);
+            static_normal_ready[a][f] = want;
           }
           normal = static_normal[a][f];
         } else {
@@ -2025,7 +2059,7 @@ struct Simulator::Impl {
             int which = -1;
             SolidDistance(p, time, &which);
             wall_velocity = solids[static_cast<std::size_t>(std::max(0, which))]->Velocity(p, time);
-            wall_normal = SolidGradient(p, time);  // out of the solid
+            wall_normal = normal_at(side);
             closed_ready[a][q] = 1;
           }
           wall = wall_velocity;
