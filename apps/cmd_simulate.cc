@@ -203,7 +203,7 @@ struct TiltArgs {
   std::string transfer = "flip";
   std::string walls = "hold";
   double wall_friction = 0.0;
-  double cfl = 1.0;
+  double cfl = fluid::kDefaultCfl;
   double cfl_outliers = 0.0;
   Outputs out;
 };
@@ -268,7 +268,7 @@ struct SceneArgs {
   std::string transfer = "flip";
   std::string walls = "hold";
   double wall_friction = 0.0;
-  double cfl = 1.0;
+  double cfl = fluid::kDefaultCfl;
   double cfl_outliers = 0.0;
   Outputs out;
 };

@@ -32,7 +32,7 @@ struct ValidateArgs {
   int view_particles = 3000;
   double min_quality = 0.0;
   double wall_friction = 0.0;
-  double cfl = 1.0;
+  double cfl = fluid::kDefaultCfl;
   double cfl_outliers = 0.0;
   bool json = false;
   // Whether the user gave the option (NaN given on the command line is refused, not a default).

@@ -306,17 +306,18 @@ TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
       "0.01 --wall-friction 0.005 --json");
   ASSERT_EQ(rough.code, 0) << rough.err;
   EXPECT_EQ(nlohmann::json::parse(rough.out)["particles_in_solid"].get<int>(), 0);
-  // A longer step: about a third of the steps for the same motion, nothing inside a wall.
+  // A shorter step than the default (CFL 3): more steps for the same motion, nothing inside a
+  // wall.
   const CliRun plain = Pourplan(
       "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
       "0.01 --json");
-  const CliRun longer = Pourplan(
+  const CliRun shorter = Pourplan(
       "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
-      "0.01 --cfl 3 --json");
+      "0.01 --cfl 1 --json");
   ASSERT_EQ(plain.code, 0) << plain.err;
-  ASSERT_EQ(longer.code, 0) << longer.err;
-  const auto jp = nlohmann::json::parse(plain.out), jl = nlohmann::json::parse(longer.out);
-  EXPECT_LT(jl["steps"].get<int>(), jp["steps"].get<int>());
+  ASSERT_EQ(shorter.code, 0) << shorter.err;
+  const auto jp = nlohmann::json::parse(plain.out), jl = nlohmann::json::parse(shorter.out);
+  EXPECT_GT(jl["steps"].get<int>(), jp["steps"].get<int>());
   EXPECT_EQ(jl["particles_in_solid"].get<int>(), 0);
   // The fastest 1 % set aside: no more steps, nothing inside a wall.
   const CliRun outliers = Pourplan(
@@ -562,7 +563,7 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   EXPECT_EQ(j["transfer"], "flip");
   EXPECT_EQ(j["walls"], "hold");
   EXPECT_EQ(j["wall_friction"].get<double>(), 0.0);
-  EXPECT_EQ(j["cfl"].get<double>(), 1.0);
+  EXPECT_EQ(j["cfl"].get<double>(), 3.0);
   // Even this coarse grid puts most of the demo's water in the bowl.
   EXPECT_GT(j["quality"].get<double>(), 0.5);
   const auto& series = j["series"];

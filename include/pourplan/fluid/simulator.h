@@ -36,12 +36,14 @@ namespace pourplan::fluid {
 /// The longest step by default [s], and the FLIP blend's unit of time where nothing moves a
 /// cell faster (SimulatorOptions::flip_ratio).
 inline constexpr double kDefaultMaxDt = 1.0 / 120.0;
+/// The default SimulatorOptions::cfl (since session 31; 1 before): three cells a step.
+inline constexpr double kDefaultCfl = 3.0;
 /// The largest SimulatorOptions::cfl_outliers.
 inline constexpr double kMaxCflOutliers = 0.01;
 
 struct SimulatorOptions {
   double dx = 0.005;            ///< cell size [m], > 0
-  double cfl = 1.0;             ///< the most cells a particle or wall moves in a step, (0, 5]
+  double cfl = kDefaultCfl;     ///< the most cells a particle or wall moves in a step, (0, 5]
   double max_dt = kDefaultMaxDt;  ///< longest step [s]
   /// The share of the live particles, the fastest, that the step's CFL number does not
   /// follow, [0, kMaxCflOutliers]: the step is set by the fastest of the rest (a few drops

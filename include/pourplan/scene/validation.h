@@ -37,7 +37,7 @@ struct ValidationOptions {
   fluid::SimulatorOptions::Transfer transfer = fluid::SimulatorOptions::Transfer::kFlip;
   bool separating_walls = false;    ///< fluid::SimulatorOptions::separating_walls
   double wall_friction = 0.0;       ///< fluid::SimulatorOptions::wall_friction, in [0, 1]
-  double cfl = 1.0;                 ///< fluid::SimulatorOptions::cfl, in (0, 5]
+  double cfl = fluid::kDefaultCfl;  ///< fluid::SimulatorOptions::cfl, in (0, 5]
   double cfl_outliers = 0.0;        ///< fluid::SimulatorOptions::cfl_outliers, in [0, 0.01]
   double record_interval_s = 0.02;  ///< the time series' spacing [s], in [0.001, 1]
   /// Folder for VTK particle frames at `fps` (empty: none).
@@ -104,7 +104,7 @@ struct ValidationReport {
   std::string transfer = "flip";    ///< the simulator's transfers: flip or apic
   std::string walls = "hold";       ///< its walls: hold (both ways) or separate (push, never pull)
   double wall_friction = 0.0;       ///< its walls' skin-friction coefficient (0: frictionless)
-  double cfl = 1.0;                 ///< its step's CFL number
+  double cfl = fluid::kDefaultCfl;  ///< its step's CFL number
   double cfl_outliers = 0.0;        ///< the share of the fastest particles its step does not follow
   double motion_seconds = 0.0;      ///< the plan's duration [s]
   double simulated_seconds = 0.0;   ///< simulated time [s]

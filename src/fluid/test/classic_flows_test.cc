@@ -186,7 +186,7 @@ TEST(ClassicFlowsTest, VolumeDriftOverAFourSecondPourStaysUnderTwoPercent) {
   Simulator sim(o, motion.domain, source, nullptr, {});
   sim.FillSource(0.6 * cup.bounding_volume());
   const int total = sim.Count().total;
-  double worst = 0.0;
+  double worst = 0.0, last_measured = 0.0;
   int measured = 0;
   while (sim.time() < 4.0 - 1e-9) {
     const StepReport r = sim.Step(4.0 - sim.time());
@@ -194,11 +194,15 @@ TEST(ClassicFlowsTest, VolumeDriftOverAFourSecondPourStaysUnderTwoPercent) {
     ASSERT_EQ(r.counts.in_solid, 0) << "t " << r.time;
     if (std::isnan(r.density_ratio)) continue;
     ++measured;
+    last_measured = r.time;
     worst = std::max(worst, std::abs(1.0 / r.density_ratio - 1.0));
   }
-  std::printf("largest volume drift %.2f %% over %d steps with a measurable interior\n", 100 * worst,
-              measured);
-  EXPECT_GT(measured, 200);  // 281 today: the whole pour until the cup is nearly empty
+  std::printf("largest volume drift %.2f %% over %d steps with a measurable interior, the last at %.2f s\n",
+              100 * worst, measured, last_measured);
+  // The whole pour until the cup is nearly empty, whatever the step's length: 185 steps to
+  // 1.55 s at CFL 3 (0.41 %), 295 to 1.81 s at CFL 1 (0.51 %; session 31).
+  EXPECT_GT(last_measured, 1.4);
+  EXPECT_GT(measured, 100);
   EXPECT_LT(worst, 0.02);
 }
 

@@ -263,15 +263,15 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
   return PoseTrajectory(times, poses);
 }
 
-// The default step, and three times its CFL number: plain, with advection-reflection, or with
-// the longest step halved (1/240 s). Measured (session 25): 363.8, 372.0, 364.7 and 363.1 ml.
-// Before the density correction read cut cells against their open share, the particles packed
-// against the walls: the default step kept 372.4 ml and the plain CFL 3 step 380.9, over the
-// bound (docs/fluid.md).
+// The default step (CFL 3 since session 31), the CFL-1 step, and CFL 3 with advection-
+// reflection or with the longest step halved (1/240 s). Measured (session 25, CFL 1 the
+// default then): 363.8 (CFL 1), 372.0, 364.7 and 363.1 ml. Before the density correction read
+// cut cells against their open share, the particles packed against the walls: the CFL-1 step
+// kept 372.4 ml and the plain CFL 3 step 380.9, over the bound (docs/fluid.md).
 // Since the liquid keeps to its side of the walls and faces open over a rim's edge
-// (own_side_liquid, edge_faces; the default since session 31), measured (session 30): 367.6,
-// 363.4, 366.7 and 368.3 ml.
-enum class CapacityStep { kDefault, kCfl3, kCfl3Reflected, kCfl3Capped };
+// (own_side_liquid, edge_faces; the default since session 31), measured (session 30): 363.4
+// (CFL 3), 367.6 (CFL 1), 366.7 and 368.3 ml.
+enum class CapacityStep { kDefault, kCfl1, kReflected, kCapped };
 class CapacityTest : public ::testing::TestWithParam<CapacityStep> {};
 
 TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
@@ -286,11 +286,9 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   auto cup = std::make_shared<ContainerSolid>("cup", c, TiltAndHold(theta, Eigen::Vector3d(0.0, 0.0, 0.06), 1.5));
   SimulatorOptions o;
   o.dx = 0.005;
-  if (GetParam() != CapacityStep::kDefault) {
-    o.cfl = 3.0;
-    o.reflection = GetParam() == CapacityStep::kCfl3Reflected;
-    if (GetParam() == CapacityStep::kCfl3Capped) o.max_dt = kDefaultMaxDt / 2;
-  }
+  if (GetParam() == CapacityStep::kCfl1) o.cfl = 1.0;
+  o.reflection = GetParam() == CapacityStep::kReflected;
+  if (GetParam() == CapacityStep::kCapped) o.max_dt = kDefaultMaxDt / 2;
   // Poured liquid soon leaves this box and stops costing anything.
   Simulator sim(o,
                 Eigen::AlignedBox3d(Eigen::Vector3d(-0.07, -0.06, -0.02), Eigen::Vector3d(0.11, 0.06, 0.15)),
@@ -308,13 +306,13 @@ TEST_P(CapacityTest, TiltedAndHeldTheCupKeepsTheTablesCapacity) {
   EXPECT_EQ(r.counts.in_solid, 0);
 }
 INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
-                         ::testing::Values(CapacityStep::kDefault, CapacityStep::kCfl3,
-                                           CapacityStep::kCfl3Reflected, CapacityStep::kCfl3Capped),
+                         ::testing::Values(CapacityStep::kDefault, CapacityStep::kCfl1,
+                                           CapacityStep::kReflected, CapacityStep::kCapped),
                          [](const auto& param_info) {
                            switch (param_info.param) {
-                             case CapacityStep::kCfl3: return "Cfl3";
-                             case CapacityStep::kCfl3Reflected: return "Cfl3Reflected";
-                             case CapacityStep::kCfl3Capped: return "Cfl3Capped";
+                             case CapacityStep::kCfl1: return "Cfl1";
+                             case CapacityStep::kReflected: return "Cfl3Reflected";
+                             case CapacityStep::kCapped: return "Cfl3Capped";
                              default: return "Default";
                            }
                          });
@@ -465,6 +463,9 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
     o.dx = dx;
     o.wall_friction = cf;
     o.pressure_predictor = predictor;
+    // The predictor (an option, not the default) at the step it was measured at: at CFL 3 it
+    // takes 0.44 % of the frictionless layer's momentum (0.9956, session 31).
+    if (predictor) o.cfl = 1.0;
     Simulator sim(
         o, Eigen::AlignedBox3d(V(-2 * dx, -2 * dx, -2 * dx), V(length + 2 * dx, width + 2 * dx, height)),
         nullptr, nullptr, solids);
@@ -483,9 +484,9 @@ TEST(SimulatorTest, WallFrictionSlowsASlidingLayerAlikeAtEveryCellSize) {
   };
   const double level = 1 / (1 + 0.05 * 1.0 * 0.2 / (2 * 0.01));  // 2/3
   const double coarse = slide(0.005, 0.05), fine = slide(0.0025, 0.05), free = slide(0.005, 0.0);
-  // The pressure predictor is Galilean: the layer's pressure moves with it, which gives no
-  // correction (its first version, last step's field at the path's middle against its end,
-  // took 0.5 % of the momentum here).
+  // The pressure predictor is Galilean at CFL 1: the layer's pressure moves with it, which
+  // gives no correction (its first version, last step's field at the path's middle against its
+  // end, took 0.5 % of the momentum here).
   const double predicted = slide(0.005, 0.0, true);
   std::printf(
       "momentum kept after 0.2 s: c_f 0.05 %.4f (5 mm), %.4f (2.5 mm), level layer %.4f; frictionless %.4f, "
