@@ -218,8 +218,11 @@ struct Simulator::Impl {
   std::vector<double> nearest_sq;  // scratch of ComputeLiquidPhi: squared distance per cell
   std::vector<int> nearest_p;      // scratch of ComputeLiquidPhi: the nearest particle per cell
   std::vector<char> across;        // scratch of ComputeLiquidPhi: the nearest lies across a solid
-  std::vector<std::size_t> cell_start;  // scratch of ComputeLiquidPhi: particles listed by cell
-  std::vector<int> cell_members;
+  // Scratch of ComputeLiquidPhi: the cells round the marked ones (flags, all 0 between calls,
+  // and their list) and the particles in them as (cell, particle), sorted.
+  std::vector<char> near_marked;
+  std::vector<std::size_t> near_marked_list;
+  std::vector<std::pair<std::size_t, int>> near_members;
   double max_wall_speed = 0.0;     // over the motion [m/s]
   double speed_limit = 0.0;        // a particle faster than this is a blow-up [m/s]
   std::string failure;             // why the run stopped (a blow-up); empty while it runs
@@ -1321,6 +1324,8 @@ struct Simulator::Impl {
         if (d_centre < 0) return;  // a cell centred in a solid has no open face
         Eigen::Vector3d last;
         const Eigen::Vector3d& q = x[static_cast<std::size_t>(nearest_p[c])];
+        // The whole segment within the centre's free ball (MarchHits' own first test).
+        if (d_centre >= (q - centre).norm()) return;
         if (MarchHits([&](const Eigen::Vector3d& y) { return SolidDistance(y, time); }, centre, q,
                       0.25 * thinnest_solid, &last)) {
           grid.liquid_phi[c] = 1e-3 * grid.dx;
@@ -1338,25 +1343,37 @@ struct Simulator::Impl {
       if (across[c]) marked.push_back(c);
     });
     if (marked.empty()) return;
+    // The particles of the 3 x 3 x 3 cells round each marked cell, listed by cell: only those
+    // cells are flagged (and unflagged after), so the cost follows the marked cells.
     const std::size_t ncell = grid.liquid_phi.size();
-    cell_start.assign(ncell + 1, 0);
-    std::vector<std::size_t> own_cell(x.size(), ncell);
+    if (near_marked.size() != ncell) near_marked.assign(ncell, 0);
+    near_marked_list.clear();
+    for (std::size_t c : marked) {
+      const int i = static_cast<int>(c % static_cast<std::size_t>(grid.nx)),
+                j = static_cast<int>((c / static_cast<std::size_t>(grid.nx)) % static_cast<std::size_t>(grid.ny)),
+                k = static_cast<int>(c / (static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny)));
+      for (int e = std::max(0, k - 1); e <= std::min(grid.nz - 1, k + 1); ++e)
+        for (int b = std::max(0, j - 1); b <= std::min(grid.ny - 1, j + 1); ++b)
+          for (int a = std::max(0, i - 1); a <= std::min(grid.nx - 1, i + 1); ++a) {
+            const std::size_t n = grid.CellIndex(a, b, e);
+            if (!near_marked[n]) {
+              near_marked[n] = 1;
+              near_marked_list.push_back(n);
+            }
+          }
+    }
+    near_members.clear();
     for (std::size_t p = 0; p < x.size(); ++p) {
       if (!alive[p]) continue;
       const Eigen::Vector3d g = (x[p] - grid.origin) / grid.dx;
       const int ci = static_cast<int>(std::floor(g.x())), cj = static_cast<int>(std::floor(g.y())),
                 ck = static_cast<int>(std::floor(g.z()));
       if (ci < 0 || cj < 0 || ck < 0 || ci >= grid.nx || cj >= grid.ny || ck >= grid.nz) continue;
-      own_cell[p] = grid.CellIndex(ci, cj, ck);
-      ++cell_start[own_cell[p] + 1];
+      const std::size_t own = grid.CellIndex(ci, cj, ck);
+      if (near_marked[own]) near_members.push_back({own, static_cast<int>(p)});
     }
-    for (std::size_t c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
-    cell_members.resize(cell_start[ncell]);
-    {
-      std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
-      for (std::size_t p = 0; p < x.size(); ++p)
-        if (own_cell[p] < ncell) cell_members[fill[own_cell[p]]++] = static_cast<int>(p);
-    }
+    for (std::size_t n : near_marked_list) near_marked[n] = 0;
+    std::sort(near_members.begin(), near_members.end());
     const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     tbb::parallel_for(std::size_t{0}, marked.size(), [&](std::size_t m) {
       const std::size_t c = marked[m];
@@ -1372,8 +1389,9 @@ struct Simulator::Impl {
             const int a = i + di, b = j + dj, e = k + dk;
             if (a < 0 || b < 0 || e < 0 || a >= grid.nx || b >= grid.ny || e >= grid.nz) continue;
             const std::size_t n = grid.CellIndex(a, b, e);
-            for (std::size_t t = cell_start[n]; t < cell_start[n + 1]; ++t) {
-              const int p = cell_members[t];
+            auto t = std::lower_bound(near_members.begin(), near_members.end(), std::make_pair(n, -1));
+            for (; t != near_members.end() && t->first == n; ++t) {
+              const int p = t->second;
               if (p == nearest_p[c]) continue;  // across a solid, as found above
               const double d2 = (x[static_cast<std::size_t>(p)] - centre).squaredNorm();
               if (d2 < r * r) near.push_back({d2, p});
