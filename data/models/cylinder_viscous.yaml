@@ -8,73 +8,73 @@ runs_requested: 127
 held_out_runs: 25
 seed: 1
 samples: 31437
-outflow_samples: 12693
+outflow_samples: 12055
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 0.5929223484, b: 0.6497309924, c: -0.5423086872, d: 1.362047592, e: -3.79344951, f: 3.744433232}
+    coefficients: {a: 0.9097045137, b: -0.05482661893, c: -0.175027039, d: 1.160749357, e: -2.883434974, f: 3.092365696}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10099
-      r2: 0.759992079
-      v_out_rmse_m_s: 0.0810960229
-      v_out_relative_rmse: 0.1282934905
+      samples: 9520
+      r2: 0.8298385388
+      v_out_rmse_m_s: 0.0649296133
+      v_out_relative_rmse: 0.1019511467
     held_out:
-      samples: 2594
-      r2: 0.8188761195
-      v_out_rmse_m_s: 0.08208123405
-      v_out_relative_rmse: 0.1255177689
-      max_volume_error: 0.8274205961
-      mean_volume_error: 0.2903270309
-    cross_validation: {folds: 4, max_volume_error: 0.913671178, mean_volume_error: 0.3058730837}
-    stop_test: {pours: 20, max_volume_error: 0.7546569803, max_final_volume_error: 0.04622556348, mean_final_volume_error: 0.01604737416}
+      samples: 2535
+      r2: 0.8661854726
+      v_out_rmse_m_s: 0.06778574481
+      v_out_relative_rmse: 0.1033465573
+      max_volume_error: 0.8262240796
+      mean_volume_error: 0.2950369477
+    cross_validation: {folds: 4, max_volume_error: 0.9271068504, mean_volume_error: 0.31149613}
+    stop_test: {pours: 20, max_volume_error: 0.7467556215, max_final_volume_error: 0.06294308351, mean_final_volume_error: 0.02118423441}
   discharge:
-    coefficients: {a: 0.5929223484, b: 0.6497309924, c: -0.5423086872, d: 1.362047592, e: -3.79344951, f: 3.744433232}
-    discharge: 0.4997255929
-    discharge_tilt: -0.5138836128
+    coefficients: {a: 0.9097045137, b: -0.05482661893, c: -0.175027039, d: 1.160749357, e: -2.883434974, f: 3.092365696}
+    discharge: 0.4912888039
+    discharge_tilt: -0.4982630609
     lag_seconds: 0
     training:
-      samples: 10099
-      r2: 0.759992079
-      v_out_rmse_m_s: 0.0810960229
-      v_out_relative_rmse: 0.1282934905
+      samples: 9520
+      r2: 0.8298385388
+      v_out_rmse_m_s: 0.0649296133
+      v_out_relative_rmse: 0.1019511467
     held_out:
-      samples: 2594
-      r2: 0.8188761195
-      v_out_rmse_m_s: 0.08208123405
-      v_out_relative_rmse: 0.1255177689
-      max_volume_error: 0.3835401275
-      mean_volume_error: 0.09448638452
-    cross_validation: {folds: 4, max_volume_error: 0.5517883999, mean_volume_error: 0.09828063047}
-    stop_test: {pours: 20, max_volume_error: 0.3756635067, max_final_volume_error: 0.07176361967, mean_final_volume_error: 0.02992352275}
+      samples: 2535
+      r2: 0.8661854726
+      v_out_rmse_m_s: 0.06778574481
+      v_out_relative_rmse: 0.1033465573
+      max_volume_error: 0.371777179
+      mean_volume_error: 0.08961888749
+    cross_validation: {folds: 4, max_volume_error: 0.554022069, mean_volume_error: 0.09388349929}
+    stop_test: {pours: 20, max_volume_error: 0.3621205615, max_final_volume_error: 0.05568957442, mean_final_volume_error: 0.02380464041}
   lagged:
-    coefficients: {a: 0.6981292788, b: 0.6971224158, c: -0.6259297125, d: 0.04803113868, e: -5.92259595, f: 7.953053356, sw: 1.956771335, sw2: -0.4504365559, s2w: 0.2813356412}
-    discharge: 0.6597976952
-    discharge_tilt: -4.999477773
-    discharge_lead: -0.5600239216
-    discharge_head: 0.03501931458
-    discharge_head_tilt: 3.918866126
-    discharge_tilt2: 3.703439687
+    coefficients: {a: 1.016554943, b: -0.2668053035, c: 0.06776486978, d: -0.2126594112, e: -2.541109625, f: 4.574519616, sw: 2.638877915, sw2: -1.281805808, s2w: -1.041597996}
+    discharge: 0.6019807663
+    discharge_tilt: -4.094967955
+    discharge_lead: -0.5976613895
+    discharge_head: 0.08254172015
+    discharge_head_tilt: 2.991178634
+    discharge_tilt2: 3.041140882
     spin_head: 1
     slosh_frequency: 0
     slosh_damping: 0
-    lag_seconds: 0.07890049853
+    lag_seconds: 0.07243210904
     training:
-      samples: 10099
-      r2: 0.847163514
-      v_out_rmse_m_s: 0.06471430488
-      v_out_relative_rmse: 0.102377697
+      samples: 9520
+      r2: 0.8912025388
+      v_out_rmse_m_s: 0.05191843512
+      v_out_relative_rmse: 0.08152126163
     held_out:
-      samples: 2594
-      r2: 0.893874807
-      v_out_rmse_m_s: 0.06282974059
-      v_out_relative_rmse: 0.09607858545
-      max_volume_error: 0.09584730075
-      mean_volume_error: 0.03875700675
-    cross_validation: {folds: 4, max_volume_error: 0.3341374778, mean_volume_error: 0.04497703427}
-    stop_test: {pours: 20, max_volume_error: 0.1142320996, max_final_volume_error: 0.02239483296, mean_final_volume_error: 0.01011372431}
-command: "pourplan identify cylinder --liquid viscous --runs 127 --jobs 2 --samples /work/s25/cv/samples.json --json -o /work/s25/cv/model.yaml"
-wall_seconds: 937.3313675
-note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 9.6 %, second-order 12.4 %)"
+      samples: 2535
+      r2: 0.9230827827
+      v_out_rmse_m_s: 0.05139235532
+      v_out_relative_rmse: 0.07835309636
+      max_volume_error: 0.09998067727
+      mean_volume_error: 0.03618866999
+    cross_validation: {folds: 4, max_volume_error: 0.3128946517, mean_volume_error: 0.04320560203}
+    stop_test: {pours: 20, max_volume_error: 0.1199247292, max_final_volume_error: 0.02229324628, mean_final_volume_error: 0.008390278519}
+command: "pourplan identify cylinder --liquid viscous --runs 127 --jobs 2 --json --samples /work/s31/models/cylinder_viscous_samples.json -o /work/s31/models/cylinder_viscous.yaml"
+wall_seconds: 590.8995928
+note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 10 %, second-order 11 %)"

@@ -8,73 +8,73 @@ runs_requested: 127
 held_out_runs: 25
 seed: 1
 samples: 31437
-outflow_samples: 12707
+outflow_samples: 12058
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 0.6313791121, b: 0.5734806385, c: -0.5041616725, d: 1.382904768, e: -3.854422693, f: 3.822426597}
+    coefficients: {a: 0.941480643, b: -0.1165190126, c: -0.1471866351, d: 1.182569701, e: -2.929730843, f: 3.164761422}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10144
-      r2: 0.7625994328
-      v_out_rmse_m_s: 0.08113975984
-      v_out_relative_rmse: 0.1281402256
+      samples: 9537
+      r2: 0.8303858677
+      v_out_rmse_m_s: 0.0654496667
+      v_out_relative_rmse: 0.1024415662
     held_out:
-      samples: 2563
-      r2: 0.8202555068
-      v_out_rmse_m_s: 0.08231711014
-      v_out_relative_rmse: 0.1255961502
-      max_volume_error: 0.8264452024
-      mean_volume_error: 0.2873128456
-    cross_validation: {folds: 4, max_volume_error: 0.913479178, mean_volume_error: 0.3032864532}
-    stop_test: {pours: 20, max_volume_error: 0.7557601814, max_final_volume_error: 0.03772043839, mean_final_volume_error: 0.01360051572}
+      samples: 2521
+      r2: 0.8668776323
+      v_out_rmse_m_s: 0.06816899502
+      v_out_relative_rmse: 0.1036563542
+      max_volume_error: 0.8238991309
+      mean_volume_error: 0.2933519381
+    cross_validation: {folds: 4, max_volume_error: 0.9248678481, mean_volume_error: 0.3100164061}
+    stop_test: {pours: 20, max_volume_error: 0.7461235458, max_final_volume_error: 0.06037417869, mean_final_volume_error: 0.02026470033}
   discharge:
-    coefficients: {a: 0.6313791121, b: 0.5734806385, c: -0.5041616725, d: 1.382904768, e: -3.854422693, f: 3.822426597}
-    discharge: 0.5057376828
-    discharge_tilt: -0.5269797363
+    coefficients: {a: 0.941480643, b: -0.1165190126, c: -0.1471866351, d: 1.182569701, e: -2.929730843, f: 3.164761422}
+    discharge: 0.4944618022
+    discharge_tilt: -0.5047622164
     lag_seconds: 0
     training:
-      samples: 10144
-      r2: 0.7625994328
-      v_out_rmse_m_s: 0.08113975984
-      v_out_relative_rmse: 0.1281402256
+      samples: 9537
+      r2: 0.8303858677
+      v_out_rmse_m_s: 0.0654496667
+      v_out_relative_rmse: 0.1024415662
     held_out:
-      samples: 2563
-      r2: 0.8202555068
-      v_out_rmse_m_s: 0.08231711014
-      v_out_relative_rmse: 0.1255961502
-      max_volume_error: 0.3865480035
-      mean_volume_error: 0.09432270866
-    cross_validation: {folds: 4, max_volume_error: 0.5507937746, mean_volume_error: 0.09842025855}
-    stop_test: {pours: 20, max_volume_error: 0.379215457, max_final_volume_error: 0.0789119127, mean_final_volume_error: 0.03199263551}
+      samples: 2521
+      r2: 0.8668776323
+      v_out_rmse_m_s: 0.06816899502
+      v_out_relative_rmse: 0.1036563542
+      max_volume_error: 0.371690672
+      mean_volume_error: 0.08925660227
+    cross_validation: {folds: 4, max_volume_error: 0.5496422439, mean_volume_error: 0.09391316902}
+    stop_test: {pours: 20, max_volume_error: 0.3641071758, max_final_volume_error: 0.05684406426, mean_final_volume_error: 0.02425524519}
   lagged:
-    coefficients: {a: 0.7456549225, b: 0.5849679725, c: -0.5582026539, d: 0.03548508123, e: -6.11859367, f: 8.200526298, sw: 2.141854476, sw2: -0.4205299823, s2w: 0.1365820626}
-    discharge: 0.6973755869
-    discharge_tilt: -5.193475297
-    discharge_lead: -0.5414186523
-    discharge_head: -0.01236359049
-    discharge_head_tilt: 4.106199862
-    discharge_tilt2: 3.844311352
+    coefficients: {a: 1.061566712, b: -0.3872703126, c: 0.1500469068, d: -0.2804941009, e: -2.551163246, f: 4.6422926, sw: 2.985282391, sw2: -1.306279336, s2w: -1.346255372}
+    discharge: 0.6187602276
+    discharge_tilt: -4.070021847
+    discharge_lead: -0.5972978048
+    discharge_head: 0.06216944894
+    discharge_head_tilt: 2.981899833
+    discharge_tilt2: 2.986722723
     spin_head: 1
     slosh_frequency: 0
     slosh_damping: 0
-    lag_seconds: 0.07797519542
+    lag_seconds: 0.07179890753
     training:
-      samples: 10144
-      r2: 0.8492379082
-      v_out_rmse_m_s: 0.06466047923
-      v_out_relative_rmse: 0.1021152689
+      samples: 9537
+      r2: 0.8898911505
+      v_out_rmse_m_s: 0.0527336138
+      v_out_relative_rmse: 0.08253844915
     held_out:
-      samples: 2563
-      r2: 0.8931700634
-      v_out_rmse_m_s: 0.06346127657
-      v_out_relative_rmse: 0.09682667444
-      max_volume_error: 0.1007334322
-      mean_volume_error: 0.03867283593
-    cross_validation: {folds: 4, max_volume_error: 0.3393419794, mean_volume_error: 0.04493547948}
-    stop_test: {pours: 20, max_volume_error: 0.1181307542, max_final_volume_error: 0.02398587544, mean_final_volume_error: 0.01076033544}
-command: "pourplan identify cylinder --liquid water --runs 127 --jobs 2 --samples /work/s25/cw/samples.json --json -o /work/s25/cw/model.yaml"
-wall_seconds: 1117.976202
-note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 10.1 %, second-order 12.3 %)"
+      samples: 2521
+      r2: 0.9226013695
+      v_out_rmse_m_s: 0.05197901114
+      v_out_relative_rmse: 0.07903820188
+      max_volume_error: 0.100559095
+      mean_volume_error: 0.03564843058
+    cross_validation: {folds: 4, max_volume_error: 0.318249798, mean_volume_error: 0.04317524175}
+    stop_test: {pours: 20, max_volume_error: 0.1223458714, max_final_volume_error: 0.02132181932, mean_final_volume_error: 0.008468081808}
+command: "pourplan identify cylinder --liquid water --runs 127 --jobs 2 --json --samples /work/s31/models/cylinder_water_samples.json -o /work/s31/models/cylinder_water.yaml"
+wall_seconds: 634.9867992
+note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 10.1 %, second-order 11.1 %)"

@@ -8,73 +8,73 @@ runs_requested: 127
 held_out_runs: 25
 seed: 1
 samples: 31607
-outflow_samples: 12832
+outflow_samples: 12422
 use: lagged   # the form the planner uses: paper | discharge | lagged
 forms:
   paper:
-    coefficients: {a: 1.00247715, b: -0.4522833904, c: 0.07552043784, d: 0.5316771645, e: -0.8625706248, f: 0.8249232827}
+    coefficients: {a: 1.20167336, b: -0.994819522, c: 0.4188535108, d: 0.6019346884, e: -1.089745693, f: 1.137928353}
     discharge: 1
     discharge_tilt: 0
     lag_seconds: 0
     training:
-      samples: 10218
-      r2: 0.7638886402
-      v_out_rmse_m_s: 0.05712395429
-      v_out_relative_rmse: 0.1050825559
+      samples: 9828
+      r2: 0.8138460195
+      v_out_rmse_m_s: 0.04892555793
+      v_out_relative_rmse: 0.08905496977
     held_out:
-      samples: 2614
-      r2: 0.8330819716
-      v_out_rmse_m_s: 0.05496144713
-      v_out_relative_rmse: 0.09960272947
-      max_volume_error: 0.4930983474
-      mean_volume_error: 0.1722178946
-    cross_validation: {folds: 4, max_volume_error: 0.5719147456, mean_volume_error: 0.1921132285}
-    stop_test: {pours: 20, max_volume_error: 0.3927151013, max_final_volume_error: 0.05239524493, mean_final_volume_error: 0.01228316595}
+      samples: 2594
+      r2: 0.8670671996
+      v_out_rmse_m_s: 0.04851417157
+      v_out_relative_rmse: 0.08662926621
+      max_volume_error: 0.4753654553
+      mean_volume_error: 0.1736074762
+    cross_validation: {folds: 4, max_volume_error: 0.5578798873, mean_volume_error: 0.1919813279}
+    stop_test: {pours: 20, max_volume_error: 0.3783223547, max_final_volume_error: 0.03656949506, mean_final_volume_error: 0.01835788205}
   discharge:
-    coefficients: {a: 1.00247715, b: -0.4522833904, c: 0.07552043784, d: 0.5316771645, e: -0.8625706248, f: 0.8249232827}
-    discharge: 0.6738869964
-    discharge_tilt: -0.4635542063
+    coefficients: {a: 1.20167336, b: -0.994819522, c: 0.4188535108, d: 0.6019346884, e: -1.089745693, f: 1.137928353}
+    discharge: 0.6535996143
+    discharge_tilt: -0.3674631227
     lag_seconds: 0
     training:
-      samples: 10218
-      r2: 0.7638886402
-      v_out_rmse_m_s: 0.05712395429
-      v_out_relative_rmse: 0.1050825559
+      samples: 9828
+      r2: 0.8138460195
+      v_out_rmse_m_s: 0.04892555793
+      v_out_relative_rmse: 0.08905496977
     held_out:
-      samples: 2614
-      r2: 0.8330819716
-      v_out_rmse_m_s: 0.05496144713
-      v_out_relative_rmse: 0.09960272947
-      max_volume_error: 0.2441181531
-      mean_volume_error: 0.06287093432
-    cross_validation: {folds: 4, max_volume_error: 0.3313400917, mean_volume_error: 0.06483739782}
-    stop_test: {pours: 20, max_volume_error: 0.2195551534, max_final_volume_error: 0.06227669736, mean_final_volume_error: 0.02488510236}
+      samples: 2594
+      r2: 0.8670671996
+      v_out_rmse_m_s: 0.04851417157
+      v_out_relative_rmse: 0.08662926621
+      max_volume_error: 0.2362044246
+      mean_volume_error: 0.05723695949
+    cross_validation: {folds: 4, max_volume_error: 0.3278789826, mean_volume_error: 0.06542565022}
+    stop_test: {pours: 20, max_volume_error: 0.2127754242, max_final_volume_error: 0.04373764693, mean_final_volume_error: 0.01732642381}
   lagged:
-    coefficients: {a: 1.277155087, b: -1.213926321, c: 0.6639522553, d: 0.1223531289, e: -2.816275555, f: 2.099001806, sw: 2.000869652, sw2: 1.608959749, s2w: -1.722254947}
-    discharge: 0.9300020575
-    discharge_tilt: -2.816951715
-    discharge_lead: -0.9167148829
-    discharge_head: -0.200875665
-    discharge_head_tilt: 2.658066909
-    discharge_tilt2: 1.204813498
+    coefficients: {a: 1.499279318, b: -1.913607583, c: 1.193077586, d: 0.01914000099, e: -2.443229918, f: 2.094952644, sw: 2.397385082, sw2: 1.159390064, s2w: -2.053152751}
+    discharge: 0.7560922906
+    discharge_tilt: -1.809699266
+    discharge_lead: -1.174788706
+    discharge_head: 0.05962606554
+    discharge_head_tilt: 1.74529992
+    discharge_tilt2: 0.5517047951
     spin_head: 1
     slosh_frequency: 0
     slosh_damping: 0
-    lag_seconds: 0.04908428819
+    lag_seconds: 0.05241021791
     training:
-      samples: 10218
-      r2: 0.8488331254
-      v_out_rmse_m_s: 0.04570757061
-      v_out_relative_rmse: 0.08408151017
+      samples: 9828
+      r2: 0.8913930768
+      v_out_rmse_m_s: 0.03737045438
+      v_out_relative_rmse: 0.06802221224
     held_out:
-      samples: 2614
-      r2: 0.89370974
-      v_out_rmse_m_s: 0.04385844913
-      v_out_relative_rmse: 0.07948155429
-      max_volume_error: 0.08516166943
-      mean_volume_error: 0.03085199551
-    cross_validation: {folds: 4, max_volume_error: 0.321920366, mean_volume_error: 0.03580496137}
-    stop_test: {pours: 20, max_volume_error: 0.1529472106, max_final_volume_error: 0.0356042787, mean_final_volume_error: 0.01194532515}
-command: "pourplan identify oval --liquid water --runs 127 --jobs 2 --samples /work/s25/ow/samples.json --json -o /work/s25/ow/model.yaml"
-wall_seconds: 1108.04098
-note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 8.5 %, second-order 9.2 %)"
+      samples: 2594
+      r2: 0.9231358014
+      v_out_rmse_m_s: 0.03689050451
+      v_out_relative_rmse: 0.06587348051
+      max_volume_error: 0.06873568913
+      mean_volume_error: 0.0275754723
+    cross_validation: {folds: 4, max_volume_error: 0.3240203764, mean_volume_error: 0.03610498058}
+    stop_test: {pours: 20, max_volume_error: 0.15000779, max_final_volume_error: 0.03277838834, mean_final_volume_error: 0.008667699779}
+command: "pourplan identify oval --liquid water --runs 127 --jobs 2 --json --samples /work/s31/models/oval_water_samples.json -o /work/s31/models/oval_water.yaml"
+wall_seconds: 704.1217728
+note: "lagged form: the first-order lag, chosen by the held-out pours' largest volume error (first-order 6.9 %, second-order 7.6 %)"

@@ -957,8 +957,10 @@ TEST_F(CliTest, IdentifyBadInput) {
 
 TEST_F(CliTest, ModelCheckComparesTheModelWithTheSimulatorOnATiltFile) {
   // A pour and stop with the shipped cylinder model, simulated coarsely (dx 12 mm) for CI:
-  // both pour, both stop after the return, and the numbers hang together.
-  Write("stop.csv", "# tilt, hold, back upright\nt,theta_deg\n0,0\n0.7,105\n1.3,105\n1.9,0\n");
+  // both pour, both stop after the return, and the numbers hang together. Held at 95 deg
+  // some liquid is left for the return to stop (at 105 deg session 31's model empties the cup
+  // during the hold, and its stream ends with it, at 1.30 s).
+  Write("stop.csv", "# tilt, hold, back upright\nt,theta_deg\n0,0\n0.7,95\n1.3,95\n1.9,0\n");
   const std::string model = std::string(POURPLAN_DATA_DIR) + "/models/cylinder_water.yaml";
   const CliRun r =
       Pourplan("model check " + model + " --tilt stop.csv --fill-fraction 0.6 --dx 0.012 --json --plot p");
