@@ -4,8 +4,8 @@
 #   make viewer         the web viewer's bundle (npm ci && npm run build in viewer/), part of build
 #   make test-sanitize  the unit tests once more under AddressSanitizer + UBSan
 #   make bench          build and run bench/, saving JSON to bench/results/
-#   make bench-sim      the simulator's pour benchmark (minutes), bench/results/simulator.json
-#   make bench-identify a full 127-pour identification of the cylinder with water (about 22
+#   make bench-sim      the simulator's pour benchmark (about 40 minutes), bench/results/simulator.json
+#   make bench-identify a full 127-pour identification of the cylinder with water (about 11
 #                       minutes here), bench/results/identify.json
 #   make fuzz           clang + libFuzzer on every loader, FUZZ_SECONDS each (default 600),
 #                       two at a time; not part of `make test` (docs/cli.md "Fuzzing")

@@ -4,7 +4,7 @@
 // reflected, predicted or legacy-blend steps). Reports steps, ms per step, each stage's share of the
 // step's wall time, the mean pressure iterations, wall time, and the final fractions (left
 // in the cup, in the bowl, elsewhere). Run: make bench-sim (writes
-// bench/results/simulator.json). Slow: about 20 minutes.
+// bench/results/simulator.json). Slow: about 40 minutes.
 
 #include <benchmark/benchmark.h>
 
