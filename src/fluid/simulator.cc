@@ -994,7 +994,8 @@ struct Simulator::Impl {
                     o[b] = ob * grid.dx;
                     o[c] = oc * grid.dx;
                     return !crosses(centre + o - axis, centre + o + axis) &&
-                           !crosses(centre - axis, centre + o - axis) && !crosses(centre + axis, centre + o + axis);
+                           !crosses(centre - axis, centre + o - axis) &&
+                           !crosses(centre + axis, centre + o + axis);
                   };
                   bool any = false;
                   for (int q = 0; q < 4 && !any; ++q)
@@ -1350,8 +1351,10 @@ struct Simulator::Impl {
     near_marked_list.clear();
     for (std::size_t c : marked) {
       const int i = static_cast<int>(c % static_cast<std::size_t>(grid.nx)),
-                j = static_cast<int>((c / static_cast<std::size_t>(grid.nx)) % static_cast<std::size_t>(grid.ny)),
-                k = static_cast<int>(c / (static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny)));
+                j = static_cast<int>((c / static_cast<std::size_t>(grid.nx)) %
+                                     static_cast<std::size_t>(grid.ny)),
+                k = static_cast<int>(c /
+                                     (static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny)));
       for (int e = std::max(0, k - 1); e <= std::min(grid.nz - 1, k + 1); ++e)
         for (int b = std::max(0, j - 1); b <= std::min(grid.ny - 1, j + 1); ++b)
           for (int a = std::max(0, i - 1); a <= std::min(grid.nx - 1, i + 1); ++a) {

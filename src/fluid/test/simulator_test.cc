@@ -67,8 +67,8 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, HydrostaticRestTest, ::testing::Values(f
 TEST(SimulatorTest, AStillCupStaysStillWhenTheLiquidKeepsToItsSideOfAThinWall) {
   const geometry::Container thin(
       geometry::ContainerSpec{"cylinder", {{0.04, 0.0}, {0.04, 0.12}}, 0.003, 0.004});
-  auto cup = std::make_shared<ContainerSolid>("cup", thin,
-                                              PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
+  auto cup =
+      std::make_shared<ContainerSolid>("cup", thin, PoseTrajectory::Constant(Eigen::Isometry3d::Identity()));
   SimulatorOptions o;
   o.dx = 0.005;
   Simulator sim(o, BoxAround(0.06, -0.02, 0.15), cup, nullptr, {});
