@@ -1347,14 +1347,13 @@ struct Simulator::Impl {
     // The particles of the 3 x 3 x 3 cells round each marked cell, listed by cell: only those
     // cells are flagged (and unflagged after), so the cost follows the marked cells.
     const std::size_t ncell = grid.liquid_phi.size();
+    const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     if (near_marked.size() != ncell) near_marked.assign(ncell, 0);
     near_marked_list.clear();
     for (std::size_t c : marked) {
-      const int i = static_cast<int>(c % static_cast<std::size_t>(grid.nx)),
-                j = static_cast<int>((c / static_cast<std::size_t>(grid.nx)) %
-                                     static_cast<std::size_t>(grid.ny)),
-                k = static_cast<int>(c /
-                                     (static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny)));
+      const int i = static_cast<int>(c % sy),
+                j = static_cast<int>((c / sy) % static_cast<std::size_t>(grid.ny)),
+                k = static_cast<int>(c / sz);
       for (int e = std::max(0, k - 1); e <= std::min(grid.nz - 1, k + 1); ++e)
         for (int b = std::max(0, j - 1); b <= std::min(grid.ny - 1, j + 1); ++b)
           for (int a = std::max(0, i - 1); a <= std::min(grid.nx - 1, i + 1); ++a) {
@@ -1377,7 +1376,6 @@ struct Simulator::Impl {
     }
     for (std::size_t n : near_marked_list) near_marked[n] = 0;
     std::sort(near_members.begin(), near_members.end());
-    const std::size_t sy = static_cast<std::size_t>(grid.nx), sz = sy * static_cast<std::size_t>(grid.ny);
     tbb::parallel_for(std::size_t{0}, marked.size(), [&](std::size_t m) {
       const std::size_t c = marked[m];
       across[c] = 0;
@@ -2010,11 +2008,6 @@ struct Simulator::Impl {
     if (constrain) ConstrainClosedFaces();
   }
 
-  // Closed (solid) faces: no flow into the wall, free slip along it. Where the extrapolation
-  // reached a closed face, the full velocity there is interpolated, its part into the solid
-  // (relative to the wall, along the distance gradient) removed, and component a kept; faces
-  // it did not reach take the solid's velocity. Liquid may leave a wall but not enter it, and
-  // slides along it instead of sticking to it.
   // Which of the two cells face (i, j, k) of component a joins is liquid, when only one is:
   // 0 the one below it along a, 1 the one above; -1 when both or neither are.
   int LiquidSide(int a, int i, int j, int k) const {
@@ -2026,6 +2019,11 @@ struct Simulator::Impl {
     return above == below ? -1 : above ? 1 : 0;
   }
 
+  // Closed (solid) faces: no flow into the wall, free slip along it. Where the extrapolation
+  // reached a closed face, the full velocity there is interpolated, its part into the solid
+  // (relative to the wall, along the distance gradient) removed, and component a kept; faces
+  // it did not reach take the solid's velocity. Liquid may leave a wall but not enter it, and
+  // slides along it instead of sticking to it.
   void ConstrainClosedFaces() {
     for (int a = 0; a < 3; ++a) {
       if (static_normal_ready[a].size() != grid.FaceCount(a)) {

@@ -131,8 +131,9 @@ struct SimulatorOptions {
   /// Faces by a rim's edge: a face whose cell-centre segment passes through a solid is closed
   /// (a wall thinner than a cell must not leak), but where the wall ends within the face (a
   /// cup's lip) liquid passes over its edge. With this such a face, both of whose centres lie
-  /// outside the solids, is open by the share of 4 x 4 parallel segments through the face that
-  /// miss the solids (at most its open area). Without it a layer up to about a third of a cell
+  /// outside the solids (its own centre may lie in the wall), is open by the share of 4 x 4
+  /// parallel segments through the face that miss the solids and whose ends both centres
+  /// reach freely (at most its open area). Without it a layer up to about a third of a cell
   /// deep over a lip cannot flow off (the held cup's weir stalls 1.7 mm over the lip at
   /// dx 5 mm). The default since session 31, like own_side_liquid; false for measurement only.
   bool edge_faces = true;
