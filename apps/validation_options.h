@@ -28,7 +28,7 @@ inline constexpr const char* kWallFrictionHelp =
 /// (SimulatorOptions::cfl); InputError naming the option otherwise.
 double CheckCfl(double value);
 inline constexpr const char* kCflHelp =
-    "Step: the most cells a particle or wall moves in one, in (0, 5]; 1 takes about three times the steps "
+    "Step: the most cells a particle or wall moves in one, in (0, 5]; 1 takes 2.5-4 times the steps "
     "(docs/fluid.md, the step)";
 
 /// --cfl-outliers: the share of the fastest particles the step does not follow, in [0, 0.01]

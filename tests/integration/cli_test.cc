@@ -306,7 +306,7 @@ TEST_F(CliTest, SimulateTiltPrintsTheContractKeysAndConservesParticles) {
       "0.01 --wall-friction 0.005 --json");
   ASSERT_EQ(rough.code, 0) << rough.err;
   EXPECT_EQ(nlohmann::json::parse(rough.out)["particles_in_solid"].get<int>(), 0);
-  // A shorter step than the default (CFL 3): more steps for the same motion, nothing inside a
+  // A shorter step than the default (CFL 4): more steps for the same motion, nothing inside a
   // wall.
   const CliRun plain = Pourplan(
       "simulate tilt cylinder --fill-fraction 0.4 --to-deg 100 --tilt-seconds 0.3 --hold-seconds 0.05 --dx "
@@ -563,7 +563,7 @@ TEST_F(CliTest, ValidateReplaysAPlanAndReportsWhereTheLiquidWent) {
   EXPECT_EQ(j["transfer"], "flip");
   EXPECT_EQ(j["walls"], "hold");
   EXPECT_EQ(j["wall_friction"].get<double>(), 0.0);
-  EXPECT_EQ(j["cfl"].get<double>(), 3.0);
+  EXPECT_EQ(j["cfl"].get<double>(), 4.0);  // fluid::kDefaultCfl
   // Even this coarse grid puts most of the demo's water in the bowl.
   EXPECT_GT(j["quality"].get<double>(), 0.5);
   const auto& series = j["series"];

@@ -36,8 +36,9 @@ namespace pourplan::fluid {
 /// The longest step by default [s], and the FLIP blend's unit of time where nothing moves a
 /// cell faster (SimulatorOptions::flip_ratio).
 inline constexpr double kDefaultMaxDt = 1.0 / 120.0;
-/// The default SimulatorOptions::cfl (since session 31; 1 before): three cells a step.
-inline constexpr double kDefaultCfl = 3.0;
+/// The default SimulatorOptions::cfl: four cells a step (since session 32; 3 in session 31, 1
+/// before).
+inline constexpr double kDefaultCfl = 4.0;
 /// The largest SimulatorOptions::cfl_outliers.
 inline constexpr double kMaxCflOutliers = 0.01;
 

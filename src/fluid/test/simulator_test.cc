@@ -263,8 +263,10 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
   return PoseTrajectory(times, poses);
 }
 
-// The default step (CFL 3 since session 31), the CFL-1 step, and CFL 3 with advection-
-// reflection or with the longest step halved (1/240 s). Measured (session 25, CFL 1 the
+// The default step (CFL 4 since session 32, 3 in session 31), the CFL-1 step, and the
+// default CFL with advection-reflection or with the longest step halved (1/240 s). At dx 5 mm
+// this slow tilt's steps are mostly the longest step, 1/120 s, so CFL 3 and 4 differ little:
+// session 32 measured 368.1, 366.7, 367.7 and 366.6 ml at CFL 4. Measured (session 25, CFL 1 the
 // default then): 363.8 (CFL 1), 372.0, 364.7 and 363.1 ml. Before the density correction read
 // cut cells against their open share, the particles packed against the walls: the CFL-1 step
 // kept 372.4 ml and the plain CFL 3 step 380.9, over the bound (docs/fluid.md).
@@ -311,8 +313,8 @@ INSTANTIATE_TEST_SUITE_P(SimulatorTest, CapacityTest,
                          [](const auto& param_info) {
                            switch (param_info.param) {
                              case CapacityStep::kCfl1: return "Cfl1";
-                             case CapacityStep::kReflected: return "Cfl3Reflected";
-                             case CapacityStep::kCapped: return "Cfl3Capped";
+                             case CapacityStep::kReflected: return "Reflected";
+                             case CapacityStep::kCapped: return "Capped";
                              default: return "Default";
                            }
                          });
