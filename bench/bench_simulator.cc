@@ -96,12 +96,13 @@ void BM_CylinderPour(benchmark::State& state) {
 // as before session 31: SimulatorOptions::own_side_liquid and edge_faces off; every other
 // row has them, the default since session 31), the particles'
 // jitter seed and the share of the fastest particles the step does not follow in units of
-// 1e-4 (SimulatorOptions::cfl_outliers): CFL 1 with plain steps (the default until session 31), the plain steps
-// with the fastest 0.1 % set aside at CFL 1 and 3, then CFL 3 with plain, reflected,
-// predicted and legacy-blend steps at 5 and 2.5 mm (levers measured, not the default:
-// docs/fluid.md), and the plain CFL 3 row at 2.5 mm with two more seeds (one seed moves a
-// 2.5 mm run by about a point), and the walls as before session 31 at CFL 1 and 3; then the
-// default since session 32, CFL 4, at 5 and 2.5 mm (three seeds) and CFL 5 at 2.5 mm.
+// 1e-4 (SimulatorOptions::cfl_outliers): CFL 1 with plain steps (the default until
+// session 31), the plain steps with the fastest 0.1 % set aside at CFL 1 and 3, then CFL 3
+// with plain, reflected, predicted and legacy-blend steps at 5 and 2.5 mm (levers measured,
+// not the default: docs/fluid.md), the plain CFL 3 row at 2.5 mm with two more seeds (one
+// seed moves a 2.5 mm run by about a point), the walls as before session 31 at CFL 1 and 3,
+// and the default since session 32, CFL 4, at 5 and 2.5 mm (three seeds), and CFL 5 at
+// 2.5 mm.
 BENCHMARK(BM_CylinderPour)
     ->Args({50, 10, 0, 1, 0})
     ->Args({40, 10, 0, 1, 0})
