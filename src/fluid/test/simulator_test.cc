@@ -264,15 +264,15 @@ PoseTrajectory TiltAndHold(double theta, const Eigen::Vector3d& pivot, double un
 }
 
 // The default step (CFL 4 since session 32, 3 in session 31), the CFL-1 step, and the
-// default CFL with advection-reflection or with the longest step halved (1/240 s). At dx 5 mm
-// this slow tilt's steps are mostly the longest step, 1/120 s, so CFL 3 and 4 differ little:
-// session 32 measured 368.1, 366.7, 367.7 and 366.6 ml at CFL 4. Measured (session 25, CFL 1 the
-// default then): 363.8 (CFL 1), 372.0, 364.7 and 363.1 ml. Before the density correction read
-// cut cells against their open share, the particles packed against the walls: the CFL-1 step
-// kept 372.4 ml and the plain CFL 3 step 380.9, over the bound (docs/fluid.md).
-// Since the liquid keeps to its side of the walls and faces open over a rim's edge
-// (own_side_liquid, edge_faces; the default since session 31), measured (session 30): 363.4
-// (CFL 3), 367.6 (CFL 1), 366.7 and 368.3 ml.
+// default CFL with advection-reflection or with the longest step halved (1/240 s). Measured
+// (session 25, CFL 1 the default then): 363.8 (CFL 1), 372.0, 364.7 and 363.1 ml. Before the
+// density correction read cut cells against their open share, the particles packed against
+// the walls: the CFL-1 step kept 372.4 ml and the plain CFL 3 step 380.9, over the bound
+// (docs/fluid.md). Since the liquid keeps to its side of the walls and faces open over a rim's
+// edge (own_side_liquid, edge_faces; the default since session 31), measured (session 30):
+// 363.4 (CFL 3), 367.6 (CFL 1), 366.7 and 368.3 ml; at CFL 4 (session 32) 368.1, 366.7, 367.7
+// and 366.6 ml. At dx 5 mm this slow tilt's steps are mostly the longest one, 1/120 s, so
+// CFL 3 and 4 differ little.
 enum class CapacityStep { kDefault, kCfl1, kReflected, kCapped };
 class CapacityTest : public ::testing::TestWithParam<CapacityStep> {};
 
